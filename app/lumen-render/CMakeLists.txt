@@ -1,0 +1,3 @@
+lumen_add_executable(lumen-render
+  SOURCES main.cxx
+  LINK lumen::Views)

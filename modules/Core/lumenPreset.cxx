@@ -1,0 +1,421 @@
+#include "lumenPreset.h"
+
+#include "lumenError.h"
+
+#include <vtk_jsoncpp.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace
+{
+struct NamedBlend
+{
+  const char* Name;
+  lumen::BlendMode Mode;
+};
+const NamedBlend BlendNames[] = { { "composite", lumen::BlendMode::Composite },
+  { "mip", lumen::BlendMode::MaximumIntensity }, { "minip", lumen::BlendMode::MinimumIntensity },
+  { "average", lumen::BlendMode::AverageIntensity }, { "additive", lumen::BlendMode::Additive },
+  { "isosurface", lumen::BlendMode::IsoSurface } };
+
+struct NamedInterpolation
+{
+  const char* Name;
+  lumen::Interpolation Mode;
+};
+const NamedInterpolation InterpolationNames[] = { { "nearest", lumen::Interpolation::Nearest },
+  { "linear", lumen::Interpolation::Linear }, { "cubic", lumen::Interpolation::Cubic } };
+
+class Parser
+{
+public:
+  explicit Parser(std::string source)
+    : Source(std::move(source))
+  {
+  }
+
+  [[noreturn]] void Fail(const std::string& where, const std::string& what) const
+  {
+    throw lumen::Error("preset " + this->Source + ": " + where + ": " + what);
+  }
+
+  double Number(const Json::Value& v, const std::string& where, double lo, double hi) const
+  {
+    if (!v.isNumeric())
+    {
+      this->Fail(where, "expected a number");
+    }
+    const double x = v.asDouble();
+    if (!std::isfinite(x) || x < lo || x > hi)
+    {
+      std::ostringstream os;
+      os << "value " << x << " is outside [" << lo << ", " << hi << "]";
+      this->Fail(where, os.str());
+    }
+    return x;
+  }
+
+  std::vector<double> Tuple(
+    const Json::Value& v, const std::string& where, Json::ArrayIndex size) const
+  {
+    if (!v.isArray() || v.size() != size)
+    {
+      this->Fail(where, "expected an array of " + std::to_string(size) + " numbers");
+    }
+    std::vector<double> out;
+    for (Json::ArrayIndex i = 0; i < size; ++i)
+    {
+      out.push_back(this->Number(v[i], where + "[" + std::to_string(i) + "]", -1e300, 1e300));
+    }
+    return out;
+  }
+
+  // A list of control points [value, c1, ..., cN] with values strictly increasing and the
+  // components in [0, 1].
+  std::vector<std::vector<double>> Points(
+    const Json::Value& v, const std::string& key, Json::ArrayIndex size) const
+  {
+    if (!v.isArray() || v.empty())
+    {
+      this->Fail(key, "expected a non-empty array of control points");
+    }
+    std::vector<std::vector<double>> points;
+    for (Json::ArrayIndex i = 0; i < v.size(); ++i)
+    {
+      const std::string where = key + "[" + std::to_string(i) + "]";
+      auto p = this->Tuple(v[i], where, size);
+      for (size_t c = 1; c < p.size(); ++c)
+      {
+        if (p[c] < 0.0 || p[c] > 1.0)
+        {
+          std::ostringstream os;
+          os << "component " << p[c] << " is outside [0, 1]";
+          this->Fail(where, os.str());
+        }
+      }
+      if (!points.empty() && !(p[0] > points.back()[0]))
+      {
+        this->Fail(where, "control point values must increase strictly");
+      }
+      points.push_back(p);
+    }
+    return points;
+  }
+
+  std::string Source;
+};
+}
+
+const char* lumen::ToString(BlendMode mode)
+{
+  for (const auto& b : BlendNames)
+  {
+    if (b.Mode == mode)
+    {
+      return b.Name;
+    }
+  }
+  return "unknown";
+}
+
+const char* lumen::ToString(Interpolation mode)
+{
+  for (const auto& i : InterpolationNames)
+  {
+    if (i.Mode == mode)
+    {
+      return i.Name;
+    }
+  }
+  return "unknown";
+}
+
+bool lumen::FromString(const std::string& text, BlendMode& mode)
+{
+  for (const auto& b : BlendNames)
+  {
+    if (text == b.Name)
+    {
+      mode = b.Mode;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool lumen::FromString(const std::string& text, Interpolation& mode)
+{
+  for (const auto& i : InterpolationNames)
+  {
+    if (text == i.Name)
+    {
+      mode = i.Mode;
+      return true;
+    }
+  }
+  return false;
+}
+
+lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& source)
+{
+  const Parser p(source);
+  Json::CharReaderBuilder builder;
+  Json::CharReaderBuilder::strictMode(&builder.settings_);
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  Json::Value root;
+  std::string errors;
+  if (!reader->parse(json.data(), json.data() + json.size(), &root, &errors))
+  {
+    // jsoncpp reports "* Line 3, Column 5\n  Missing ',' ...": keep its first two lines.
+    std::istringstream lines(errors);
+    std::string first, second;
+    std::getline(lines, first);
+    std::getline(lines, second);
+    auto trim = [](std::string s) {
+      const auto b = s.find_first_not_of(" *");
+      return b == std::string::npos ? std::string() : s.substr(b);
+    };
+    throw lumen::Error("preset " + source + ": malformed JSON: " + trim(first) + ": " +
+      trim(second));
+  }
+  if (!root.isObject())
+  {
+    p.Fail("top level", "expected a JSON object");
+  }
+
+  static const std::set<std::string> known = { "name", "description", "color", "opacity",
+    "gradient_opacity", "transfer_function_2d", "scalar_opacity_unit_distance", "shade",
+    "ambient", "diffuse", "specular", "specular_power", "interpolation", "blend" };
+  for (const auto& key : root.getMemberNames())
+  {
+    if (!known.count(key))
+    {
+      p.Fail("key '" + key + "'", "unknown key");
+    }
+  }
+
+  Preset preset;
+  auto text = [&](const char* key, std::string& out) {
+    if (root.isMember(key))
+    {
+      if (!root[key].isString())
+      {
+        p.Fail(key, "expected a string");
+      }
+      out = root[key].asString();
+    }
+  };
+  text("name", preset.Name);
+  text("description", preset.Description);
+
+  if (!root.isMember("color"))
+  {
+    p.Fail("color", "missing (a preset needs colour and opacity control points)");
+  }
+  if (!root.isMember("opacity"))
+  {
+    p.Fail("opacity", "missing (a preset needs colour and opacity control points)");
+  }
+  for (const auto& c : p.Points(root["color"], "color", 4))
+  {
+    preset.Color.push_back({ c[0], c[1], c[2], c[3] });
+  }
+  for (const auto& o : p.Points(root["opacity"], "opacity", 2))
+  {
+    preset.Opacity.push_back({ o[0], o[1] });
+  }
+  if (root.isMember("gradient_opacity"))
+  {
+    for (const auto& o : p.Points(root["gradient_opacity"], "gradient_opacity", 2))
+    {
+      if (o[0] < 0.0)
+      {
+        p.Fail("gradient_opacity", "gradient magnitudes must not be negative");
+      }
+      preset.GradientOpacity.push_back({ o[0], o[1] });
+    }
+  }
+  if (root.isMember("transfer_function_2d"))
+  {
+    const Json::Value& regions = root["transfer_function_2d"];
+    if (!regions.isArray() || regions.empty())
+    {
+      p.Fail("transfer_function_2d", "expected a non-empty array of regions");
+    }
+    for (Json::ArrayIndex i = 0; i < regions.size(); ++i)
+    {
+      const std::string where = "transfer_function_2d[" + std::to_string(i) + "]";
+      const Json::Value& r = regions[i];
+      if (!r.isObject())
+      {
+        p.Fail(where, "expected an object with value, gradient, color and opacity");
+      }
+      for (const auto& key : r.getMemberNames())
+      {
+        if (key != "value" && key != "gradient" && key != "color" && key != "opacity")
+        {
+          p.Fail(where + ".'" + key + "'", "unknown key");
+        }
+      }
+      for (const char* key : { "value", "gradient", "color", "opacity" })
+      {
+        if (!r.isMember(key))
+        {
+          p.Fail(where + "." + key, "missing");
+        }
+      }
+      const auto value = p.Tuple(r["value"], where + ".value", 2);
+      const auto gradient = p.Tuple(r["gradient"], where + ".gradient", 2);
+      const auto color = p.Tuple(r["color"], where + ".color", 3);
+      const double alpha = p.Number(r["opacity"], where + ".opacity", 0.0, 1.0);
+      if (!(value[0] < value[1]) || !(gradient[0] < gradient[1]) || gradient[0] < 0.0)
+      {
+        p.Fail(where, "ranges must be [low, high] with low < high and gradients >= 0");
+      }
+      for (double c : color)
+      {
+        if (c < 0.0 || c > 1.0)
+        {
+          p.Fail(where + ".color", "components must lie in [0, 1]");
+        }
+      }
+      preset.TransferFunction2D.push_back(
+        { value[0], value[1], gradient[0], gradient[1], color[0], color[1], color[2], alpha });
+    }
+  }
+  if (root.isMember("scalar_opacity_unit_distance"))
+  {
+    preset.ScalarOpacityUnitDistance =
+      p.Number(root["scalar_opacity_unit_distance"], "scalar_opacity_unit_distance", 1e-6, 1e6);
+  }
+  if (root.isMember("shade"))
+  {
+    if (!root["shade"].isBool())
+    {
+      p.Fail("shade", "expected true or false");
+    }
+    preset.Shade = root["shade"].asBool();
+  }
+  if (root.isMember("ambient"))
+  {
+    preset.Ambient = p.Number(root["ambient"], "ambient", 0.0, 1.0);
+  }
+  if (root.isMember("diffuse"))
+  {
+    preset.Diffuse = p.Number(root["diffuse"], "diffuse", 0.0, 1.0);
+  }
+  if (root.isMember("specular"))
+  {
+    preset.Specular = p.Number(root["specular"], "specular", 0.0, 1.0);
+  }
+  if (root.isMember("specular_power"))
+  {
+    preset.SpecularPower = p.Number(root["specular_power"], "specular_power", 0.0, 128.0);
+  }
+  if (root.isMember("interpolation"))
+  {
+    Interpolation mode;
+    if (!root["interpolation"].isString() || !FromString(root["interpolation"].asString(), mode))
+    {
+      p.Fail("interpolation", "expected \"nearest\", \"linear\" or \"cubic\"");
+    }
+    preset.InterpolationMode = mode;
+  }
+  if (root.isMember("blend"))
+  {
+    BlendMode mode;
+    if (!root["blend"].isString() || !FromString(root["blend"].asString(), mode))
+    {
+      p.Fail("blend", "expected composite, mip, minip, average, additive or isosurface");
+    }
+    preset.Blend = mode;
+  }
+  return preset;
+}
+
+lumen::Preset lumen::ReadPresetFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw lumen::Error("preset " + path + ": cannot open file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParsePreset(text.str(), path);
+}
+
+std::string lumen::WritePreset(const Preset& preset)
+{
+  Json::Value root(Json::objectValue);
+  root["name"] = preset.Name;
+  if (!preset.Description.empty())
+  {
+    root["description"] = preset.Description;
+  }
+  auto& color = root["color"] = Json::Value(Json::arrayValue);
+  for (const auto& c : preset.Color)
+  {
+    Json::Value point(Json::arrayValue);
+    point.append(c.Value);
+    point.append(c.R);
+    point.append(c.G);
+    point.append(c.B);
+    color.append(point);
+  }
+  auto opacityList = [](const std::vector<OpacityPoint>& points) {
+    Json::Value list(Json::arrayValue);
+    for (const auto& o : points)
+    {
+      Json::Value point(Json::arrayValue);
+      point.append(o.Value);
+      point.append(o.Alpha);
+      list.append(point);
+    }
+    return list;
+  };
+  root["opacity"] = opacityList(preset.Opacity);
+  if (!preset.GradientOpacity.empty())
+  {
+    root["gradient_opacity"] = opacityList(preset.GradientOpacity);
+  }
+  if (!preset.TransferFunction2D.empty())
+  {
+    auto& regions = root["transfer_function_2d"] = Json::Value(Json::arrayValue);
+    for (const auto& r : preset.TransferFunction2D)
+    {
+      Json::Value region(Json::objectValue);
+      region["value"].append(r.ValueMin);
+      region["value"].append(r.ValueMax);
+      region["gradient"].append(r.GradientMin);
+      region["gradient"].append(r.GradientMax);
+      region["color"].append(r.R);
+      region["color"].append(r.G);
+      region["color"].append(r.B);
+      region["opacity"] = r.Alpha;
+      regions.append(region);
+    }
+  }
+  root["scalar_opacity_unit_distance"] = preset.ScalarOpacityUnitDistance;
+  root["shade"] = preset.Shade;
+  root["ambient"] = preset.Ambient;
+  root["diffuse"] = preset.Diffuse;
+  root["specular"] = preset.Specular;
+  root["specular_power"] = preset.SpecularPower;
+  if (preset.InterpolationMode)
+  {
+    root["interpolation"] = ToString(*preset.InterpolationMode);
+  }
+  if (preset.Blend)
+  {
+    root["blend"] = ToString(*preset.Blend);
+  }
+  Json::StreamWriterBuilder writer;
+  writer["indentation"] = "  ";
+  writer["precision"] = 17;
+  return Json::writeString(writer, root) + "\n";
+}

@@ -1,0 +1,11 @@
+lumen_add_module(Logic
+  SOURCES
+    lumenPresetLibrary.cxx
+    lumenRenderArguments.cxx
+    lumenRenderSettings.cxx
+    lumenRenderingMethodRegistry.cxx
+  PUBLIC_LINK
+    lumen::Core lumen::IO VTK::RenderingVolume
+  PRIVATE_LINK
+    VTK::vtksys)
+target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}")

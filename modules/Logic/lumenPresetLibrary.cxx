@@ -1,0 +1,98 @@
+#include "lumenPresetLibrary.h"
+
+#include "lumenError.h"
+
+#include <vtksys/Directory.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+#ifndef LUMEN_PRESET_DIR
+#error "LUMEN_PRESET_DIR must be defined by the build"
+#endif
+
+namespace
+{
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string ExecutableDirectory()
+{
+  const std::string self = vtksys::SystemTools::GetRealPath("/proc/self/exe");
+  return vtksys::SystemTools::GetFilenamePath(self);
+}
+}
+
+lumen::PresetLibrary::PresetLibrary()
+{
+  if (const char* env = std::getenv("LUMEN_PRESET_PATH"))
+  {
+    for (const auto& dir : vtksys::SystemTools::SplitString(env, ':'))
+    {
+      if (!dir.empty())
+      {
+        this->Dirs.push_back(dir);
+      }
+    }
+  }
+  this->Dirs.emplace_back(LUMEN_PRESET_DIR);
+  this->Dirs.push_back(ExecutableDirectory() + "/../share/lumen/presets");
+}
+
+lumen::PresetLibrary::PresetLibrary(std::vector<std::string> directories)
+  : Dirs(std::move(directories))
+{
+}
+
+std::vector<std::string> lumen::PresetLibrary::Names() const
+{
+  std::set<std::string> names;
+  for (const auto& dir : this->Dirs)
+  {
+    vtksys::Directory listing;
+    if (!listing.Load(dir))
+    {
+      continue;
+    }
+    for (unsigned long i = 0; i < listing.GetNumberOfFiles(); ++i)
+    {
+      const std::string file = listing.GetFile(i);
+      if (EndsWith(file, ".json"))
+      {
+        names.insert(file.substr(0, file.size() - 5));
+      }
+    }
+  }
+  return { names.begin(), names.end() };
+}
+
+lumen::Preset lumen::PresetLibrary::Load(const std::string& nameOrFile) const
+{
+  if (EndsWith(nameOrFile, ".json") || nameOrFile.find('/') != std::string::npos)
+  {
+    return ReadPresetFile(nameOrFile);
+  }
+  for (const auto& dir : this->Dirs)
+  {
+    const std::string path = dir + "/" + nameOrFile + ".json";
+    if (vtksys::SystemTools::FileExists(path, true))
+    {
+      Preset preset = ReadPresetFile(path);
+      if (preset.Name.empty())
+      {
+        preset.Name = nameOrFile;
+      }
+      return preset;
+    }
+  }
+  std::string known;
+  for (const auto& name : this->Names())
+  {
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  throw lumen::Error("unknown preset '" + nameOrFile + "' (known: " + known + ")");
+}

@@ -1,0 +1,35 @@
+#ifndef lumenPresetLibrary_h
+#define lumenPresetLibrary_h
+
+#include "lumenPreset.h"
+
+#include <string>
+#include <vector>
+
+namespace lumen
+{
+/**
+ * Finds presets by name in the preset directories: $LUMEN_PRESET_PATH (colon-separated), then
+ * the source tree's resources/presets compiled in, then <executable>/../share/lumen/presets.
+ * A name ending in .json, or containing a '/', is read as a file instead.
+ */
+class PresetLibrary
+{
+public:
+  PresetLibrary();
+  /** Searches only these directories (tests use this). */
+  explicit PresetLibrary(std::vector<std::string> directories);
+
+  /** Shipped preset names, sorted, without the .json suffix. */
+  std::vector<std::string> Names() const;
+  /** The preset of that name or file; throws lumen::Error listing the known names otherwise. */
+  Preset Load(const std::string& nameOrFile) const;
+
+  const std::vector<std::string>& Directories() const { return this->Dirs; }
+
+private:
+  std::vector<std::string> Dirs;
+};
+}
+
+#endif

@@ -1,0 +1,279 @@
+#include "lumenRenderArguments.h"
+
+#include "lumenError.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace
+{
+double ParseNumber(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+  {
+    throw lumen::Error(option + ": '" + text + "' is not a finite number");
+  }
+  return value;
+}
+
+double ParseInRange(const std::string& option, const std::string& text, double lo, double hi,
+  bool openLow = false)
+{
+  const double value = ParseNumber(option, text);
+  if (value > hi || value < lo || (openLow && value == lo))
+  {
+    std::ostringstream os;
+    os << option << ": " << text << " is outside " << (openLow ? "(" : "[") << lo << ", " << hi
+       << "]";
+    throw lumen::Error(os.str());
+  }
+  return value;
+}
+
+int ParseInteger(const std::string& option, const std::string& text, int lo, int hi)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE)
+  {
+    throw lumen::Error(option + ": '" + text + "' is not an integer");
+  }
+  if (value < lo || value > hi)
+  {
+    throw lumen::Error(option + ": " + text + " is outside [" + std::to_string(lo) + ", " +
+      std::to_string(hi) + "]");
+  }
+  return static_cast<int>(value);
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}
+
+std::string lumen::RenderUsage()
+{
+  return R"(Usage: lumen-render [options]
+Renders one volume scene to a PNG without a window (a private Xvfb is started when DISPLAY is unset).
+
+Scene
+  --input PATH            volume file (.vti, .mha/.mhd, .nrrd/.nhdr, .nii/.nii.gz)
+  --phantom               the embedded CT-angiography phantom (the default without --input)
+  --out FILE.png          where the image goes (required unless --frames is given)
+  --size WxH              image size, 16..8192 each; default 512x512
+  --mapper NAME           rendering method; default vtk-smart (see --list-mappers)
+  --preset NAME|FILE.json transfer function and shading; default ct-angio (see --list-presets)
+Overrides of the preset
+  --blend MODE            composite, mip, minip, average, additive, isosurface
+  --iso VALUE             iso-value for --blend isosurface
+  --sample-distance MM    step along the ray in mm; default half the smallest voxel spacing
+  --interpolation MODE    nearest, linear, cubic
+  --classification MODE   pre or post
+  --shade | --no-shade    shading on or off
+  --gradient MODE         central or forward
+Camera (applied to VTK's default camera after ResetCamera)
+  --azimuth DEG --elevation DEG --zoom F
+  --parallel              parallel projection
+  --background R,G,B      background colour, components in [0,1]; default 0,0,0
+Timing
+  --frames N              renders N frames, each turned by 360/N degrees of azimuth, and prints
+                          median_frame_ms=<value> as its last line
+Information
+  --list-mappers          prints the rendering methods and exits
+  --list-presets          prints the shipped presets and exits
+  --help                  prints this text and exits
+
+A mapper that lacks a requested feature is an error, not a silent fallback.
+Exit status: 0 on success, 2 for a bad command line, 1 for any other failure.
+)";
+}
+
+lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string>& args)
+{
+  RenderArguments parsed;
+  RenderSettings& s = parsed.Settings;
+  bool phantom = false;
+  bool input = false;
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& option = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+      {
+        throw lumen::Error(option + ": missing value");
+      }
+      return args[++i];
+    };
+    if (option == "--help" || option == "-h")
+    {
+      parsed.Help = true;
+    }
+    else if (option == "--list-mappers")
+    {
+      parsed.ListMappers = true;
+    }
+    else if (option == "--list-presets")
+    {
+      parsed.ListPresets = true;
+    }
+    else if (option == "--input")
+    {
+      s.Input = value();
+      if (s.Input.empty())
+      {
+        throw lumen::Error("--input: empty path");
+      }
+      input = true;
+    }
+    else if (option == "--phantom")
+    {
+      phantom = true;
+    }
+    else if (option == "--out")
+    {
+      s.Output = value();
+      if (!EndsWith(s.Output, ".png") && !EndsWith(s.Output, ".PNG"))
+      {
+        throw lumen::Error("--out: '" + s.Output + "' must end in .png");
+      }
+    }
+    else if (option == "--size")
+    {
+      const std::string& text = value();
+      const auto x = text.find('x');
+      if (x == std::string::npos)
+      {
+        throw lumen::Error("--size: '" + text + "' is not WxH");
+      }
+      s.Size[0] = ParseInteger("--size", text.substr(0, x), 16, 8192);
+      s.Size[1] = ParseInteger("--size", text.substr(x + 1), 16, 8192);
+    }
+    else if (option == "--mapper")
+    {
+      s.Mapper = value();
+    }
+    else if (option == "--preset")
+    {
+      s.PresetName = value();
+    }
+    else if (option == "--blend")
+    {
+      const std::string& text = value();
+      BlendMode mode;
+      if (!FromString(text, mode))
+      {
+        throw lumen::Error("--blend: unknown mode '" + text +
+          "' (expected composite, mip, minip, average, additive or isosurface)");
+      }
+      s.Blend = mode;
+    }
+    else if (option == "--iso")
+    {
+      s.IsoValue = ParseNumber("--iso", value());
+    }
+    else if (option == "--sample-distance")
+    {
+      s.SampleDistance = ParseInRange("--sample-distance", value(), 0.0, 1e6, true);
+    }
+    else if (option == "--interpolation")
+    {
+      const std::string& text = value();
+      Interpolation mode;
+      if (!FromString(text, mode))
+      {
+        throw lumen::Error(
+          "--interpolation: unknown mode '" + text + "' (expected nearest, linear or cubic)");
+      }
+      s.InterpolationMode = mode;
+    }
+    else if (option == "--classification")
+    {
+      const std::string& text = value();
+      Classification mode;
+      if (!FromString(text, mode))
+      {
+        throw lumen::Error("--classification: unknown mode '" + text + "' (expected pre or post)");
+      }
+      s.ClassificationMode = mode;
+    }
+    else if (option == "--shade")
+    {
+      s.Shade = true;
+    }
+    else if (option == "--no-shade")
+    {
+      s.Shade = false;
+    }
+    else if (option == "--gradient")
+    {
+      const std::string& text = value();
+      GradientMode mode;
+      if (!FromString(text, mode))
+      {
+        throw lumen::Error(
+          "--gradient: unknown mode '" + text + "' (expected central or forward)");
+      }
+      s.Gradient = mode;
+    }
+    else if (option == "--azimuth")
+    {
+      s.Camera.Azimuth = ParseInRange("--azimuth", value(), -36000.0, 36000.0);
+    }
+    else if (option == "--elevation")
+    {
+      s.Camera.Elevation = ParseInRange("--elevation", value(), -36000.0, 36000.0);
+    }
+    else if (option == "--zoom")
+    {
+      s.Camera.Zoom = ParseInRange("--zoom", value(), 0.0, 1e4, true);
+    }
+    else if (option == "--parallel")
+    {
+      s.Camera.Parallel = true;
+    }
+    else if (option == "--background")
+    {
+      const std::string& text = value();
+      std::vector<std::string> parts;
+      std::stringstream ss(text);
+      std::string part;
+      while (std::getline(ss, part, ','))
+      {
+        parts.push_back(part);
+      }
+      if (parts.size() != 3)
+      {
+        throw lumen::Error("--background: '" + text + "' is not R,G,B");
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        s.Background[c] = ParseInRange("--background", parts[c], 0.0, 1.0);
+      }
+    }
+    else if (option == "--frames")
+    {
+      s.Frames = ParseInteger("--frames", value(), 1, 100000);
+    }
+    else
+    {
+      throw lumen::Error("unknown option '" + option + "' (see --help)");
+    }
+  }
+  if (phantom && input)
+  {
+    throw lumen::Error("--phantom and --input exclude each other");
+  }
+  if (!parsed.Help && !parsed.ListMappers && !parsed.ListPresets && s.Output.empty() &&
+    s.Frames == 0)
+  {
+    throw lumen::Error("--out FILE.png is required (or --frames N to time without an image)");
+  }
+  return parsed;
+}

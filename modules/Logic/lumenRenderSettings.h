@@ -1,0 +1,61 @@
+#ifndef lumenRenderSettings_h
+#define lumenRenderSettings_h
+
+#include "lumenCamera.h"
+#include "lumenPreset.h"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace lumen
+{
+enum class Classification
+{
+  Pre,
+  Post
+};
+
+enum class GradientMode
+{
+  Central,
+  Forward
+};
+
+const char* ToString(Classification mode);
+const char* ToString(GradientMode mode);
+bool FromString(const std::string& text, Classification& mode);
+bool FromString(const std::string& text, GradientMode& mode);
+
+/**
+ * The scene document: what to render and how, as lumen-render's options and the main window's
+ * controls set it. Unset optionals leave the preset's (and then the mapper's) choice in force.
+ */
+struct RenderSettings
+{
+  std::string Input;                     // empty: the embedded phantom
+  std::string PresetName = "ct-angio";   // shipped preset name or a .json path
+  std::string Mapper = "vtk-smart";      // a rendering-method registry name
+  std::array<int, 2> Size{ { 512, 512 } };
+  std::optional<BlendMode> Blend;
+  std::optional<double> IsoValue;
+  std::optional<double> SampleDistance;  // mm
+  std::optional<Interpolation> InterpolationMode;
+  std::optional<Classification> ClassificationMode;
+  std::optional<bool> Shade;
+  std::optional<GradientMode> Gradient;
+  CameraSpec Camera;
+  std::array<double, 3> Background{ { 0.0, 0.0, 0.0 } };
+  int Frames = 0;                        // > 0: a turntable of that many frames, timed
+  bool Interactive = false;              // the mapper may coarsen sampling while the camera moves
+  std::string Output;                    // PNG path
+};
+
+/**
+ * The preset with the settings' overrides applied (blend, interpolation, shading), i.e. what the
+ * mapper is asked to do. The iso-value, when the blend is isosurface, must be given.
+ */
+Preset EffectivePreset(const Preset& preset, const RenderSettings& settings);
+}
+
+#endif

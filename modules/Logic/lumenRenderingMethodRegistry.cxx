@@ -1,0 +1,103 @@
+#include "lumenRenderingMethodRegistry.h"
+
+#include "lumenError.h"
+
+void lumen::RenderingMethodRegistry::Register(RenderingMethod method)
+{
+  if (method.Name.empty() || !method.Create || !method.Configure)
+  {
+    throw lumen::Error("rendering method registry: a method needs a name, Create and Configure");
+  }
+  if (this->Find(method.Name))
+  {
+    throw lumen::Error("rendering method registry: '" + method.Name + "' is registered already");
+  }
+  this->Methods.push_back(std::move(method));
+}
+
+const lumen::RenderingMethod* lumen::RenderingMethodRegistry::Find(const std::string& name) const
+{
+  for (const auto& m : this->Methods)
+  {
+    if (m.Name == name)
+    {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+const lumen::RenderingMethod& lumen::RenderingMethodRegistry::Get(const std::string& name) const
+{
+  if (const RenderingMethod* m = this->Find(name))
+  {
+    return *m;
+  }
+  std::string known;
+  for (const auto& m : this->Methods)
+  {
+    known += (known.empty() ? "" : ", ") + m.Name;
+  }
+  throw lumen::Error("unknown mapper '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> lumen::RenderingMethodRegistry::Names() const
+{
+  std::vector<std::string> names;
+  for (const auto& m : this->Methods)
+  {
+    names.push_back(m.Name);
+  }
+  return names;
+}
+
+void lumen::RenderingMethodRegistry::Validate(
+  const RenderingMethod& method, const Preset& effective, const RenderSettings& settings)
+{
+  const RenderingCapabilities& c = method.Capabilities;
+  auto fail = [&](const std::string& what) {
+    throw lumen::Error("mapper " + method.Name + " does not support " + what);
+  };
+  const BlendMode blend = effective.Blend.value_or(BlendMode::Composite);
+  if (!c.Blends.count(blend))
+  {
+    fail(std::string("--blend ") + ToString(blend));
+  }
+  const Interpolation interpolation = effective.InterpolationMode.value_or(Interpolation::Nearest);
+  if (!c.Interpolations.count(interpolation))
+  {
+    fail(std::string("--interpolation ") + ToString(interpolation));
+  }
+  if (settings.ClassificationMode && !c.Classifications.count(*settings.ClassificationMode))
+  {
+    fail(std::string("--classification ") + ToString(*settings.ClassificationMode));
+  }
+  if (settings.Gradient && !c.Gradients.count(*settings.Gradient))
+  {
+    fail(std::string("--gradient ") + ToString(*settings.Gradient));
+  }
+  if (effective.Shade && !c.Shading)
+  {
+    fail("shading");
+  }
+  if (!effective.GradientOpacity.empty() && !c.GradientOpacity)
+  {
+    fail("gradient opacity (preset " + effective.Name + ")");
+  }
+  if (!effective.TransferFunction2D.empty() && !c.TransferFunction2D)
+  {
+    fail("2D transfer functions (preset " + effective.Name + ")");
+  }
+  if (settings.SampleDistance && !c.SampleDistance)
+  {
+    fail("--sample-distance");
+  }
+  if (blend == BlendMode::IsoSurface && !settings.IsoValue)
+  {
+    throw lumen::Error("--blend isosurface needs --iso VALUE");
+  }
+  if (settings.IsoValue && blend != BlendMode::IsoSurface)
+  {
+    throw lumen::Error("--iso applies to --blend isosurface only");
+  }
+}

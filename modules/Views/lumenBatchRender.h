@@ -1,0 +1,43 @@
+#ifndef lumenBatchRender_h
+#define lumenBatchRender_h
+
+#include "lumenRenderSettings.h"
+#include "lumenRenderingMethodRegistry.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+
+namespace lumen
+{
+/** The volume a scene names: the file in settings.Input, or the default phantom. */
+vtkSmartPointer<vtkImageData> LoadSceneVolume(const RenderSettings& settings);
+
+struct BatchResult
+{
+  /** RGB, unsigned char, of settings.Size: the frame at the requested camera. */
+  vtkSmartPointer<vtkImageData> Image;
+  /** Wall time of each turntable frame in ms (empty unless settings.Frames > 0). */
+  std::vector<double> FrameMilliseconds;
+  double MedianFrameMilliseconds = 0.0;
+};
+
+/**
+ * Renders one scene offscreen, the way lumen-render does: builds a VolumeScene for the method
+ * in settings.Mapper, applies the camera, renders at settings.Size without multisampling and
+ * reads back the image. With settings.Frames = N > 0 it then renders N more frames, turning the
+ * camera by 360/N degrees of azimuth before each, and times them.
+ * Needs an X display (see HeadlessDisplay). Throws lumen::Error on any failure, including
+ * errors VTK reports while rendering.
+ */
+BatchResult RenderScene(vtkImageData* volume, const Preset& preset, const RenderSettings& settings,
+  const RenderingMethodRegistry& registry);
+
+/** Writes an image as PNG; throws lumen::Error naming the file when it cannot. */
+void WritePNG(vtkImageData* image, const std::string& path);
+}
+
+#endif

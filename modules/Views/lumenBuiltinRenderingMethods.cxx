@@ -1,0 +1,132 @@
+#include "lumenBuiltinRenderingMethods.h"
+
+#include "lumenError.h"
+
+#include <vtkContourValues.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartVolumeMapper.h>
+#include <vtkVolumeProperty.h>
+
+namespace
+{
+int VTKBlend(lumen::BlendMode mode)
+{
+  switch (mode)
+  {
+    case lumen::BlendMode::Composite:
+      return vtkVolumeMapper::COMPOSITE_BLEND;
+    case lumen::BlendMode::MaximumIntensity:
+      return vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    case lumen::BlendMode::MinimumIntensity:
+      return vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+    case lumen::BlendMode::AverageIntensity:
+      return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+    case lumen::BlendMode::Additive:
+      return vtkVolumeMapper::ADDITIVE_BLEND;
+    case lumen::BlendMode::IsoSurface:
+      return vtkVolumeMapper::ISOSURFACE_BLEND;
+  }
+  return vtkVolumeMapper::COMPOSITE_BLEND;
+}
+
+// Blend mode and iso-value, common to the three VTK mappers.
+void ConfigureBlend(vtkVolumeMapper* mapper, vtkVolumeProperty* property,
+  const lumen::Preset& preset, const lumen::RenderSettings& settings)
+{
+  mapper->SetBlendMode(VTKBlend(preset.Blend.value_or(lumen::BlendMode::Composite)));
+  property->GetIsoSurfaceValues()->SetNumberOfContours(0);
+  if (settings.IsoValue)
+  {
+    property->GetIsoSurfaceValues()->SetValue(0, *settings.IsoValue);
+  }
+}
+
+// The mapper Configure receives is the one its method's Create made.
+template <class T>
+T* As(vtkVolumeMapper* mapper)
+{
+  T* typed = T::SafeDownCast(mapper);
+  if (!typed)
+  {
+    throw lumen::Error("internal: Configure received a mapper its method did not create");
+  }
+  return typed;
+}
+
+const std::set<lumen::BlendMode> FixedBlends = { lumen::BlendMode::Composite,
+  lumen::BlendMode::MaximumIntensity, lumen::BlendMode::MinimumIntensity,
+  lumen::BlendMode::Additive };
+}
+
+void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
+{
+  RenderingMethod gpu;
+  gpu.Name = "vtk-gpu";
+  gpu.Description = "VTK's GPU ray caster (vtkGPUVolumeRayCastMapper)";
+  gpu.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
+    BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive,
+    BlendMode::IsoSurface };
+  gpu.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); };
+  gpu.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
+                    const RenderSettings& settings) {
+    auto* mapper = As<vtkGPUVolumeRayCastMapper>(m);
+    ConfigureBlend(mapper, property, preset, settings);
+    mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
+    mapper->SetLockSampleDistanceToInputSpacing(0);
+    mapper->SetUseJittering(0);
+    if (settings.SampleDistance)
+    {
+      mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
+    }
+  };
+  registry.Register(gpu);
+
+  RenderingMethod fixed;
+  fixed.Name = "vtk-fixed";
+  fixed.Description = "VTK's CPU fixed-point ray caster (vtkFixedPointVolumeRayCastMapper)";
+  fixed.Capabilities.Blends = FixedBlends;
+  fixed.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New()); };
+  fixed.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
+                      const RenderSettings& settings) {
+    auto* mapper = As<vtkFixedPointVolumeRayCastMapper>(m);
+    ConfigureBlend(mapper, property, preset, settings);
+    mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
+    mapper->SetLockSampleDistanceToInputSpacing(0);
+    mapper->SetImageSampleDistance(1.0f);
+    if (settings.SampleDistance)
+    {
+      mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
+    }
+  };
+  registry.Register(fixed);
+
+  RenderingMethod smart;
+  smart.Name = "vtk-smart";
+  smart.Description = "VTK's smart mapper (vtkSmartVolumeMapper), GPU when available";
+  smart.Capabilities.Blends = FixedBlends;
+  smart.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); };
+  smart.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
+                      const RenderSettings& settings) {
+    auto* mapper = As<vtkSmartVolumeMapper>(m);
+    ConfigureBlend(mapper, property, preset, settings);
+    mapper->SetRequestedRenderModeToDefault();
+    mapper->SetAutoAdjustSampleDistances(0);
+    mapper->SetInteractiveAdjustSampleDistances(settings.Interactive ? 1 : 0);
+    if (settings.SampleDistance)
+    {
+      mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
+    }
+  };
+  registry.Register(smart);
+}
+
+const lumen::RenderingMethodRegistry& lumen::BuiltinRenderingMethods()
+{
+  static const RenderingMethodRegistry registry = [] {
+    RenderingMethodRegistry r;
+    RegisterVTKRenderingMethods(r);
+    return r;
+  }();
+  return registry;
+}

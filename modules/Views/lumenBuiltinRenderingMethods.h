@@ -1,0 +1,23 @@
+#ifndef lumenBuiltinRenderingMethods_h
+#define lumenBuiltinRenderingMethods_h
+
+#include "lumenRenderingMethodRegistry.h"
+
+namespace lumen
+{
+/**
+ * Registers VTK's own mappers, Lumen's reference peers:
+ * - vtk-gpu:   vtkGPUVolumeRayCastMapper, every VTK blend mode;
+ * - vtk-fixed: vtkFixedPointVolumeRayCastMapper, composite, MIP, MinIP and additive;
+ * - vtk-smart: vtkSmartVolumeMapper, limited to what both of its back ends render, since it
+ *   may pick either.
+ * All three classify after interpolation and take central-difference gradients, so `pre`
+ * classification, forward gradients and cubic interpolation are refused for them.
+ */
+void RegisterVTKRenderingMethods(RenderingMethodRegistry& registry);
+
+/** The registry with every built-in method, made once. */
+const RenderingMethodRegistry& BuiltinRenderingMethods();
+}
+
+#endif

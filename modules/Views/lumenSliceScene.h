@@ -1,0 +1,71 @@
+#ifndef lumenSliceScene_h
+#define lumenSliceScene_h
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <memory>
+
+class vtkImageData;
+class vtkImageSlice;
+class vtkRenderer;
+
+namespace lumen
+{
+/** The three MPR orientations, in LPS patient coordinates, shown in radiological convention. */
+enum class SliceOrientation
+{
+  Axial,    // viewed from the feet, anterior up, patient left on screen right
+  Coronal,  // viewed from the front, superior up, patient left on screen right
+  Sagittal  // viewed from the patient's left, superior up, anterior on screen left
+};
+
+const char* ToString(SliceOrientation orientation);
+
+/**
+ * One MPR view's pipeline: the volume resliced through a cursor point (vtkImageResliceMapper,
+ * slice at the focal point, facing a parallel camera), with window/level on its image property.
+ *
+ * Three of these with a shared cursor make the linked axial, coronal and sagittal views. The
+ * cursor is in world (patient) coordinates; the plane follows the image's direction matrix
+ * through the resliced world geometry. Without an image, the renderer is empty.
+ */
+class SliceScene
+{
+public:
+  explicit SliceScene(SliceOrientation orientation);
+  ~SliceScene();
+  SliceScene(const SliceScene&) = delete;
+  SliceScene& operator=(const SliceScene&) = delete;
+
+  /** Shows this image; the camera is reset to fit it and the cursor moves to its centre. */
+  void SetImage(vtkImageData* image);
+
+  /** Moves the plane through this world point; the camera keeps its zoom and pan. */
+  void SetCursor(const std::array<double, 3>& world);
+  std::array<double, 3> GetCursor() const;
+
+  /** The plane normal in world coordinates. */
+  std::array<double, 3> GetNormal() const;
+
+  /** Moves the cursor by `steps` voxel spacings along the normal, clamped to the image. */
+  void Step(int steps);
+
+  void SetWindowLevel(double window, double level);
+  double GetWindow() const;
+  double GetLevel() const;
+  /** A window/level suited to the data: an angiography window for CT, else the full range. */
+  static std::array<double, 2> DefaultWindowLevel(vtkImageData* image);
+
+  SliceOrientation GetOrientation() const;
+  vtkRenderer* GetRenderer() const;
+  vtkImageSlice* GetSlice() const;
+
+private:
+  void UpdateCamera(bool reset);
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+}
+
+#endif

@@ -1,0 +1,65 @@
+#ifndef lumenVolumeScene_h
+#define lumenVolumeScene_h
+
+#include "lumenRenderSettings.h"
+#include "lumenRenderingMethodRegistry.h"
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+
+class vtkImageData;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+class vtkVolumeProperty;
+
+namespace lumen
+{
+/**
+ * The 3D view's pipeline for one scene: a vtkVolume with its property and the mapper of the
+ * chosen rendering method, in a renderer. lumen-render, the tests and the main window all build
+ * their volume through this class.
+ *
+ * Setting a new image or new settings replaces what was there; nothing of the previous volume is
+ * kept. When the settings give no sample distance, half the smallest voxel spacing is used, the
+ * same for every method, so that methods are compared at equal sampling.
+ */
+class VolumeScene
+{
+public:
+  explicit VolumeScene(const RenderingMethodRegistry& registry);
+  ~VolumeScene();
+  VolumeScene(const VolumeScene&) = delete;
+  VolumeScene& operator=(const VolumeScene&) = delete;
+
+  /** The volume to render; the previous one is released. */
+  void SetImage(vtkImageData* image);
+  vtkImageData* GetImage() const;
+
+  /**
+   * Validates the settings against the method (throws lumen::Error on anything it cannot do)
+   * and applies preset, overrides and method settings. On error the scene keeps its previous
+   * configuration.
+   */
+  void Apply(const Preset& preset, const RenderSettings& settings);
+
+  vtkRenderer* GetRenderer() const;
+  vtkVolume* GetVolume() const;
+  vtkVolumeMapper* GetMapper() const;
+  vtkVolumeProperty* GetProperty() const;
+  const std::string& GetMethodName() const;
+
+  /** The most samples a ray across the volume's diagonal may take; finer steps are an error. */
+  static constexpr double MaximumSamplesPerRay = 1e5;
+
+  /** Half the smallest spacing of the image, the default sample distance. */
+  static double DefaultSampleDistance(vtkImageData* image);
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+}
+
+#endif

@@ -1,0 +1,42 @@
+# Each GoogleTest case is its own ctest entry (gtest_discover_tests).
+set(LUMEN_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(LUMEN_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+file(MAKE_DIRECTORY ${LUMEN_TEST_OUTPUT_DIR})
+
+add_library(lumenTestSupport STATIC lumenTestSupport.cxx)
+target_include_directories(lumenTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lumenTestSupport PUBLIC lumen::Views GTest::gtest VTK::TestingRendering
+  VTK::IOImage VTK::vtksys PRIVATE lumen::warnings)
+target_compile_definitions(lumenTestSupport PUBLIC
+  LUMEN_DATA_DIR="${LUMEN_DATA_DIR}"
+  LUMEN_TEST_OUTPUT_DIR="${LUMEN_TEST_OUTPUT_DIR}"
+  LUMEN_BASELINE_DIR="${LUMEN_BASELINE_DIR}"
+  LUMEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LUMEN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+# lumen_add_test_executable(<name> SOURCES ... [LINK ...] [PROPERTIES ...])
+function(lumen_add_test_executable name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LINK;PROPERTIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE lumenTestSupport GTest::gtest_main ${arg_LINK} lumen::warnings)
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "LUMEN_DATA_DIR=${LUMEN_DATA_DIR}" ${arg_PROPERTIES})
+endfunction()
+
+lumen_add_test_executable(lumenCoreTests SOURCES
+  Core/TestPhantom.cxx
+  Core/TestPreset.cxx
+  Core/TestVolumeFileReader.cxx)
+lumen_add_test_executable(lumenLogicTests SOURCES
+  Logic/TestRenderArguments.cxx
+  Logic/TestRenderingMethodRegistry.cxx
+  Logic/TestPresetLibrary.cxx)
+lumen_add_test_executable(lumenRenderTests SOURCES
+  Views/TestBaselines.cxx
+  Views/TestSceneReplacement.cxx
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+lumen_add_test_executable(lumenCommandLineTests SOURCES
+  app/TestLumenRender.cxx
+  PROPERTIES TIMEOUT 300)
+add_dependencies(lumenCommandLineTests lumen-render)
