@@ -21,10 +21,12 @@ function(lumen_add_module name)
 endfunction()
 
 # lumen_add_executable(<name> SOURCES ... LINK ...)
-# An executable in build/bin with VTK's module auto-initialisation.
+# An executable in build/bin with VTK's module auto-initialisation. It links every VTK module the
+# project found (the explicit list in the top-level CMakeLists.txt), so that each module whose
+# factory overrides autoinit registers is linked.
 function(lumen_add_executable name)
   cmake_parse_arguments(arg "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LINK} lumen::warnings)
+  target_link_libraries(${name} PRIVATE ${arg_LINK} ${VTK_LIBRARIES} lumen::warnings)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
 endfunction()

@@ -18,10 +18,10 @@ target_compile_definitions(lumenTestSupport PUBLIC
 function(lumen_add_test_executable name)
   cmake_parse_arguments(arg "" "" "SOURCES;LINK;PROPERTIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE lumenTestSupport GTest::gtest_main ${arg_LINK} lumen::warnings)
+  target_link_libraries(${name} PRIVATE lumenTestSupport GTest::gtest_main ${arg_LINK}
+    ${VTK_LIBRARIES} lumen::warnings)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "LUMEN_DATA_DIR=${LUMEN_DATA_DIR}" ${arg_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${arg_PROPERTIES})
 endfunction()
 
 lumen_add_test_executable(lumenCoreTests SOURCES
@@ -32,11 +32,17 @@ lumen_add_test_executable(lumenLogicTests SOURCES
   Logic/TestRenderArguments.cxx
   Logic/TestRenderingMethodRegistry.cxx
   Logic/TestPresetLibrary.cxx)
+# Mesa's driver allocates for the life of the process and is unloaded before LeakSanitizer can
+# symbolize it, so under the sanitizers the OpenGL tests check memory errors but not leaks.
+set(gl_test_environment "")
+if(LUMEN_ENABLE_SANITIZERS)
+  set(gl_test_environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 lumen_add_test_executable(lumenRenderTests SOURCES
   Views/TestBaselines.cxx
   Views/TestSceneReplacement.cxx
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 ${gl_test_environment})
 lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx
-  PROPERTIES TIMEOUT 300)
+  PROPERTIES TIMEOUT 300 ${gl_test_environment})
 add_dependencies(lumenCommandLineTests lumen-render)

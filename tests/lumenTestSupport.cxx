@@ -42,8 +42,9 @@ void lumen::test::EnsureDisplay()
   static std::unique_ptr<lumen::HeadlessDisplay> display(new lumen::HeadlessDisplay);
 }
 
-std::string lumen::test::CompareWithBaseline(
-  vtkImageData* image, const std::string& name, double threshold)
+std::string lumen::test::CompareWithBaseline(vtkImageData* image,
+  const std::string& name,
+  double threshold)
 {
   const std::string produced = OutputDirectory() + "/" + name + ".png";
   vtkNew<vtkPNGWriter> writer;
@@ -74,12 +75,13 @@ std::string lumen::test::CompareWithBaseline(
   {
     return "";
   }
-  return "image differs from " + baseline + " (produced " + produced + ", see the -diff image " +
-    "beside it): " + log.str();
+  return "image differs from " + baseline + " (produced " + produced + ", difference " +
+    OutputDirectory() + "/" + name + ".diff.png): " + log.str();
 }
 
 lumen::test::ProcessResult lumen::test::RunProgram(const std::string& program,
-  const std::vector<std::string>& args, const std::vector<std::string>& environment)
+  const std::vector<std::string>& args,
+  const std::vector<std::string>& environment)
 {
   ProcessResult result;
   const std::string dir = OutputDirectory();
@@ -129,10 +131,10 @@ lumen::test::ProcessResult lumen::test::RunProgram(const std::string& program,
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, outPath.c_str(),
-    O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.c_str(),
-    O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(
+    &actions, STDOUT_FILENO, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(
+    &actions, STDERR_FILENO, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
@@ -151,7 +153,8 @@ lumen::test::ProcessResult lumen::test::RunProgram(const std::string& program,
   {
     result.Signal = WTERMSIG(status);
   }
-  auto slurp = [](const std::string& file) {
+  auto slurp = [](const std::string& file)
+  {
     std::ifstream in(file);
     std::ostringstream text;
     text << in.rdbuf();

@@ -29,13 +29,14 @@ void EnsureDisplay();
  * LUMEN_UPDATE_BASELINES=1 in the environment the produced image becomes the baseline instead.
  * Returns "" on success, else why it failed.
  */
-std::string CompareWithBaseline(vtkImageData* image, const std::string& name,
+std::string CompareWithBaseline(vtkImageData* image,
+  const std::string& name,
   double threshold = 10.0);
 
 struct ProcessResult
 {
-  int ExitCode = -1;        // the exit status, or -1 when the process did not exit normally
-  int Signal = 0;           // the signal that ended it, if any
+  int ExitCode = -1; // the exit status, or -1 when the process did not exit normally
+  int Signal = 0;    // the signal that ended it, if any
   std::string Out;
   std::string Err;
 };
@@ -44,7 +45,8 @@ struct ProcessResult
  * Runs build/bin/<program> with arguments; `environment` entries "KEY=VALUE" set a variable
  * for the child, "-KEY" removes it.
  */
-ProcessResult RunProgram(const std::string& program, const std::vector<std::string>& args,
+ProcessResult RunProgram(const std::string& program,
+  const std::vector<std::string>& args,
   const std::vector<std::string>& environment = {});
 }
 }

@@ -7,12 +7,16 @@
 #include "lumenRenderArguments.h"
 
 #include <vtkImageData.h>
+#include <vtkLogger.h>
 
 #include <iostream>
 #include <new>
 
 int main(int argc, char* argv[])
 {
+  // VTK's own messages reach the user as lumen::Error lines (VTKMessageCapture), not as loguru
+  // output on stderr.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   lumen::RenderArguments arguments;
   try
   {

@@ -114,8 +114,8 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
   {
     if (parameters.Dimensions[d] < 8 || parameters.Dimensions[d] > 4096)
     {
-      throw lumen::Error("phantom: dimension " + std::to_string(parameters.Dimensions[d]) +
-        " is outside [8, 4096]");
+      throw lumen::Error(
+        "phantom: dimension " + std::to_string(parameters.Dimensions[d]) + " is outside [8, 4096]");
     }
     if (!(parameters.Extent[d] > 0.0) || !std::isfinite(parameters.Extent[d]))
     {
@@ -133,12 +133,14 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
   const PhantomMaterials& m = parameters.Materials;
 
   const auto& dims = parameters.Dimensions;
-  const Vec3 spacing{ parameters.Extent[0] / dims[0], parameters.Extent[1] / dims[1],
-    parameters.Extent[2] / dims[2] };
+  const Vec3 spacing{
+    parameters.Extent[0] / dims[0], parameters.Extent[1] / dims[1], parameters.Extent[2] / dims[2]
+  };
   const double w = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
 
-  auto makeImage = [&](vtkDataArray* scalars) {
+  auto makeImage = [&](vtkDataArray* scalars)
+  {
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(dims[0], dims[1], dims[2]);
     image->SetSpacing(spacing[0], spacing[1], spacing[2]);
@@ -155,95 +157,98 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
   short* huData = hu->GetPointer(0);
   unsigned char* labelData = labels->GetPointer(0);
 
-  vtkSMPTools::For(0, dims[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
-    for (vtkIdType k = zBegin; k < zEnd; ++k)
+  vtkSMPTools::For(0,
+    dims[2],
+    [&](vtkIdType zBegin, vtkIdType zEnd)
     {
-      const double z = (k + 0.5) * spacing[2] - 0.5 * parameters.Extent[2];
-      // Distance along z to the nearest vertebral body's slab.
-      double slab = std::numeric_limits<double>::max();
-      for (double c : g.VertebraCentresZ)
+      for (vtkIdType k = zBegin; k < zEnd; ++k)
       {
-        slab = std::min(slab, std::abs(z - c) - 0.5 * g.VertebraHeight);
-      }
-      for (int j = 0; j < dims[1]; ++j)
-      {
-        const double y = (j + 0.5) * spacing[1] - 0.5 * parameters.Extent[1];
-        for (int i = 0; i < dims[0]; ++i)
+        const double z = (k + 0.5) * spacing[2] - 0.5 * parameters.Extent[2];
+        // Distance along z to the nearest vertebral body's slab.
+        double slab = std::numeric_limits<double>::max();
+        for (double c : g.VertebraCentresZ)
         {
-          const double x = (i + 0.5) * spacing[0] - 0.5 * parameters.Extent[0];
-          const Vec3 p{ x, y, z };
-
-          // Body: elliptic cylinder, distance approximated by the scaled radial excess.
-          const double ex = x / g.BodySemiAxisX, ey = y / g.BodySemiAxisY;
-          const double er = std::sqrt(ex * ex + ey * ey);
-          const double dBody = (er - 1.0) * std::min(g.BodySemiAxisX, g.BodySemiAxisY);
-
-          double dKidney = std::numeric_limits<double>::max();
-          for (const auto& c : g.KidneyCentre)
+          slab = std::min(slab, std::abs(z - c) - 0.5 * g.VertebraHeight);
+        }
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          const double y = (j + 0.5) * spacing[1] - 0.5 * parameters.Extent[1];
+          for (int i = 0; i < dims[0]; ++i)
           {
-            const double kx = (x - c[0]) / g.KidneySemiAxes[0];
-            const double ky = (y - c[1]) / g.KidneySemiAxes[1];
-            const double kz = (z - c[2]) / g.KidneySemiAxes[2];
-            const double kr = std::sqrt(kx * kx + ky * ky + kz * kz);
-            dKidney = std::min(dKidney, (kr - 1.0) * g.KidneySemiAxes[1]);
-          }
+            const double x = (i + 0.5) * spacing[0] - 0.5 * parameters.Extent[0];
+            const Vec3 p{ x, y, z };
 
-          // Vertebral bodies: intersection of a cylinder and the slabs.
-          const double radial =
-            std::hypot(x - g.SpineX, y - g.SpineY) - g.VertebraRadius;
-          const double dBone = std::max(radial, slab);
-          const double dCancellous = dBone + g.CorticalThickness;
+            // Body: elliptic cylinder, distance approximated by the scaled radial excess.
+            const double ex = x / g.BodySemiAxisX, ey = y / g.BodySemiAxisY;
+            const double er = std::sqrt(ex * ex + ey * ey);
+            const double dBody = (er - 1.0) * std::min(g.BodySemiAxisX, g.BodySemiAxisY);
 
-          double dVessel = TubeDistance(g.Vessels[0], p);
-          for (size_t v = 1; v < g.Vessels.size(); ++v)
-          {
-            dVessel = std::min(dVessel, TubeDistance(g.Vessels[v], p));
-          }
-          const Vec3 a{ x - g.AneurysmCentre[0], y - g.AneurysmCentre[1],
-            z - g.AneurysmCentre[2] };
-          const double dAneurysm = std::sqrt(Dot(a, a)) - g.AneurysmRadius;
-          const double dLumen = std::min(dVessel, dAneurysm);
+            double dKidney = std::numeric_limits<double>::max();
+            for (const auto& c : g.KidneyCentre)
+            {
+              const double kx = (x - c[0]) / g.KidneySemiAxes[0];
+              const double ky = (y - c[1]) / g.KidneySemiAxes[1];
+              const double kz = (z - c[2]) / g.KidneySemiAxes[2];
+              const double kr = std::sqrt(kx * kx + ky * ky + kz * kz);
+              dKidney = std::min(dKidney, (kr - 1.0) * g.KidneySemiAxes[1]);
+            }
 
-          // Mix the materials from the outside in.
-          const double softTissue =
-            m.SoftTissue + 8.0 * std::sin(x / 13.0) * std::cos(y / 17.0) * std::sin(z / 29.0);
-          double value = m.Air;
-          value += (softTissue - value) * Coverage(dBody, w);
-          value += (m.Kidney - value) * Coverage(dKidney, w) * Coverage(dBody, w);
-          value += (m.CorticalBone - value) * Coverage(dBone, w);
-          value += (m.CancellousBone - value) * Coverage(dCancellous, w);
-          value += (m.Contrast - value) * Coverage(dLumen, w);
+            // Vertebral bodies: intersection of a cylinder and the slabs.
+            const double radial = std::hypot(x - g.SpineX, y - g.SpineY) - g.VertebraRadius;
+            const double dBone = std::max(radial, slab);
+            const double dCancellous = dBone + g.CorticalThickness;
 
-          const vtkIdType index = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]) + i;
-          if (parameters.NoiseSigma > 0.0)
-          {
-            value += parameters.NoiseSigma *
-              Gaussian(parameters.Seed, static_cast<std::uint64_t>(index));
-          }
-          huData[index] = static_cast<short>(std::lround(std::clamp(value, -32768.0, 32767.0)));
+            double dVessel = TubeDistance(g.Vessels[0], p);
+            for (size_t v = 1; v < g.Vessels.size(); ++v)
+            {
+              dVessel = std::min(dVessel, TubeDistance(g.Vessels[v], p));
+            }
+            const Vec3 a{
+              x - g.AneurysmCentre[0], y - g.AneurysmCentre[1], z - g.AneurysmCentre[2]
+            };
+            const double dAneurysm = std::sqrt(Dot(a, a)) - g.AneurysmRadius;
+            const double dLumen = std::min(dVessel, dAneurysm);
 
-          unsigned char label = LabelAir;
-          if (dVessel < 0.0)
-          {
-            label = LabelVessel;
+            // Mix the materials from the outside in.
+            const double softTissue =
+              m.SoftTissue + 8.0 * std::sin(x / 13.0) * std::cos(y / 17.0) * std::sin(z / 29.0);
+            double value = m.Air;
+            value += (softTissue - value) * Coverage(dBody, w);
+            value += (m.Kidney - value) * Coverage(dKidney, w) * Coverage(dBody, w);
+            value += (m.CorticalBone - value) * Coverage(dBone, w);
+            value += (m.CancellousBone - value) * Coverage(dCancellous, w);
+            value += (m.Contrast - value) * Coverage(dLumen, w);
+
+            const vtkIdType index = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]) + i;
+            if (parameters.NoiseSigma > 0.0)
+            {
+              value += parameters.NoiseSigma *
+                Gaussian(parameters.Seed, static_cast<std::uint64_t>(index));
+            }
+            huData[index] = static_cast<short>(std::lround(std::clamp(value, -32768.0, 32767.0)));
+
+            unsigned char label = LabelAir;
+            if (dVessel < 0.0)
+            {
+              label = LabelVessel;
+            }
+            else if (dAneurysm < 0.0)
+            {
+              label = LabelAneurysm;
+            }
+            else if (dBone < 0.0)
+            {
+              label = LabelBone;
+            }
+            else if (dBody < 0.0)
+            {
+              label = LabelSoftTissue;
+            }
+            labelData[index] = label;
           }
-          else if (dAneurysm < 0.0)
-          {
-            label = LabelAneurysm;
-          }
-          else if (dBone < 0.0)
-          {
-            label = LabelBone;
-          }
-          else if (dBody < 0.0)
-          {
-            label = LabelSoftTissue;
-          }
-          labelData[index] = label;
         }
       }
-    }
-  });
+    });
 
   phantom.Image = makeImage(hu);
   phantom.Labels = makeImage(labels);

@@ -26,10 +26,10 @@ struct PhantomMaterials
 {
   double Air = -1000.0;
   double SoftTissue = 40.0;
-  double Kidney = 160.0;     // enhancing renal parenchyma, labelled soft tissue
+  double Kidney = 160.0; // enhancing renal parenchyma, labelled soft tissue
   double CorticalBone = 1100.0;
   double CancellousBone = 330.0; // inside the vertebrae: the HU range of contrast-filled vessels
-  double Contrast = 360.0;   // contrast-filled lumen (vessels and aneurysm)
+  double Contrast = 360.0;       // contrast-filled lumen (vessels and aneurysm)
 };
 
 struct PhantomParameters

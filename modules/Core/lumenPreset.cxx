@@ -18,8 +18,10 @@ struct NamedBlend
   lumen::BlendMode Mode;
 };
 const NamedBlend BlendNames[] = { { "composite", lumen::BlendMode::Composite },
-  { "mip", lumen::BlendMode::MaximumIntensity }, { "minip", lumen::BlendMode::MinimumIntensity },
-  { "average", lumen::BlendMode::AverageIntensity }, { "additive", lumen::BlendMode::Additive },
+  { "mip", lumen::BlendMode::MaximumIntensity },
+  { "minip", lumen::BlendMode::MinimumIntensity },
+  { "average", lumen::BlendMode::AverageIntensity },
+  { "additive", lumen::BlendMode::Additive },
   { "isosurface", lumen::BlendMode::IsoSurface } };
 
 struct NamedInterpolation
@@ -28,7 +30,8 @@ struct NamedInterpolation
   lumen::Interpolation Mode;
 };
 const NamedInterpolation InterpolationNames[] = { { "nearest", lumen::Interpolation::Nearest },
-  { "linear", lumen::Interpolation::Linear }, { "cubic", lumen::Interpolation::Cubic } };
+  { "linear", lumen::Interpolation::Linear },
+  { "cubic", lumen::Interpolation::Cubic } };
 
 class Parser
 {
@@ -59,8 +62,9 @@ public:
     return x;
   }
 
-  std::vector<double> Tuple(
-    const Json::Value& v, const std::string& where, Json::ArrayIndex size) const
+  std::vector<double> Tuple(const Json::Value& v,
+    const std::string& where,
+    Json::ArrayIndex size) const
   {
     if (!v.isArray() || v.size() != size)
     {
@@ -76,8 +80,9 @@ public:
 
   // A list of control points [value, c1, ..., cN] with values strictly increasing and the
   // components in [0, 1].
-  std::vector<std::vector<double>> Points(
-    const Json::Value& v, const std::string& key, Json::ArrayIndex size) const
+  std::vector<std::vector<double>> Points(const Json::Value& v,
+    const std::string& key,
+    Json::ArrayIndex size) const
   {
     if (!v.isArray() || v.empty())
     {
@@ -175,21 +180,33 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
     std::string first, second;
     std::getline(lines, first);
     std::getline(lines, second);
-    auto trim = [](std::string s) {
+    auto trim = [](std::string s)
+    {
       const auto b = s.find_first_not_of(" *");
       return b == std::string::npos ? std::string() : s.substr(b);
     };
-    throw lumen::Error("preset " + source + ": malformed JSON: " + trim(first) + ": " +
-      trim(second));
+    throw lumen::Error(
+      "preset " + source + ": malformed JSON: " + trim(first) + ": " + trim(second));
   }
   if (!root.isObject())
   {
     p.Fail("top level", "expected a JSON object");
   }
 
-  static const std::set<std::string> known = { "name", "description", "color", "opacity",
-    "gradient_opacity", "transfer_function_2d", "scalar_opacity_unit_distance", "shade",
-    "ambient", "diffuse", "specular", "specular_power", "interpolation", "blend" };
+  static const std::set<std::string> known = { "name",
+    "description",
+    "color",
+    "opacity",
+    "gradient_opacity",
+    "transfer_function_2d",
+    "scalar_opacity_unit_distance",
+    "shade",
+    "ambient",
+    "diffuse",
+    "specular",
+    "specular_power",
+    "interpolation",
+    "blend" };
   for (const auto& key : root.getMemberNames())
   {
     if (!known.count(key))
@@ -199,7 +216,8 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
   }
 
   Preset preset;
-  auto text = [&](const char* key, std::string& out) {
+  auto text = [&](const char* key, std::string& out)
+  {
     if (root.isMember(key))
     {
       if (!root[key].isString())
@@ -367,7 +385,8 @@ std::string lumen::WritePreset(const Preset& preset)
     point.append(c.B);
     color.append(point);
   }
-  auto opacityList = [](const std::vector<OpacityPoint>& points) {
+  auto opacityList = [](const std::vector<OpacityPoint>& points)
+  {
     Json::Value list(Json::arrayValue);
     for (const auto& o : points)
     {

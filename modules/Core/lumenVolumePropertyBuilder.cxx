@@ -51,7 +51,10 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
   property->SetDiffuse(preset.Diffuse);
   property->SetSpecular(preset.Specular);
   property->SetSpecularPower(preset.SpecularPower);
-  property->SetInterpolationType(preset.InterpolationMode == Interpolation::Nearest
-      ? VTK_NEAREST_INTERPOLATION
-      : VTK_LINEAR_INTERPOLATION);
+  if (preset.InterpolationMode)
+  {
+    property->SetInterpolationType(preset.InterpolationMode == Interpolation::Nearest
+        ? VTK_NEAREST_INTERPOLATION
+        : VTK_LINEAR_INTERPOLATION);
+  }
 }

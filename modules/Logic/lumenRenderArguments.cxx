@@ -21,7 +21,10 @@ double ParseNumber(const std::string& option, const std::string& text)
   return value;
 }
 
-double ParseInRange(const std::string& option, const std::string& text, double lo, double hi,
+double ParseInRange(const std::string& option,
+  const std::string& text,
+  double lo,
+  double hi,
   bool openLow = false)
 {
   const double value = ParseNumber(option, text);
@@ -54,7 +57,8 @@ int ParseInteger(const std::string& option, const std::string& text, int lo, int
 
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }
 
@@ -104,7 +108,8 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   for (size_t i = 0; i < args.size(); ++i)
   {
     const std::string& option = args[i];
-    auto value = [&]() -> const std::string& {
+    auto value = [&]() -> const std::string&
+    {
       if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
       {
         throw lumen::Error(option + ": missing value");
@@ -152,8 +157,16 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
       {
         throw lumen::Error("--size: '" + text + "' is not WxH");
       }
-      s.Size[0] = ParseInteger("--size", text.substr(0, x), 16, 8192);
-      s.Size[1] = ParseInteger("--size", text.substr(x + 1), 16, 8192);
+      const std::string w = text.substr(0, x), h = text.substr(x + 1);
+      const bool digits = !w.empty() && !h.empty() &&
+        w.find_first_not_of("0123456789") == std::string::npos &&
+        h.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits)
+      {
+        throw lumen::Error("--size: '" + text + "' is not WxH");
+      }
+      s.Size[0] = ParseInteger("--size", w, 16, 8192);
+      s.Size[1] = ParseInteger("--size", h, 16, 8192);
     }
     else if (option == "--mapper")
     {
@@ -217,8 +230,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
       GradientMode mode;
       if (!FromString(text, mode))
       {
-        throw lumen::Error(
-          "--gradient: unknown mode '" + text + "' (expected central or forward)");
+        throw lumen::Error("--gradient: unknown mode '" + text + "' (expected central or forward)");
       }
       s.Gradient = mode;
     }

@@ -33,22 +33,22 @@ bool FromString(const std::string& text, GradientMode& mode);
  */
 struct RenderSettings
 {
-  std::string Input;                     // empty: the embedded phantom
-  std::string PresetName = "ct-angio";   // shipped preset name or a .json path
-  std::string Mapper = "vtk-smart";      // a rendering-method registry name
+  std::string Input;                   // empty: the embedded phantom
+  std::string PresetName = "ct-angio"; // shipped preset name or a .json path
+  std::string Mapper = "vtk-smart";    // a rendering-method registry name
   std::array<int, 2> Size{ { 512, 512 } };
   std::optional<BlendMode> Blend;
   std::optional<double> IsoValue;
-  std::optional<double> SampleDistance;  // mm
+  std::optional<double> SampleDistance; // mm
   std::optional<Interpolation> InterpolationMode;
   std::optional<Classification> ClassificationMode;
   std::optional<bool> Shade;
   std::optional<GradientMode> Gradient;
   CameraSpec Camera;
   std::array<double, 3> Background{ { 0.0, 0.0, 0.0 } };
-  int Frames = 0;                        // > 0: a turntable of that many frames, timed
-  bool Interactive = false;              // the mapper may coarsen sampling while the camera moves
-  std::string Output;                    // PNG path
+  int Frames = 0;           // > 0: a turntable of that many frames, timed
+  bool Interactive = false; // the mapper may coarsen sampling while the camera moves
+  std::string Output;       // PNG path
 };
 
 /**

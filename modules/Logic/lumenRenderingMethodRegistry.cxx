@@ -51,13 +51,13 @@ std::vector<std::string> lumen::RenderingMethodRegistry::Names() const
   return names;
 }
 
-void lumen::RenderingMethodRegistry::Validate(
-  const RenderingMethod& method, const Preset& effective, const RenderSettings& settings)
+void lumen::RenderingMethodRegistry::Validate(const RenderingMethod& method,
+  const Preset& effective,
+  const RenderSettings& settings)
 {
   const RenderingCapabilities& c = method.Capabilities;
-  auto fail = [&](const std::string& what) {
-    throw lumen::Error("mapper " + method.Name + " does not support " + what);
-  };
+  auto fail = [&](const std::string& what)
+  { throw lumen::Error("mapper " + method.Name + " does not support " + what); };
   const BlendMode blend = effective.Blend.value_or(BlendMode::Composite);
   if (!c.Blends.count(blend))
   {

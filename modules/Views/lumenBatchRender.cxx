@@ -26,14 +26,16 @@ vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(const RenderSettings& setti
   }
   if (vtksys::SystemTools::FileIsDirectory(settings.Input))
   {
-    throw lumen::Error(settings.Input +
-      ": is a directory; DICOM series loading is not available in this build yet");
+    throw lumen::Error(
+      settings.Input + ": is a directory; DICOM series loading is not available in this build yet");
   }
   return ReadVolumeFile(settings.Input);
 }
 
-lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset,
-  const RenderSettings& settings, const RenderingMethodRegistry& registry)
+lumen::BatchResult lumen::RenderScene(vtkImageData* volume,
+  const Preset& preset,
+  const RenderSettings& settings,
+  const RenderingMethodRegistry& registry)
 {
   VolumeScene scene(registry);
   scene.SetImage(volume);

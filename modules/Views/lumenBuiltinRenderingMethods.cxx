@@ -31,8 +31,10 @@ int VTKBlend(lumen::BlendMode mode)
 }
 
 // Blend mode and iso-value, common to the three VTK mappers.
-void ConfigureBlend(vtkVolumeMapper* mapper, vtkVolumeProperty* property,
-  const lumen::Preset& preset, const lumen::RenderSettings& settings)
+void ConfigureBlend(vtkVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  const lumen::Preset& preset,
+  const lumen::RenderSettings& settings)
 {
   mapper->SetBlendMode(VTKBlend(preset.Blend.value_or(lumen::BlendMode::Composite)));
   property->GetIsoSurfaceValues()->SetNumberOfContours(0);
@@ -43,7 +45,7 @@ void ConfigureBlend(vtkVolumeMapper* mapper, vtkVolumeProperty* property,
 }
 
 // The mapper Configure receives is the one its method's Create made.
-template <class T>
+template<class T>
 T* As(vtkVolumeMapper* mapper)
 {
   T* typed = T::SafeDownCast(mapper);
@@ -55,7 +57,8 @@ T* As(vtkVolumeMapper* mapper)
 }
 
 const std::set<lumen::BlendMode> FixedBlends = { lumen::BlendMode::Composite,
-  lumen::BlendMode::MaximumIntensity, lumen::BlendMode::MinimumIntensity,
+  lumen::BlendMode::MaximumIntensity,
+  lumen::BlendMode::MinimumIntensity,
   lumen::BlendMode::Additive };
 }
 
@@ -64,12 +67,19 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   RenderingMethod gpu;
   gpu.Name = "vtk-gpu";
   gpu.Description = "VTK's GPU ray caster (vtkGPUVolumeRayCastMapper)";
-  gpu.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
-    BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive,
+  gpu.Capabilities.Blends = { BlendMode::Composite,
+    BlendMode::MaximumIntensity,
+    BlendMode::MinimumIntensity,
+    BlendMode::AverageIntensity,
+    BlendMode::Additive,
     BlendMode::IsoSurface };
-  gpu.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); };
-  gpu.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
-                    const RenderSettings& settings) {
+  gpu.Create = []
+  { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); };
+  gpu.Configure = [](vtkVolumeMapper* m,
+                    vtkVolumeProperty* property,
+                    const Preset& preset,
+                    const RenderSettings& settings)
+  {
     auto* mapper = As<vtkGPUVolumeRayCastMapper>(m);
     ConfigureBlend(mapper, property, preset, settings);
     mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
@@ -86,9 +96,16 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   fixed.Name = "vtk-fixed";
   fixed.Description = "VTK's CPU fixed-point ray caster (vtkFixedPointVolumeRayCastMapper)";
   fixed.Capabilities.Blends = FixedBlends;
-  fixed.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New()); };
-  fixed.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
-                      const RenderSettings& settings) {
+  fixed.Create = []
+  {
+    return vtkSmartPointer<vtkVolumeMapper>(
+      vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New());
+  };
+  fixed.Configure = [](vtkVolumeMapper* m,
+                      vtkVolumeProperty* property,
+                      const Preset& preset,
+                      const RenderSettings& settings)
+  {
     auto* mapper = As<vtkFixedPointVolumeRayCastMapper>(m);
     ConfigureBlend(mapper, property, preset, settings);
     mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
@@ -105,9 +122,13 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   smart.Name = "vtk-smart";
   smart.Description = "VTK's smart mapper (vtkSmartVolumeMapper), GPU when available";
   smart.Capabilities.Blends = FixedBlends;
-  smart.Create = [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); };
-  smart.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
-                      const RenderSettings& settings) {
+  smart.Create = []
+  { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); };
+  smart.Configure = [](vtkVolumeMapper* m,
+                      vtkVolumeProperty* property,
+                      const Preset& preset,
+                      const RenderSettings& settings)
+  {
     auto* mapper = As<vtkSmartVolumeMapper>(m);
     ConfigureBlend(mapper, property, preset, settings);
     mapper->SetRequestedRenderModeToDefault();
@@ -123,7 +144,8 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
 
 const lumen::RenderingMethodRegistry& lumen::BuiltinRenderingMethods()
 {
-  static const RenderingMethodRegistry registry = [] {
+  static const RenderingMethodRegistry registry = []
+  {
     RenderingMethodRegistry r;
     RegisterVTKRenderingMethods(r);
     return r;

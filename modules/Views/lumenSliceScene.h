@@ -15,9 +15,9 @@ namespace lumen
 /** The three MPR orientations, in LPS patient coordinates, shown in radiological convention. */
 enum class SliceOrientation
 {
-  Axial,    // viewed from the feet, anterior up, patient left on screen right
-  Coronal,  // viewed from the front, superior up, patient left on screen right
-  Sagittal  // viewed from the patient's left, superior up, anterior on screen left
+  Axial,   // viewed from the feet, anterior up, patient left on screen right
+  Coronal, // viewed from the front, superior up, patient left on screen right
+  Sagittal // viewed from the patient's left, superior up, anterior on screen left
 };
 
 const char* ToString(SliceOrientation orientation);

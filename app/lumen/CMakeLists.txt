@@ -1,0 +1,8 @@
+lumen_add_executable(lumen
+  SOURCES
+    main.cxx
+    lumenMainArguments.cxx
+    lumenMainWindow.cxx
+  LINK
+    lumen::Widgets)
+set_target_properties(lumen PROPERTIES AUTOMOC ON)

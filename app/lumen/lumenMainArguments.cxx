@@ -1,0 +1,75 @@
+#include "lumenMainArguments.h"
+
+#include "lumenError.h"
+
+const char* lumen::MainUsage()
+{
+  return R"(usage: lumen [--screenshot FILE.png] [PATH]
+
+Shows a volume in a 3D view and in linked axial, coronal and sagittal views. PATH is a .vti,
+.mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file; without it, the embedded CT-angiography phantom.
+
+  --screenshot FILE.png  after the first render of all views, save the whole window as PNG
+                         and exit
+  -h, --help             show this help and exit
+
+Qt takes its settings from the environment (QT_QPA_PLATFORM, QT_SCALE_FACTOR, ...), not from
+options. Exit status: 0 on success, 1 when PATH cannot be loaded or FILE.png cannot be written,
+2 on a bad command line.
+)";
+}
+
+lumen::MainArguments lumen::ParseMainArguments(const std::vector<std::string>& arguments)
+{
+  const std::string screenshotEquals = "--screenshot=";
+  MainArguments parsed;
+  bool optionsEnded = false;
+  bool havePath = false;
+  for (size_t i = 0; i < arguments.size(); ++i)
+  {
+    const std::string& argument = arguments[i];
+    const bool isOption = !optionsEnded && argument.size() > 1 && argument[0] == '-';
+    if (!isOption)
+    {
+      if (havePath)
+      {
+        throw lumen::Error("unexpected argument '" + argument + "': only one PATH is accepted");
+      }
+      parsed.Path = argument;
+      havePath = true;
+    }
+    else if (argument == "--")
+    {
+      optionsEnded = true;
+    }
+    else if (argument == "-h" || argument == "--help")
+    {
+      parsed.Help = true;
+    }
+    else if (argument == "--screenshot")
+    {
+      if (i + 1 >= arguments.size() || arguments[i + 1].empty())
+      {
+        throw lumen::Error("--screenshot needs a file name");
+      }
+      parsed.Screenshot = arguments[++i];
+    }
+    else if (argument.rfind(screenshotEquals, 0) == 0)
+    {
+      parsed.Screenshot = argument.substr(screenshotEquals.size());
+      if (parsed.Screenshot.empty())
+      {
+        throw lumen::Error("--screenshot needs a file name");
+      }
+    }
+    else
+    {
+      throw lumen::Error("unknown option '" + argument + "' (see lumen --help)");
+    }
+  }
+  if (havePath && parsed.Path.empty())
+  {
+    throw lumen::Error("PATH is empty");
+  }
+  return parsed;
+}

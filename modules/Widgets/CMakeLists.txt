@@ -1,0 +1,12 @@
+lumen_add_module(Widgets
+  SOURCES
+    lumenPresetComboBox.cxx
+    lumenSliceCursor.cxx
+    lumenSliceInteractorStyle.cxx
+    lumenSliceViewWidget.cxx
+    lumenVolumeViewWidget.cxx
+  PUBLIC_LINK
+    lumen::Views Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
+  PRIVATE_LINK
+    VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersSources)
+set_target_properties(lumenWidgets PROPERTIES AUTOMOC ON)

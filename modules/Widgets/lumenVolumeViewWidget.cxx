@@ -1,0 +1,87 @@
+#include "lumenVolumeViewWidget.h"
+
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenVolumeScene.h"
+
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+lumenVolumeViewWidget::lumenVolumeViewWidget(QWidget* parent)
+  : QVTKOpenGLNativeWidget(parent)
+  , Scene(std::make_unique<lumen::VolumeScene>(lumen::BuiltinRenderingMethods()))
+{
+  this->Settings.Mapper = "vtk-smart";
+  this->Settings.Interactive = true;
+  this->Settings.Camera.Elevation = -90.0;
+  this->Settings.Camera.Zoom = 1.3;
+
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  window->AddRenderer(this->Scene->GetRenderer());
+  this->setRenderWindow(window);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  this->interactor()->SetInteractorStyle(style);
+}
+
+lumenVolumeViewWidget::~lumenVolumeViewWidget() = default;
+
+void lumenVolumeViewWidget::SetImage(vtkImageData* image)
+{
+  const vtkSmartPointer<vtkImageData> previous = this->Scene->GetImage();
+  this->Scene->SetImage(image);
+  if (this->CurrentPreset)
+  {
+    try
+    {
+      this->Scene->Apply(*this->CurrentPreset, this->Settings);
+    }
+    catch (...)
+    {
+      // A failed Apply leaves the mapper and property as they were; only the input changed.
+      this->Scene->SetImage(previous);
+      throw;
+    }
+  }
+  this->ResetCamera();
+}
+
+void lumenVolumeViewWidget::ApplyPreset(const lumen::Preset& preset)
+{
+  if (this->Scene->GetImage())
+  {
+    this->Scene->Apply(preset, this->Settings);
+  }
+  else
+  {
+    // A mapper without input reports an error at every render: only check the preset now and
+    // configure the mapper with the first volume.
+    const lumen::RenderingMethodRegistry& registry = lumen::BuiltinRenderingMethods();
+    lumen::RenderingMethodRegistry::Validate(registry.Get(this->Settings.Mapper),
+      lumen::EffectivePreset(preset, this->Settings),
+      this->Settings);
+  }
+  this->CurrentPreset = preset;
+  this->renderWindow()->Render();
+}
+
+void lumenVolumeViewWidget::ResetCamera()
+{
+  // ApplyCamera turns the camera from where it is; start from VTK's default, as lumen-render's
+  // fresh renderer does, so that every reset gives the same view.
+  vtkCamera* camera = this->Scene->GetRenderer()->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 1.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  lumen::ApplyCamera(this->Settings.Camera, this->Scene->GetRenderer());
+  this->renderWindow()->Render();
+}
+
+QImage lumenVolumeViewWidget::GrabImage()
+{
+  this->renderWindow()->Render();
+  return this->grabFramebuffer();
+}

@@ -1,0 +1,224 @@
+// The preset format of ARCHITECTURE.md: good files, unknown keys, malformed JSON, bad values.
+#include "lumenError.h"
+#include "lumenPreset.h"
+#include "lumenVolumePropertyBuilder.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkColorTransferFunction.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkVolumeProperty.h>
+#include <vtksys/Directory.hxx>
+
+#include <string>
+
+namespace
+{
+const char* Minimal = R"({"color": [[0, 0, 0, 0], [100, 1, 1, 1]], "opacity": [[0, 0], [100, 1]]})";
+
+std::string ErrorOf(const std::string& json)
+{
+  try
+  {
+    lumen::ParsePreset(json, "test.json");
+  }
+  catch (const lumen::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+}
+
+TEST(Preset, ParsesTheArchitectureExample)
+{
+  const auto p = lumen::ParsePreset(R"({
+    "name": "ct-angio",
+    "description": "Contrast-filled vessels over soft tissue, bone dimmed",
+    "color":   [[-1024, 0, 0, 0], [150, 0.7, 0.1, 0.1], [400, 1, 0.9, 0.8], [3071, 1, 1, 1]],
+    "opacity": [[-1024, 0], [150, 0], [250, 0.4], [3071, 0.8]],
+    "gradient_opacity": [[0, 0.2], [100, 1]],
+    "scalar_opacity_unit_distance": 1.0,
+    "shade": true, "ambient": 0.1, "diffuse": 0.5, "specular": 0.4, "specular_power": 20,
+    "interpolation": "linear",
+    "blend": "composite"
+  })",
+    "example");
+  EXPECT_EQ(p.Name, "ct-angio");
+  ASSERT_EQ(p.Color.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.Color[1].Value, 150);
+  EXPECT_DOUBLE_EQ(p.Color[1].R, 0.7);
+  EXPECT_DOUBLE_EQ(p.Color[1].G, 0.1);
+  ASSERT_EQ(p.Opacity.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.Opacity[2].Alpha, 0.4);
+  ASSERT_EQ(p.GradientOpacity.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.GradientOpacity[0].Alpha, 0.2);
+  EXPECT_TRUE(p.Shade);
+  EXPECT_DOUBLE_EQ(p.Diffuse, 0.5);
+  EXPECT_DOUBLE_EQ(p.Specular, 0.4);
+  EXPECT_DOUBLE_EQ(p.SpecularPower, 20);
+  EXPECT_EQ(p.InterpolationMode, lumen::Interpolation::Linear);
+  EXPECT_EQ(p.Blend, lumen::BlendMode::Composite);
+}
+
+TEST(Preset, OmittedKeysTakeVTKDefaults)
+{
+  const auto p = lumen::ParsePreset(Minimal, "minimal");
+  vtkNew<vtkVolumeProperty> fresh;
+  vtkNew<vtkVolumeProperty> applied;
+  lumen::ApplyPreset(p, applied);
+  EXPECT_DOUBLE_EQ(applied->GetAmbient(), fresh->GetAmbient());
+  EXPECT_DOUBLE_EQ(applied->GetDiffuse(), fresh->GetDiffuse());
+  EXPECT_DOUBLE_EQ(applied->GetSpecular(), fresh->GetSpecular());
+  EXPECT_DOUBLE_EQ(applied->GetSpecularPower(), fresh->GetSpecularPower());
+  EXPECT_EQ(applied->GetShade(), fresh->GetShade());
+  EXPECT_EQ(applied->GetInterpolationType(), fresh->GetInterpolationType());
+  EXPECT_DOUBLE_EQ(applied->GetScalarOpacityUnitDistance(), fresh->GetScalarOpacityUnitDistance());
+  EXPECT_FALSE(p.Blend.has_value());
+  EXPECT_TRUE(applied->GetDisableGradientOpacity());
+}
+
+TEST(Preset, AppliesControlPointsToTheProperty)
+{
+  const auto p = lumen::ParsePreset(Minimal, "minimal");
+  vtkNew<vtkVolumeProperty> property;
+  lumen::ApplyPreset(p, property);
+  EXPECT_NEAR(property->GetScalarOpacity()->GetValue(50), 0.5, 1e-12);
+  double rgb[3];
+  property->GetRGBTransferFunction()->GetColor(25, rgb);
+  EXPECT_NEAR(rgb[0], 0.25, 1e-6);
+}
+
+TEST(Preset, RoundTripsThroughJSON)
+{
+  auto p = lumen::ParsePreset(Minimal, "minimal");
+  p.Name = "round-trip";
+  p.GradientOpacity = { { 0, 0.1 }, { 80, 0.9 } };
+  p.TransferFunction2D = { { 100, 300, 0, 50, 1, 0, 0, 0.5 } };
+  p.Shade = true;
+  p.SpecularPower = 42;
+  p.Blend = lumen::BlendMode::MinimumIntensity;
+  p.InterpolationMode = lumen::Interpolation::Cubic;
+  const auto q = lumen::ParsePreset(lumen::WritePreset(p), "written");
+  EXPECT_EQ(q.Name, p.Name);
+  ASSERT_EQ(q.Color.size(), p.Color.size());
+  EXPECT_DOUBLE_EQ(q.Color[1].Value, p.Color[1].Value);
+  ASSERT_EQ(q.GradientOpacity.size(), 2u);
+  EXPECT_DOUBLE_EQ(q.GradientOpacity[1].Alpha, 0.9);
+  ASSERT_EQ(q.TransferFunction2D.size(), 1u);
+  EXPECT_DOUBLE_EQ(q.TransferFunction2D[0].ValueMax, 300);
+  EXPECT_DOUBLE_EQ(q.TransferFunction2D[0].Alpha, 0.5);
+  EXPECT_TRUE(q.Shade);
+  EXPECT_DOUBLE_EQ(q.SpecularPower, 42);
+  EXPECT_EQ(q.Blend, lumen::BlendMode::MinimumIntensity);
+  EXPECT_EQ(q.InterpolationMode, lumen::Interpolation::Cubic);
+}
+
+TEST(Preset, EveryShippedPresetParses)
+{
+  const std::string dir = std::string(LUMEN_SOURCE_DIR) + "/resources/presets";
+  vtksys::Directory listing;
+  ASSERT_TRUE(listing.Load(dir));
+  int count = 0;
+  for (unsigned long i = 0; i < listing.GetNumberOfFiles(); ++i)
+  {
+    const std::string file = listing.GetFile(i);
+    if (file.size() > 5 && file.substr(file.size() - 5) == ".json")
+    {
+      EXPECT_NO_THROW(lumen::ReadPresetFile(dir + "/" + file)) << file;
+      const auto p = lumen::ReadPresetFile(dir + "/" + file);
+      EXPECT_EQ(p.Name + ".json", file) << "a preset's name is its file name";
+      ++count;
+    }
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(Preset, UnknownKeyIsAnErrorNamingTheKey)
+{
+  const std::string e =
+    ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]], "opactiy_unit": 2})");
+  EXPECT_NE(e.find("opactiy_unit"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.json"), std::string::npos) << e;
+}
+
+TEST(Preset, MalformedJSONIsAnErrorWithItsPosition)
+{
+  const std::string e = ErrorOf("{\"color\": [[0, 0, 0, 0]]\n \"opacity\": [[0, 0]]}");
+  EXPECT_NE(e.find("malformed JSON"), std::string::npos) << e;
+  EXPECT_NE(e.find("Line 2"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line";
+  EXPECT_NE(ErrorOf("").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(Minimal) + " trailing").find("malformed JSON"), std::string::npos);
+}
+
+TEST(Preset, DuplicateKeysAreRejected)
+{
+  EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]], "opacity": [[0, 1]]})"), "");
+}
+
+TEST(Preset, BadValuesAreErrorsNamingTheKey)
+{
+  struct Case
+  {
+    const char* Json;
+    const char* Mentions;
+  };
+  const Case cases[] = {
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1.5]]})", "opacity[0]" },
+    { R"({"color": [[0, 0, 0]], "opacity": [[0, 1]]})", "color[0]" },
+    { R"({"color": [[0, 0, 0, 0], [0, 1, 1, 1]], "opacity": [[0, 1]]})", "increase" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": "none"})", "opacity" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": []})", "opacity" },
+    { R"({"opacity": [[0, 1]]})", "color" },
+    { R"({"color": [[0, 0, 0, 0]]})", "opacity" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "blend": "maximum"})", "blend" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "interpolation": 1})", "interpolation" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "shade": "yes"})", "shade" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "ambient": 2})", "ambient" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "scalar_opacity_unit_distance": 0})",
+      "scalar_opacity_unit_distance" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "gradient_opacity": [[-1, 1]]})",
+      "gradient_opacity" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "transfer_function_2d": [{"value": [1, 0],
+      "gradient": [0, 1], "color": [1, 1, 1], "opacity": 1}]})",
+      "transfer_function_2d[0]" },
+    { R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "transfer_function_2d": [{"value": [0, 1],
+      "gradient": [0, 1], "color": [1, 1, 1]}]})",
+      "opacity" },
+    { R"([1, 2, 3])", "object" },
+  };
+  for (const auto& c : cases)
+  {
+    const std::string e = ErrorOf(c.Json);
+    EXPECT_NE(e, "") << c.Json;
+    EXPECT_NE(e.find(c.Mentions), std::string::npos) << c.Json << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST(Preset, MissingFileIsAnErrorNamingIt)
+{
+  try
+  {
+    lumen::ReadPresetFile("/nonexistent/preset.json");
+    FAIL() << "no error";
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/preset.json"), std::string::npos);
+  }
+}
+
+TEST(Preset, FeaturesVTKPropertiesCannotHoldAreRefusedNotDropped)
+{
+  auto p = lumen::ParsePreset(Minimal, "minimal");
+  vtkNew<vtkVolumeProperty> property;
+  p.InterpolationMode = lumen::Interpolation::Cubic;
+  EXPECT_THROW(lumen::ApplyPreset(p, property), lumen::Error);
+  p.InterpolationMode.reset();
+  p.TransferFunction2D = { { 0, 1, 0, 1, 1, 1, 1, 1 } };
+  EXPECT_THROW(lumen::ApplyPreset(p, property), lumen::Error);
+}

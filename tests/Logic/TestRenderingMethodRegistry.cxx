@@ -1,0 +1,135 @@
+// The registry of rendering methods: lookup by name and refusal of what a method cannot do.
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenError.h"
+#include "lumenRenderingMethodRegistry.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartVolumeMapper.h>
+
+namespace
+{
+lumen::Preset Composite()
+{
+  lumen::Preset p;
+  p.Name = "test";
+  p.Color = { { 0, 0, 0, 0 }, { 1, 1, 1, 1 } };
+  p.Opacity = { { 0, 0 }, { 1, 1 } };
+  return p;
+}
+
+std::string ErrorOf(const std::string& mapper,
+  const lumen::Preset& preset,
+  const lumen::RenderSettings& settings)
+{
+  try
+  {
+    const auto& method = lumen::BuiltinRenderingMethods().Get(mapper);
+    lumen::RenderingMethodRegistry::Validate(
+      method, lumen::EffectivePreset(preset, settings), settings);
+  }
+  catch (const lumen::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+}
+
+TEST(RenderingMethodRegistry, BuiltinMethodsCreateTheirVTKMappers)
+{
+  const auto& registry = lumen::BuiltinRenderingMethods();
+  EXPECT_EQ(registry.Names(), (std::vector<std::string>{ "vtk-gpu", "vtk-fixed", "vtk-smart" }));
+  EXPECT_TRUE(vtkGPUVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-gpu").Create()));
+  EXPECT_TRUE(vtkFixedPointVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-fixed").Create()));
+  EXPECT_TRUE(vtkSmartVolumeMapper::SafeDownCast(registry.Get("vtk-smart").Create()));
+}
+
+TEST(RenderingMethodRegistry, UnknownNameListsTheKnownOnes)
+{
+  try
+  {
+    lumen::BuiltinRenderingMethods().Get("lumen-raycast-typo");
+    FAIL();
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("lumen-raycast-typo"), std::string::npos);
+    EXPECT_NE(message.find("vtk-fixed"), std::string::npos);
+  }
+}
+
+TEST(RenderingMethodRegistry, RegisteringANameTwiceIsAnError)
+{
+  lumen::RenderingMethodRegistry registry;
+  lumen::RegisterVTKRenderingMethods(registry);
+  EXPECT_THROW(lumen::RegisterVTKRenderingMethods(registry), lumen::Error);
+  lumen::RenderingMethod incomplete;
+  incomplete.Name = "incomplete";
+  EXPECT_THROW(registry.Register(incomplete), lumen::Error);
+}
+
+TEST(RenderingMethodRegistry, EveryBlendOfTheGPUMapperValidates)
+{
+  for (auto blend : { lumen::BlendMode::Composite,
+         lumen::BlendMode::MaximumIntensity,
+         lumen::BlendMode::MinimumIntensity,
+         lumen::BlendMode::AverageIntensity,
+         lumen::BlendMode::Additive })
+  {
+    lumen::RenderSettings s;
+    s.Blend = blend;
+    EXPECT_EQ(ErrorOf("vtk-gpu", Composite(), s), "") << lumen::ToString(blend);
+  }
+  lumen::RenderSettings iso;
+  iso.Blend = lumen::BlendMode::IsoSurface;
+  iso.IsoValue = 0.5;
+  EXPECT_EQ(ErrorOf("vtk-gpu", Composite(), iso), "");
+}
+
+TEST(RenderingMethodRegistry, UnsupportedFeaturesAreErrorsNotFallbacks)
+{
+  lumen::RenderSettings s;
+  s.Blend = lumen::BlendMode::IsoSurface;
+  s.IsoValue = 100;
+  EXPECT_NE(ErrorOf("vtk-fixed", Composite(), s).find("--blend isosurface"), std::string::npos);
+  s = {};
+  s.Blend = lumen::BlendMode::AverageIntensity;
+  EXPECT_NE(ErrorOf("vtk-fixed", Composite(), s).find("average"), std::string::npos);
+  EXPECT_NE(ErrorOf("vtk-smart", Composite(), s).find("average"), std::string::npos);
+  s = {};
+  s.InterpolationMode = lumen::Interpolation::Cubic;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("cubic"), std::string::npos);
+  s = {};
+  s.ClassificationMode = lumen::Classification::Pre;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--classification pre"), std::string::npos);
+  s = {};
+  s.Gradient = lumen::GradientMode::Forward;
+  EXPECT_NE(ErrorOf("vtk-fixed", Composite(), s).find("--gradient forward"), std::string::npos);
+  auto twoD = Composite();
+  twoD.TransferFunction2D = { { 0, 1, 0, 1, 1, 1, 1, 1 } };
+  EXPECT_NE(ErrorOf("vtk-gpu", twoD, {}).find("2D transfer"), std::string::npos);
+}
+
+TEST(RenderingMethodRegistry, IsoValueAndIsoBlendGoTogether)
+{
+  lumen::RenderSettings s;
+  s.Blend = lumen::BlendMode::IsoSurface;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--iso"), std::string::npos);
+  s = {};
+  s.IsoValue = 3;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--iso"), std::string::npos);
+}
+
+TEST(RenderingMethodRegistry, PresetBlendCountsLikeTheOption)
+{
+  auto mip = Composite();
+  mip.Blend = lumen::BlendMode::AverageIntensity;
+  EXPECT_NE(ErrorOf("vtk-fixed", mip, {}), "");
+  lumen::RenderSettings s;
+  s.Blend = lumen::BlendMode::Composite; // the option overrides the preset
+  EXPECT_EQ(ErrorOf("vtk-fixed", mip, s), "");
+}
