@@ -7,7 +7,7 @@ lumen_add_module(Views
     lumenSliceScene.cxx
     lumenVolumeScene.cxx
   PUBLIC_LINK
-    lumen::Logic VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
+    lumen::Logic lumen::Rendering VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
     VTK::RenderingVolumeOpenGL2 VTK::RenderingImage VTK::ImagingCore
   PRIVATE_LINK
     VTK::IOImage VTK::CommonSystem VTK::vtksys X11::X11)

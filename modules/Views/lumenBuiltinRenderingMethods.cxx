@@ -2,6 +2,8 @@
 
 #include "lumenError.h"
 
+#include "lumenRayCastMapper.h"
+
 #include <vtkContourValues.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
@@ -142,11 +144,52 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   registry.Register(smart);
 }
 
+void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
+{
+  RenderingMethod raycast;
+  raycast.Name = "lumen-raycast";
+  raycast.Description = "Lumen's CPU ray caster (lumenRayCastMapper)";
+  raycast.Capabilities.Blends = { BlendMode::Composite,
+    BlendMode::MaximumIntensity,
+    BlendMode::MinimumIntensity,
+    BlendMode::AverageIntensity,
+    BlendMode::Additive,
+    BlendMode::IsoSurface };
+  raycast.Capabilities.Interpolations = {
+    Interpolation::Nearest, Interpolation::Linear, Interpolation::Cubic
+  };
+  raycast.Capabilities.Classifications = { Classification::Pre, Classification::Post };
+  raycast.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
+  raycast.Create = []
+  { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenRayCastMapper>::New()); };
+  raycast.Configure = [](vtkVolumeMapper* m,
+                        vtkVolumeProperty* property,
+                        const Preset& preset,
+                        const RenderSettings& settings)
+  {
+    auto* mapper = As<lumenRayCastMapper>(m);
+    ConfigureBlend(mapper, property, preset, settings);
+    if (settings.SampleDistance)
+    {
+      mapper->SetSampleDistance(*settings.SampleDistance);
+    }
+    mapper->SetCubicInterpolation(preset.InterpolationMode == Interpolation::Cubic);
+    mapper->SetPreClassification(settings.ClassificationMode == Classification::Pre);
+    mapper->SetGradientMode(settings.Gradient == GradientMode::Forward
+        ? lumenRayCastMapper::FORWARD_DIFFERENCES
+        : lumenRayCastMapper::CENTRAL_DIFFERENCES);
+    mapper->SetAutoAdjustSampleDistances(settings.Interactive);
+    mapper->SetImageSampleDistance(1);
+  };
+  registry.Register(raycast);
+}
+
 const lumen::RenderingMethodRegistry& lumen::BuiltinRenderingMethods()
 {
   static const RenderingMethodRegistry registry = []
   {
     RenderingMethodRegistry r;
+    RegisterLumenRenderingMethods(r);
     RegisterVTKRenderingMethods(r);
     return r;
   }();

@@ -16,7 +16,14 @@ namespace lumen
  */
 void RegisterVTKRenderingMethods(RenderingMethodRegistry& registry);
 
-/** The registry with every built-in method, made once. */
+/**
+ * Registers Lumen's own mappers:
+ * - lumen-raycast: lumenRayCastMapper, every blend mode, nearest, linear and Catmull-Rom cubic
+ *   interpolation, pre- and post-classification, central and forward differences.
+ */
+void RegisterLumenRenderingMethods(RenderingMethodRegistry& registry);
+
+/** The registry with every built-in method (Lumen's first, then VTK's), made once. */
 const RenderingMethodRegistry& BuiltinRenderingMethods();
 }
 

@@ -62,7 +62,14 @@ void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& setti
   RenderingMethodRegistry::Validate(method, effective, settings);
 
   vtkNew<vtkVolumeProperty> property;
-  ApplyPreset(effective, property);
+  // VTK 9.1's property holds nearest or linear only; cubic reaches the mapper through Configure
+  // (Validate has checked that the method renders it).
+  Preset forProperty = effective;
+  if (forProperty.InterpolationMode == Interpolation::Cubic)
+  {
+    forProperty.InterpolationMode = Interpolation::Linear;
+  }
+  ApplyPreset(forProperty, property);
 
   vtkSmartPointer<vtkVolumeMapper> mapper = this->Impl->Mapper;
   if (!mapper || this->Impl->MethodName != method.Name)

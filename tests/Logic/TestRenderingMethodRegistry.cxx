@@ -41,7 +41,8 @@ std::string ErrorOf(const std::string& mapper,
 TEST(RenderingMethodRegistry, BuiltinMethodsCreateTheirVTKMappers)
 {
   const auto& registry = lumen::BuiltinRenderingMethods();
-  EXPECT_EQ(registry.Names(), (std::vector<std::string>{ "vtk-gpu", "vtk-fixed", "vtk-smart" }));
+  EXPECT_EQ(registry.Names(),
+    (std::vector<std::string>{ "lumen-raycast", "vtk-gpu", "vtk-fixed", "vtk-smart" }));
   EXPECT_TRUE(vtkGPUVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-gpu").Create()));
   EXPECT_TRUE(vtkFixedPointVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-fixed").Create()));
   EXPECT_TRUE(vtkSmartVolumeMapper::SafeDownCast(registry.Get("vtk-smart").Create()));
@@ -67,6 +68,8 @@ TEST(RenderingMethodRegistry, RegisteringANameTwiceIsAnError)
   lumen::RenderingMethodRegistry registry;
   lumen::RegisterVTKRenderingMethods(registry);
   EXPECT_THROW(lumen::RegisterVTKRenderingMethods(registry), lumen::Error);
+  lumen::RegisterLumenRenderingMethods(registry);
+  EXPECT_THROW(lumen::RegisterLumenRenderingMethods(registry), lumen::Error);
   lumen::RenderingMethod incomplete;
   incomplete.Name = "incomplete";
   EXPECT_THROW(registry.Register(incomplete), lumen::Error);

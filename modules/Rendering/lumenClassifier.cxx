@@ -1,0 +1,108 @@
+#include "lumenClassifier.h"
+
+#include "lumenOpacityCorrection.h"
+
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <cmath>
+
+void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2], bool integerData)
+{
+  this->Range = { { range[0], range[1] } };
+  const double span = range[1] - range[0];
+  int size = integerData ? static_cast<int>(std::min(span + 1.0, 65536.0)) : 16384;
+  size = std::max(size, 2);
+  if (!(span > 0.0))
+  {
+    size = 2;
+  }
+  this->RGB.assign(3 * static_cast<size_t>(size), 0.f);
+  this->Alpha.assign(size, 0.f);
+  this->Minimum = static_cast<float>(range[0]);
+  this->Scale = span > 0.0 ? static_cast<float>((size - 1) / span) : 0.f;
+  this->LastEntry = size - 1;
+  this->LastIndex = static_cast<float>(size - 1);
+
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  const bool gray = property->GetColorChannels() == 1;
+  vtkColorTransferFunction* color = gray ? nullptr : property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction() : nullptr;
+  for (int i = 0; i < size; ++i)
+  {
+    const double value = range[0] + (span > 0.0 ? span * i / (size - 1) : 0.0);
+    double rgb[3];
+    if (gray)
+    {
+      rgb[0] = rgb[1] = rgb[2] = grayFunction->GetValue(value);
+    }
+    else
+    {
+      color->GetColor(value, rgb);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->RGB[3 * i + c] = static_cast<float>(std::clamp(rgb[c], 0.0, 1.0));
+    }
+    this->Alpha[i] = static_cast<float>(std::clamp(opacity->GetValue(value), 0.0, 1.0));
+  }
+  this->VisiblePrefix.assign(size, 0);
+  int count = 0;
+  for (int i = 0; i < size; ++i)
+  {
+    count += this->Alpha[i] > 0.f;
+    this->VisiblePrefix[i] = count;
+  }
+
+  this->UseGradientOpacity = !property->GetDisableGradientOpacity();
+  if (this->UseGradientOpacity)
+  {
+    vtkPiecewiseFunction* gradient = property->GetGradientOpacity();
+    double gradientRange[2];
+    gradient->GetRange(gradientRange);
+    // Beyond its last point a piecewise function stays constant; cover the points generously.
+    const double top = std::max(gradientRange[1], 1e-6) * 2.0;
+    const int n = 4096;
+    this->Gradient.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      this->Gradient[i] =
+        static_cast<float>(std::clamp(gradient->GetValue(top * i / (n - 1)), 0.0, 1.0));
+    }
+    this->GradientScale = static_cast<float>((n - 1) / top);
+    this->GradientLastEntry = n - 1;
+    this->GradientLastIndex = static_cast<float>(n - 1);
+  }
+  this->UnitDistance = property->GetScalarOpacityUnitDistance();
+  this->Ratio = -1.0;
+  this->Corrected = this->Alpha;
+}
+
+void lumen::Classifier::CorrectFor(double ratio)
+{
+  if (ratio == this->Ratio)
+  {
+    return;
+  }
+  this->Ratio = ratio;
+  this->Corrected.resize(this->Alpha.size());
+  for (size_t i = 0; i < this->Alpha.size(); ++i)
+  {
+    this->Corrected[i] =
+      static_cast<float>(CorrectOpacity(static_cast<double>(this->Alpha[i]), ratio));
+  }
+}
+
+bool lumen::Classifier::AnyVisible(float lo, float hi) const
+{
+  if (this->IsoContour.Enabled)
+  {
+    return true; // Levoy's opacity depends on the gradient, not on the value alone
+  }
+  // Interpolated lookups at lo or hi touch the entries around them.
+  const int a = std::max(static_cast<int>(std::floor(this->Position(lo))) - 1, 0);
+  const int b = std::min(static_cast<int>(std::ceil(this->Position(hi))) + 1, this->LastEntry);
+  return this->VisiblePrefix[b] - (a > 0 ? this->VisiblePrefix[a - 1] : 0) > 0;
+}

@@ -1,0 +1,714 @@
+#include "lumenRayCastMapper.h"
+
+#include "lumenClassifier.h"
+#include "lumenEmptySpaceMap.h"
+#include "lumenRayIntegrator.h"
+
+#include <vtkCamera.h>
+#include <vtkContourValues.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMath.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkRayCastImageDisplayHelper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSMPTools.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(lumenRayCastMapper)
+
+namespace
+{
+constexpr double MaximumSamplesPerRay = 1e6;
+
+// A deterministic per-pixel value in [0, 1) for jittering.
+double PixelHash(int i, int j)
+{
+  std::uint64_t x = (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  x ^= x >> 31;
+  return static_cast<double>(x >> 11) * 0x1.0p-53;
+}
+
+void Transform(const double m[16], const double in[4], double out[4])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    out[r] = m[4 * r] * in[0] + m[4 * r + 1] * in[1] + m[4 * r + 2] * in[2] + m[4 * r + 3] * in[3];
+  }
+}
+
+lumen::BlendMode LumenBlend(int vtkBlend, bool& supported)
+{
+  supported = true;
+  switch (vtkBlend)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return lumen::BlendMode::Composite;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return lumen::BlendMode::MaximumIntensity;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return lumen::BlendMode::MinimumIntensity;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return lumen::BlendMode::AverageIntensity;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return lumen::BlendMode::Additive;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return lumen::BlendMode::IsoSurface;
+    default:
+      supported = false;
+      return lumen::BlendMode::Composite;
+  }
+}
+}
+
+struct lumenRayCastMapper::Internals
+{
+  // The volume as float voxels, rebuilt when the input or its scalars change.
+  std::vector<float> Voxels;
+  lumen::VolumeGrid Grid;
+  vtkMTimeType VoxelTime = 0;
+  vtkImageData* VoxelSource = nullptr;
+  double Range[2] = { 0, 0 };
+  bool IntegerData = false;
+
+  lumen::Classifier Tables;
+  vtkMTimeType TableTime = 0;
+  vtkVolumeProperty* TableProperty = nullptr;
+  double TableRange[2] = { 0, 0 };
+  lumen::IsoContourOpacity IsoContour;
+  vtkTimeStamp IsoContourTime;
+
+  lumen::EmptySpaceMap EmptySpace;
+  vtkMTimeType EmptySpaceDataTime = 0;
+  vtkMTimeType EmptySpaceClassTime = 0;
+  int EmptySpaceMode = -1;
+  float EmptySpaceIso = 0.f;
+
+  vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
+  std::vector<unsigned char> Texture;
+  std::vector<float> Depth;
+
+  // Index (relative to the extent's first voxel) to world, as a 4x4 row-major matrix.
+  double IndexToWorld[16];
+  double WorldToIndex[16];
+  double Box[3][2];
+};
+
+lumenRayCastMapper::lumenRayCastMapper()
+  : Impl(new Internals)
+{
+}
+
+lumenRayCastMapper::~lumenRayCastMapper() = default;
+
+void lumenRayCastMapper::SetIsoContourOpacity(bool enabled,
+  double value,
+  double opacity,
+  double radiusMm)
+{
+  this->Impl->IsoContour.Enabled = enabled;
+  this->Impl->IsoContour.Value = value;
+  this->Impl->IsoContour.Opacity = std::clamp(opacity, 0.0, 1.0);
+  this->Impl->IsoContour.Radius = std::max(radiusMm, 1e-9);
+  this->Impl->IsoContourTime.Modified();
+  this->Modified();
+}
+
+void lumenRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
+     << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
+  os << indent << "Jittering: " << this->Jittering << "\n";
+  os << indent << "CubicInterpolation: " << this->CubicInterpolation << "\n";
+  os << indent << "PreClassification: " << this->PreClassification << "\n";
+  os << indent
+     << "GradientMode: " << (this->GradientMode == CENTRAL_DIFFERENCES ? "central" : "forward")
+     << "\n";
+  os << indent << "BackToFront: " << this->BackToFront << "\n";
+  os << indent << "DoublePrecision: " << this->DoublePrecision << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  const auto& iso = this->Impl->IsoContour;
+  os << indent << "IsoContourOpacity: " << (iso.Enabled ? "on" : "off") << " f_v " << iso.Value
+     << " alpha_v " << iso.Opacity << " r " << iso.Radius << "\n";
+}
+
+// Everything one frame needs, prepared once and read by all threads.
+struct lumenRayCastMapper::Frame
+{
+  lumen::IntegrationSetup Setup;
+  double InverseProjection[16];
+  double WorldToIndex[16];
+  double Box[3][2];
+  int Width = 0, Height = 0;
+  bool Jitter = false;
+  bool Double = false;
+  const float* Depth = nullptr; // per image pixel, window depth in [0, 1]; nullptr: none
+};
+
+namespace
+{
+template<typename Real>
+void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
+{
+  for (int i = 0; i < f.Width; ++i)
+  {
+    const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
+    double nearH[4], farH[4];
+    const double ndcNear[4] = { x, y, -1.0, 1.0 }, ndcFar[4] = { x, y, 1.0, 1.0 };
+    Transform(f.InverseProjection, ndcNear, nearH);
+    Transform(f.InverseProjection, ndcFar, farH);
+    double nearW[3], dir[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      nearW[a] = nearH[a] / nearH[3];
+      dir[a] = farH[a] / farH[3] - nearW[a];
+    }
+    const double length = vtkMath::Norm(dir);
+    float* pixel = out + 4 * i;
+    pixel[0] = pixel[1] = pixel[2] = pixel[3] = 0.f;
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      continue;
+    }
+    for (double& d : dir)
+    {
+      d /= length;
+    }
+    double limit = length;
+    if (f.Depth)
+    {
+      const double z = f.Depth[static_cast<size_t>(j) * f.Width + i];
+      if (z < 1.0)
+      {
+        double hitH[4];
+        const double ndcHit[4] = { x, y, 2.0 * z - 1.0, 1.0 };
+        Transform(f.InverseProjection, ndcHit, hitH);
+        double along = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          along += (hitH[a] / hitH[3] - nearW[a]) * dir[a];
+        }
+        limit = std::min(limit, along);
+      }
+    }
+
+    const double o4[4] = { nearW[0], nearW[1], nearW[2], 1.0 };
+    const double d4[4] = { dir[0], dir[1], dir[2], 0.0 };
+    double oi[4], di[4];
+    Transform(f.WorldToIndex, o4, oi);
+    Transform(f.WorldToIndex, d4, di);
+    // Slab test in index space; an axis the ray runs parallel to either holds it or misses.
+    double t0 = 0.0, t1 = limit;
+    bool miss = false;
+    for (int a = 0; a < 3 && !miss; ++a)
+    {
+      if (std::abs(di[a]) < 1e-300)
+      {
+        miss = oi[a] < f.Box[a][0] || oi[a] > f.Box[a][1];
+        continue;
+      }
+      double ta = (f.Box[a][0] - oi[a]) / di[a];
+      double tb = (f.Box[a][1] - oi[a]) / di[a];
+      if (ta > tb)
+      {
+        std::swap(ta, tb);
+      }
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (miss || !(t1 > t0))
+    {
+      continue;
+    }
+    lumen::IndexRay<Real> ray;
+    for (int a = 0; a < 3; ++a)
+    {
+      ray.Origin[a] = static_cast<Real>(oi[a]);
+      ray.Direction[a] = static_cast<Real>(di[a]);
+      ray.ViewDir[a] = static_cast<Real>(dir[a]);
+    }
+    ray.Enter = static_cast<Real>(t0);
+    ray.Exit = static_cast<Real>(t1);
+    ray.Jitter = f.Jitter ? static_cast<Real>(PixelHash(i, j)) : Real(0);
+    Real rgba[4];
+    lumen::IntegrateRay(f.Setup, ray, rgba);
+    for (int c = 0; c < 4; ++c)
+    {
+      pixel[c] = static_cast<float>(rgba[c]);
+    }
+  }
+}
+
+// Float voxels from any scalar type. NaN reads as the lowest finite value and ±Inf as the
+// extreme finite values, so no sample is ever NaN; the range is that of the finite values.
+template<typename T>
+void ConvertVoxels(const T* in, vtkIdType count, std::vector<float>& out, double range[2])
+{
+  out.resize(count);
+  double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double v = static_cast<double>(in[i]);
+    if (std::isfinite(v))
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (lo > hi)
+  {
+    lo = hi = 0.0;
+  }
+  const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double v = static_cast<double>(in[i]);
+    out[i] = std::isfinite(v) ? static_cast<float>(v) : (v > 0 ? fhi : flo);
+  }
+  range[0] = lo;
+  range[1] = hi;
+}
+}
+
+bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
+  vtkVolume* vol,
+  int width,
+  int height,
+  double aspect,
+  double sampleDistance,
+  Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  if (this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    vtkErrorMacro("no input volume (vtkImageData)");
+    return false;
+  }
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    vtkErrorMacro("the input volume has no point scalars");
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro(
+      "only one-component scalars are supported, not " << scalars->GetNumberOfComponents());
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  bool supported = true;
+  const lumen::BlendMode blend = LumenBlend(this->BlendMode, supported);
+  if (!supported)
+  {
+    vtkErrorMacro("blend mode " << this->BlendMode << " is not supported");
+    return false;
+  }
+  if (this->PreClassification && this->CubicInterpolation)
+  {
+    vtkErrorMacro("pre-classification needs nearest or linear interpolation, not cubic");
+    return false;
+  }
+  if (blend == lumen::BlendMode::IsoSurface &&
+    property->GetIsoSurfaceValues()->GetNumberOfContours() < 1)
+  {
+    vtkErrorMacro("the isosurface blend needs an iso-value in the property's IsoSurfaceValues");
+    return false;
+  }
+
+  // Voxels.
+  const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
+  if (impl.VoxelSource != input || impl.VoxelTime != dataTime)
+  {
+    const vtkIdType count = scalars->GetNumberOfTuples();
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(ConvertVoxels(
+        static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), count, impl.Voxels, impl.Range));
+      default:
+        vtkErrorMacro("unsupported scalar type " << scalars->GetDataTypeAsString());
+        return false;
+    }
+    impl.IntegerData = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
+    int dims[3];
+    input->GetDimensions(dims);
+    impl.Grid.Data = impl.Voxels.data();
+    for (int a = 0; a < 3; ++a)
+    {
+      impl.Grid.Dims[a] = dims[a];
+    }
+    impl.Grid.Stride[0] = 1;
+    impl.Grid.Stride[1] = dims[0];
+    impl.Grid.Stride[2] = static_cast<vtkIdType>(dims[0]) * dims[1];
+    impl.VoxelSource = input;
+    impl.VoxelTime = dataTime;
+  }
+
+  // Classification tables.
+  if (impl.TableProperty != property || impl.TableTime != property->GetMTime() ||
+    impl.TableRange[0] != impl.Range[0] || impl.TableRange[1] != impl.Range[1])
+  {
+    impl.Tables.Build(property, impl.Range, impl.IntegerData);
+    impl.TableProperty = property;
+    impl.TableTime = property->GetMTime();
+    impl.TableRange[0] = impl.Range[0];
+    impl.TableRange[1] = impl.Range[1];
+  }
+  impl.Tables.IsoContour = impl.IsoContour;
+  impl.Tables.CorrectFor(sampleDistance / impl.Tables.GetUnitDistance());
+
+  // Empty-space map: ranges follow the data, flags the classification.
+  lumen::IntegrationSetup& setup = frame.Setup;
+  setup.EmptySpace = nullptr;
+  const bool skippable = blend == lumen::BlendMode::Composite ||
+    blend == lumen::BlendMode::Additive || blend == lumen::BlendMode::IsoSurface;
+  if (this->EmptySpaceSkipping && skippable && !impl.IsoContour.Enabled)
+  {
+    if (impl.EmptySpaceDataTime != impl.VoxelTime)
+    {
+      impl.EmptySpace.Build(impl.Grid);
+      impl.EmptySpaceDataTime = impl.VoxelTime;
+      impl.EmptySpaceMode = -1;
+    }
+    const float iso = blend == lumen::BlendMode::IsoSurface
+      ? static_cast<float>(property->GetIsoSurfaceValues()->GetValue(0))
+      : 0.f;
+    const int mode = blend == lumen::BlendMode::IsoSurface ? 1 : 0;
+    if (impl.EmptySpaceMode != mode || impl.EmptySpaceClassTime != impl.TableTime ||
+      (mode == 1 && impl.EmptySpaceIso != iso))
+    {
+      if (mode == 1)
+      {
+        impl.EmptySpace.ClassifyContaining(iso);
+      }
+      else
+      {
+        impl.EmptySpace.Classify(impl.Tables);
+      }
+      impl.EmptySpaceMode = mode;
+      impl.EmptySpaceClassTime = impl.TableTime;
+      impl.EmptySpaceIso = iso;
+    }
+    setup.EmptySpace = &impl.EmptySpace;
+  }
+
+  // Geometry: index (relative to the first voxel of the extent) to world.
+  int extent[6];
+  input->GetExtent(extent);
+  const double* origin = input->GetOrigin();
+  const double* spacing = input->GetSpacing();
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  vtkNew<vtkMatrix4x4> indexToPhysical;
+  for (int r = 0; r < 3; ++r)
+  {
+    double t = origin[r];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double m = direction->GetElement(r, c) * spacing[c];
+      indexToPhysical->SetElement(r, c, m);
+      t += m * extent[2 * c];
+    }
+    indexToPhysical->SetElement(r, 3, t);
+  }
+  vtkNew<vtkMatrix4x4> indexToWorld;
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), indexToPhysical, indexToWorld);
+  vtkNew<vtkMatrix4x4> worldToIndex;
+  vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
+  std::copy(worldToIndex->GetData(), worldToIndex->GetData() + 16, frame.WorldToIndex);
+  double jacobian[3][3], inverse[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      jacobian[r][c] = indexToWorld->GetElement(r, c);
+    }
+  }
+  vtkMath::Invert3x3(jacobian, inverse);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      setup.GradientToWorld[r][c] = inverse[c][r];
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const int n = impl.Grid.Dims[a];
+    frame.Box[a][0] = n > 1 ? 0.0 : -0.5;
+    frame.Box[a][1] = n > 1 ? n - 1.0 : 0.5;
+  }
+
+  // Camera.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> inverseProjection;
+  vtkMatrix4x4::Invert(
+    camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1), inverseProjection);
+  std::copy(
+    inverseProjection->GetData(), inverseProjection->GetData() + 16, frame.InverseProjection);
+
+  // Lights: the renderer's, else a headlight.
+  setup.Lights.clear();
+  vtkLightCollection* lights = ren->GetLights();
+  lights->InitTraversal();
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+    {
+      continue;
+    }
+    lumen::ShadingLight l;
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    for (int a = 0; a < 3; ++a)
+    {
+      l.Direction[a] = position[a] - focal[a];
+      l.Diffuse[a] = light->GetIntensity() * light->GetDiffuseColor()[a];
+      l.Specular[a] = light->GetIntensity() * light->GetSpecularColor()[a];
+    }
+    if (vtkMath::Normalize(l.Direction) > 0.0)
+    {
+      setup.Lights.push_back(l);
+    }
+  }
+  if (setup.Lights.empty() && lights->GetNumberOfItems() == 0)
+  {
+    lumen::ShadingLight l;
+    double position[3], focal[3];
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focal);
+    for (int a = 0; a < 3; ++a)
+    {
+      l.Direction[a] = position[a] - focal[a];
+      l.Diffuse[a] = l.Specular[a] = 1.0;
+    }
+    vtkMath::Normalize(l.Direction);
+    setup.Lights.push_back(l);
+  }
+
+  setup.Grid = &impl.Grid;
+  setup.Tables = &impl.Tables;
+  setup.Blend = blend;
+  setup.Interpolation = this->CubicInterpolation ? lumen::SampleInterpolation::CatmullRom
+    : property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? lumen::SampleInterpolation::Nearest
+    : lumen::SampleInterpolation::Linear;
+  setup.PreClassification = this->PreClassification;
+  setup.CentralDifferences = this->GradientMode == CENTRAL_DIFFERENCES;
+  setup.BackToFront = this->BackToFront;
+  setup.Shade = property->GetShade() != 0;
+  setup.SampleDistance = sampleDistance;
+  setup.TerminationOpacity = this->EarlyRayTerminationOpacity;
+  setup.IsoValue = blend == lumen::BlendMode::IsoSurface
+    ? static_cast<float>(property->GetIsoSurfaceValues()->GetValue(0))
+    : 0.f;
+  setup.Ambient = property->GetAmbient();
+  setup.Diffuse = property->GetDiffuse();
+  setup.Specular = property->GetSpecular();
+  setup.SpecularPower = property->GetSpecularPower();
+  setup.TwoSidedLighting = ren->GetTwoSidedLighting() != 0;
+
+  frame.Width = width;
+  frame.Height = height;
+  frame.Jitter = this->Jittering;
+  frame.Double = this->DoublePrecision;
+  return true;
+}
+
+void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
+{
+  vtkSMPTools::For(0,
+    frame.Height,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType j = begin; j < end; ++j)
+      {
+        float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
+        if (frame.Double)
+        {
+          CastRow<double>(frame, static_cast<int>(j), row);
+        }
+        else
+        {
+          CastRow<float>(frame, static_cast<int>(j), row);
+        }
+      }
+    });
+}
+
+namespace
+{
+// The sample distance, coarsened when it would put more than MaximumSamplesPerRay across the
+// volume's diagonal.
+double BoundedSampleDistance(vtkObject* self, vtkVolume* vol, double requested)
+{
+  double bounds[6];
+  vol->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  if (std::isfinite(diagonal) && diagonal / requested > MaximumSamplesPerRay)
+  {
+    const double coarser = diagonal / MaximumSamplesPerRay;
+    vtkWarningWithObjectMacro(self,
+      "sample distance " << requested << " gives more than " << MaximumSamplesPerRay
+                         << " samples per ray; using " << coarser);
+    return coarser;
+  }
+  return requested;
+}
+}
+
+vtkSmartPointer<vtkImageData> lumenRayCastMapper::RenderToImage(vtkRenderer* ren,
+  vtkVolume* vol,
+  int width,
+  int height)
+{
+  Frame frame;
+  const double sampleDistance = BoundedSampleDistance(this, vol, this->SampleDistance);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(width, height, 1);
+  image->AllocateScalars(VTK_FLOAT, 4);
+  float* rgba = static_cast<float*>(image->GetScalarPointer());
+  std::fill(rgba, rgba + 4 * static_cast<size_t>(width) * height, 0.f);
+  if (this->PrepareFrame(
+        ren, vol, width, height, static_cast<double>(width) / height, sampleDistance, frame))
+  {
+    this->CastRays(frame, rgba);
+  }
+  return image;
+}
+
+void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& impl = *this->Impl;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  int viewport[2], lowerLeft[2];
+  ren->GetTiledSizeAndOrigin(&viewport[0], &viewport[1], &lowerLeft[0], &lowerLeft[1]);
+  if (viewport[0] <= 0 || viewport[1] <= 0)
+  {
+    return;
+  }
+  int isd = this->ImageSampleDistance;
+  double sampleDistance = this->SampleDistance;
+  if (this->AutoAdjustSampleDistances && window &&
+    window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
+  {
+    isd = std::max(isd, this->InteractiveImageSampleDistance);
+    sampleDistance *= 2.0;
+  }
+  sampleDistance = BoundedSampleDistance(this, vol, sampleDistance);
+  const int width = (viewport[0] + isd - 1) / isd;
+  const int height = (viewport[1] + isd - 1) / isd;
+
+  Frame frame;
+  if (!this->PrepareFrame(
+        ren, vol, width, height, ren->GetTiledAspectRatio(), sampleDistance, frame))
+  {
+    return;
+  }
+
+  // Opaque geometry rendered before the volume bounds the rays: the nearest depth over each
+  // image pixel's footprint.
+  std::vector<float> windowDepth(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
+  if (window &&
+    window->GetZbufferData(lowerLeft[0],
+      lowerLeft[1],
+      lowerLeft[0] + viewport[0] - 1,
+      lowerLeft[1] + viewport[1] - 1,
+      windowDepth.data()) != 0)
+  {
+    std::fill(windowDepth.begin(), windowDepth.end(), 1.f);
+  }
+  impl.Depth.assign(static_cast<size_t>(width) * height, 1.f);
+  bool anyDepth = false;
+  for (int y = 0; y < viewport[1]; ++y)
+  {
+    for (int x = 0; x < viewport[0]; ++x)
+    {
+      const float z = windowDepth[static_cast<size_t>(y) * viewport[0] + x];
+      float& d = impl.Depth[static_cast<size_t>(y / isd) * width + x / isd];
+      d = std::min(d, z);
+      anyDepth = anyDepth || z < 1.f;
+    }
+  }
+  frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
+
+  std::vector<float> rgba(4 * static_cast<size_t>(width) * height);
+  this->CastRays(frame, rgba.data());
+
+  // Premultiplied RGBA8 in a power-of-two texture, drawn over the viewport in front of the
+  // geometry (the rays already stopped at it).
+  int memory[2] = { 1, 1 };
+  while (memory[0] < width)
+  {
+    memory[0] *= 2;
+  }
+  while (memory[1] < height)
+  {
+    memory[1] *= 2;
+  }
+  impl.Texture.assign(4 * static_cast<size_t>(memory[0]) * memory[1], 0);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const float* in = &rgba[4 * (static_cast<size_t>(y) * width + x)];
+      unsigned char* out = &impl.Texture[4 * (static_cast<size_t>(y) * memory[0] + x)];
+      for (int c = 0; c < 4; ++c)
+      {
+        out[c] = static_cast<unsigned char>(std::lround(std::clamp(in[c], 0.f, 1.f) * 255.f));
+      }
+    }
+  }
+  if (!impl.Display)
+  {
+    impl.Display =
+      vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
+    if (!impl.Display)
+    {
+      vtkErrorMacro("no OpenGL display helper (is RenderingVolumeOpenGL2 initialised?)");
+      return;
+    }
+    impl.Display->SetPreMultipliedColors(1);
+  }
+  int inUse[2] = { width, height };
+  int origin[2] = { 0, 0 };
+  impl.Display->RenderTexture(vol, ren, memory, inUse, inUse, origin, 1e-4f, impl.Texture.data());
+}
+
+void lumenRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Impl->Display)
+  {
+    this->Impl->Display->ReleaseGraphicsResources(window);
+  }
+}

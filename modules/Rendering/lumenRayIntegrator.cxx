@@ -1,0 +1,522 @@
+#include "lumenRayIntegrator.h"
+
+#include "lumenOpacityCorrection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+bool lumen::IntegrationSetup::NeedsGradient() const
+{
+  return this->Shade || this->Tables->UsesGradientOpacity() || this->Tables->IsoContour.Enabled;
+}
+
+namespace
+{
+using lumen::BlendMode;
+
+template<typename Real>
+struct RayWalker
+{
+  const lumen::IntegrationSetup& S;
+  const lumen::IndexRay<Real>& R;
+  const Real Step;
+  const Real UnitDistance;
+  const bool Gradient;
+
+  RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
+    : S(setup)
+    , R(ray)
+    , Step(static_cast<Real>(setup.SampleDistance))
+    , UnitDistance(static_cast<Real>(setup.Tables->GetUnitDistance()))
+    , Gradient(setup.NeedsGradient())
+  {
+  }
+
+  // The segment lattice: boundaries at Enter + (k − jitter)·Δs for k ≥ 1, clipped to the ray.
+  long long Segments() const
+  {
+    const Real length = this->R.Exit - this->R.Enter;
+    const Real first = (Real(1) - this->R.Jitter) * this->Step;
+    if (!(length > first))
+    {
+      return length > Real(0) ? 1 : 0;
+    }
+    return 1 + static_cast<long long>(std::ceil((length - first) / this->Step));
+  }
+
+  void Segment(long long k, Real& start, Real& end) const
+  {
+    start =
+      k == 0 ? this->R.Enter : this->R.Enter + (static_cast<Real>(k) - this->R.Jitter) * this->Step;
+    end = std::min(
+      this->R.Enter + (static_cast<Real>(k + 1) - this->R.Jitter) * this->Step, this->R.Exit);
+  }
+
+  void At(Real t, Real p[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = this->R.Origin[a] + t * this->R.Direction[a];
+    }
+  }
+
+  // The first segment whose midpoint lies beyond the block that holds p = ray(tp).
+  long long SkipBlock(Real tp, const Real p[3], const int block[3], long long k) const
+  {
+    const int b = lumen::EmptySpaceMap::BlockSize;
+    Real exit = std::numeric_limits<Real>::max();
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real d = this->R.Direction[a];
+      if (d > Real(0))
+      {
+        exit = std::min(exit, (static_cast<Real>(block[a] * b + b) - Real(0.5) - p[a]) / d);
+      }
+      else if (d < Real(0))
+      {
+        exit = std::min(exit, (static_cast<Real>(block[a] * b) - Real(0.5) - p[a]) / d);
+      }
+    }
+    const Real tExit = tp + std::max(exit, Real(0));
+    const Real next = std::ceil((tExit - this->R.Enter) / this->Step + this->R.Jitter - Real(0.5));
+    return std::max(k + 1, static_cast<long long>(next));
+  }
+
+  // World gradient and its magnitude at p.
+  void WorldGradient(const Real p[3], float value, Real g[3], Real& magnitude) const
+  {
+    Real gi[3];
+    this->S.Grid->IndexGradient(p, this->S.Interpolation, this->S.CentralDifferences, value, gi);
+    for (int r = 0; r < 3; ++r)
+    {
+      g[r] = static_cast<Real>(this->S.GradientToWorld[r][0]) * gi[0] +
+        static_cast<Real>(this->S.GradientToWorld[r][1]) * gi[1] +
+        static_cast<Real>(this->S.GradientToWorld[r][2]) * gi[2];
+    }
+    magnitude = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (!std::isfinite(magnitude))
+    {
+      g[0] = g[1] = g[2] = magnitude = Real(0);
+    }
+  }
+
+  // Blinn-Phong with the normal −∇f/|∇f|, facing the viewer when lighting is two-sided. Where
+  // |∇f| vanishes there is no normal: only the ambient term remains, as in VTK's mappers.
+  void Shade(Real rgb[3], const Real g[3], Real magnitude) const
+  {
+    const Real ka = static_cast<Real>(this->S.Ambient);
+    Real out[3] = { ka * rgb[0], ka * rgb[1], ka * rgb[2] };
+    if (magnitude > Real(1e-30))
+    {
+      Real n[3] = { -g[0] / magnitude, -g[1] / magnitude, -g[2] / magnitude };
+      const Real v[3] = { -this->R.ViewDir[0], -this->R.ViewDir[1], -this->R.ViewDir[2] };
+      if (this->S.TwoSidedLighting && n[0] * v[0] + n[1] * v[1] + n[2] * v[2] < Real(0))
+      {
+        n[0] = -n[0];
+        n[1] = -n[1];
+        n[2] = -n[2];
+      }
+      const Real kd = static_cast<Real>(this->S.Diffuse);
+      const Real ks = static_cast<Real>(this->S.Specular);
+      for (const auto& light : this->S.Lights)
+      {
+        const Real l[3] = { static_cast<Real>(light.Direction[0]),
+          static_cast<Real>(light.Direction[1]),
+          static_cast<Real>(light.Direction[2]) };
+        const Real ndl = std::max(Real(0), n[0] * l[0] + n[1] * l[1] + n[2] * l[2]);
+        Real h[3] = { l[0] + v[0], l[1] + v[1], l[2] + v[2] };
+        const Real hl = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        Real spec = 0;
+        if (hl > Real(1e-30) && ks > Real(0))
+        {
+          const Real ndh = std::max(Real(0), (n[0] * h[0] + n[1] * h[1] + n[2] * h[2]) / hl);
+          spec = ks * std::pow(ndh, static_cast<Real>(this->S.SpecularPower));
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          out[c] += kd * ndl * rgb[c] * static_cast<Real>(light.Diffuse[c]) +
+            spec * static_cast<Real>(light.Specular[c]);
+        }
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = std::clamp(out[c], Real(0), Real(1));
+    }
+  }
+
+  // Levoy's iso-contour opacity (the seed's formula), with |∇f| in value per mm and r in mm.
+  Real IsoContourOpacity(float value, Real magnitude) const
+  {
+    const auto& iso = this->S.Tables->IsoContour;
+    const Real difference = std::abs(static_cast<Real>(iso.Value) - static_cast<Real>(value));
+    const Real r = static_cast<Real>(iso.Radius);
+    if (magnitude <= Real(0))
+    {
+      return difference == Real(0) ? static_cast<Real>(iso.Opacity) : Real(0);
+    }
+    if (difference <= r * magnitude)
+    {
+      return static_cast<Real>(iso.Opacity) * (Real(1) - difference / (r * magnitude));
+    }
+    return Real(0);
+  }
+
+  // Classified, opacity-corrected and shaded sample of a segment of length `length`:
+  // premultiplied colour and opacity. Returns false for a transparent sample.
+  bool Classify(const Real p[3], Real length, Real rgb[3], Real& alpha) const
+  {
+    const auto& tables = *this->S.Tables;
+    const bool full = length == this->Step;
+    const Real ratio = length / this->UnitDistance;
+    const float value = this->S.Grid->Sample(p, this->S.Interpolation);
+    Real g[3] = { 0, 0, 0 };
+    Real magnitude = 0;
+    bool haveGradient = false;
+
+    if (this->S.PreClassification && this->S.Interpolation == lumen::SampleInterpolation::Linear)
+    {
+      if (!this->PreClassified(p, full, ratio, rgb, alpha))
+      {
+        return false;
+      }
+    }
+    else
+    {
+      Real a0;
+      if (tables.IsoContour.Enabled)
+      {
+        this->WorldGradient(p, value, g, magnitude);
+        haveGradient = true;
+        a0 = this->IsoContourOpacity(value, magnitude);
+      }
+      else
+      {
+        a0 = tables.Opacity(value);
+      }
+      if (!(a0 > Real(0)))
+      {
+        return false;
+      }
+      alpha = (full && !tables.IsoContour.Enabled)
+        ? static_cast<Real>(tables.CorrectedOpacity(value))
+        : lumen::CorrectOpacity(a0, ratio);
+      float c[3];
+      tables.Color(value, c);
+      rgb[0] = c[0];
+      rgb[1] = c[1];
+      rgb[2] = c[2];
+    }
+    if (this->Gradient)
+    {
+      if (!haveGradient)
+      {
+        this->WorldGradient(p, value, g, magnitude);
+      }
+      alpha *= static_cast<Real>(tables.GradientFactor(static_cast<float>(magnitude)));
+      if (this->S.Shade)
+      {
+        this->Shade(rgb, g, magnitude);
+      }
+    }
+    rgb[0] *= alpha;
+    rgb[1] *= alpha;
+    rgb[2] *= alpha;
+    return alpha > Real(0);
+  }
+
+  // Pre-classification: classify the eight voxels around p, then interpolate their
+  // premultiplied colours and opacities trilinearly. Returns the un-premultiplied colour.
+  bool PreClassified(const Real p[3], bool full, Real ratio, Real rgb[3], Real& alpha) const
+  {
+    const auto& grid = *this->S.Grid;
+    const auto& tables = *this->S.Tables;
+    int base[3];
+    Real f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(grid.Dims[a] - 1));
+      base[a] = std::min(static_cast<int>(x), std::max(grid.Dims[a] - 2, 0));
+      f[a] = x - static_cast<Real>(base[a]);
+    }
+    Real sum[4] = { 0, 0, 0, 0 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+      const Real w =
+        (di ? f[0] : Real(1) - f[0]) * (dj ? f[1] : Real(1) - f[1]) * (dk ? f[2] : Real(1) - f[2]);
+      if (w == Real(0))
+      {
+        continue;
+      }
+      const float v = grid.At(base[0] + di, base[1] + dj, base[2] + dk);
+      const Real a = full ? static_cast<Real>(tables.CorrectedOpacity(v))
+                          : lumen::CorrectOpacity(static_cast<Real>(tables.Opacity(v)), ratio);
+      if (a > Real(0))
+      {
+        float c[3];
+        tables.Color(v, c);
+        sum[0] += w * a * c[0];
+        sum[1] += w * a * c[1];
+        sum[2] += w * a * c[2];
+        sum[3] += w * a;
+      }
+    }
+    if (!(sum[3] > Real(0)))
+    {
+      return false;
+    }
+    alpha = sum[3];
+    rgb[0] = sum[0] / alpha;
+    rgb[1] = sum[1] / alpha;
+    rgb[2] = sum[2] / alpha;
+    return true;
+  }
+
+  bool Skippable(const Real p[3], int block[3]) const
+  {
+    return this->S.EmptySpace &&
+      !this->S.EmptySpace->IsVisible(this->S.EmptySpace->BlockOf(p, block));
+  }
+
+  void Composite(Real rgba[4]) const
+  {
+    const long long n = this->Segments();
+    const Real stop = static_cast<Real>(this->S.TerminationOpacity);
+    if (this->S.BackToFront)
+    {
+      for (long long k = n - 1; k >= 0; --k)
+      {
+        Real s, e, p[3], rgb[3], a;
+        this->Segment(k, s, e);
+        this->At(Real(0.5) * (s + e), p);
+        if (e > s && this->Classify(p, e - s, rgb, a))
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            rgba[c] = rgb[c] + (Real(1) - a) * rgba[c];
+          }
+          rgba[3] = a + (Real(1) - a) * rgba[3];
+        }
+      }
+      return;
+    }
+    for (long long k = 0; k < n;)
+    {
+      Real s, e, p[3], rgb[3], a;
+      this->Segment(k, s, e);
+      const Real t = Real(0.5) * (s + e);
+      this->At(t, p);
+      int block[3];
+      if (this->Skippable(p, block))
+      {
+        k = this->SkipBlock(t, p, block, k);
+        continue;
+      }
+      if (e > s && this->Classify(p, e - s, rgb, a))
+      {
+        const Real transparency = Real(1) - rgba[3];
+        rgba[0] += transparency * rgb[0];
+        rgba[1] += transparency * rgb[1];
+        rgba[2] += transparency * rgb[2];
+        rgba[3] += transparency * a;
+        if (rgba[3] >= stop)
+        {
+          break;
+        }
+      }
+      ++k;
+    }
+  }
+
+  void Additive(Real rgba[4]) const
+  {
+    const long long n = this->Segments();
+    for (long long k = 0; k < n;)
+    {
+      Real s, e, p[3], rgb[3], a;
+      this->Segment(k, s, e);
+      const Real t = Real(0.5) * (s + e);
+      this->At(t, p);
+      int block[3];
+      if (this->Skippable(p, block))
+      {
+        k = this->SkipBlock(t, p, block, k);
+        continue;
+      }
+      if (e > s && this->Classify(p, e - s, rgb, a))
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          rgba[c] += rgb[c];
+        }
+        rgba[3] += a;
+      }
+      ++k;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[c] = std::min(rgba[c], Real(1));
+    }
+  }
+
+  // Maximum, minimum or average of the values along the ray, classified afterwards.
+  void Projection(Real rgba[4]) const
+  {
+    const long long n = this->Segments();
+    const BlendMode mode = this->S.Blend;
+    Real best = mode == BlendMode::MinimumIntensity ? std::numeric_limits<Real>::max()
+                                                    : std::numeric_limits<Real>::lowest();
+    Real sum = 0, weight = 0;
+    bool any = false;
+    for (long long k = 0; k < n; ++k)
+    {
+      Real s, e, p[3];
+      this->Segment(k, s, e);
+      if (!(e > s))
+      {
+        continue;
+      }
+      this->At(Real(0.5) * (s + e), p);
+      const Real v = this->S.Grid->Sample(p, this->S.Interpolation);
+      any = true;
+      if (mode == BlendMode::MaximumIntensity)
+      {
+        best = std::max(best, v);
+      }
+      else if (mode == BlendMode::MinimumIntensity)
+      {
+        best = std::min(best, v);
+      }
+      else
+      {
+        sum += v * (e - s);
+        weight += e - s;
+      }
+    }
+    if (!any)
+    {
+      return;
+    }
+    const float value =
+      static_cast<float>(mode == BlendMode::AverageIntensity ? sum / weight : best);
+    float c[3];
+    this->S.Tables->Color(value, c);
+    const Real a = this->S.Tables->Opacity(value);
+    rgba[0] = a * c[0];
+    rgba[1] = a * c[1];
+    rgba[2] = a * c[2];
+    rgba[3] = a;
+  }
+
+  void IsoSurface(Real rgba[4]) const
+  {
+    const long long n = this->Segments();
+    const Real iso = static_cast<Real>(this->S.IsoValue);
+    Real previousT = 0, previous = 0;
+    bool havePrevious = false;
+    for (long long k = 0; k < n;)
+    {
+      Real s, e, p[3];
+      this->Segment(k, s, e);
+      const Real t = Real(0.5) * (s + e);
+      this->At(t, p);
+      int block[3];
+      if (this->Skippable(p, block))
+      {
+        k = this->SkipBlock(t, p, block, k);
+        continue;
+      }
+      const Real v = this->S.Grid->Sample(p, this->S.Interpolation);
+      if (havePrevious && (previous - iso) * (v - iso) <= Real(0) && previous != v)
+      {
+        this->Hit(previousT, previous, t, rgba);
+        return;
+      }
+      previousT = t;
+      previous = v;
+      havePrevious = true;
+      ++k;
+    }
+  }
+
+  // Bisection between two samples that straddle the iso-value, to 1/100 voxel, then the shaded
+  // surface colour of the transfer function at the iso-value.
+  void Hit(Real t0, Real v0, Real t1, Real rgba[4]) const
+  {
+    const Real iso = static_cast<Real>(this->S.IsoValue);
+    const Real speed = std::sqrt(this->R.Direction[0] * this->R.Direction[0] +
+      this->R.Direction[1] * this->R.Direction[1] + this->R.Direction[2] * this->R.Direction[2]);
+    Real p[3];
+    for (int i = 0; i < 60 && (t1 - t0) * speed > Real(0.01); ++i)
+    {
+      const Real tm = Real(0.5) * (t0 + t1);
+      this->At(tm, p);
+      const Real vm = this->S.Grid->Sample(p, this->S.Interpolation);
+      if ((v0 - iso) * (vm - iso) <= Real(0))
+      {
+        t1 = tm;
+      }
+      else
+      {
+        t0 = tm;
+        v0 = vm;
+      }
+    }
+    this->At(Real(0.5) * (t0 + t1), p);
+    const auto& tables = *this->S.Tables;
+    float c[3];
+    tables.Color(this->S.IsoValue, c);
+    Real rgb[3] = { c[0], c[1], c[2] };
+    const Real a = tables.Opacity(this->S.IsoValue);
+    if (this->S.Shade)
+    {
+      Real g[3], magnitude;
+      this->WorldGradient(p, this->S.Grid->Sample(p, this->S.Interpolation), g, magnitude);
+      this->Shade(rgb, g, magnitude);
+    }
+    rgba[0] = a * rgb[0];
+    rgba[1] = a * rgb[1];
+    rgba[2] = a * rgb[2];
+    rgba[3] = a;
+  }
+};
+}
+
+template<typename Real>
+void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
+{
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = Real(0);
+  if (!(ray.Exit > ray.Enter) || !(setup.SampleDistance > 0.0))
+  {
+    return;
+  }
+  const RayWalker<Real> walker(setup, ray);
+  switch (setup.Blend)
+  {
+    case BlendMode::Composite:
+      walker.Composite(rgba);
+      break;
+    case BlendMode::Additive:
+      walker.Additive(rgba);
+      break;
+    case BlendMode::MaximumIntensity:
+    case BlendMode::MinimumIntensity:
+    case BlendMode::AverageIntensity:
+      walker.Projection(rgba);
+      break;
+    case BlendMode::IsoSurface:
+      walker.IsoSurface(rgba);
+      break;
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    rgba[c] = std::isfinite(rgba[c]) ? std::clamp(rgba[c], Real(0), Real(1)) : Real(0);
+  }
+}
+
+template void lumen::IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
+template void lumen::IntegrateRay<double>(const IntegrationSetup&,
+  const IndexRay<double>&,
+  double[4]);

@@ -1,0 +1,81 @@
+#ifndef lumenRayIntegrator_h
+#define lumenRayIntegrator_h
+
+#include "lumenClassifier.h"
+#include "lumenEmptySpaceMap.h"
+#include "lumenPreset.h"
+#include "lumenVolumeGrid.h"
+
+#include <vector>
+
+namespace lumen
+{
+/** A light as the shading sees it: the direction towards it and its coloured intensities. */
+struct ShadingLight
+{
+  double Direction[3];
+  double Diffuse[3];
+  double Specular[3];
+};
+
+/**
+ * Everything the shared integration core needs for one frame. The mappers fill it; the
+ * integrator only reads it, from many threads at once.
+ */
+struct IntegrationSetup
+{
+  const VolumeGrid* Grid = nullptr;
+  const Classifier* Tables = nullptr;
+  const EmptySpaceMap* EmptySpace = nullptr; // nullptr: no skipping
+  BlendMode Blend = BlendMode::Composite;
+  SampleInterpolation Interpolation = SampleInterpolation::Linear;
+  bool PreClassification = false;
+  bool CentralDifferences = true;
+  bool BackToFront = false;
+  bool Shade = false;
+  double SampleDistance = 1.0;     // world units (mm) along the ray
+  double TerminationOpacity = 1.0; // front-to-back stops once the ray's opacity reaches it
+  float IsoValue = 0.f;
+  double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
+  bool TwoSidedLighting = true;
+  std::vector<ShadingLight> Lights;
+  /** World gradient = GradientToWorld · (index-space gradient); the inverse transpose of the
+   * index-to-world Jacobian. */
+  double GradientToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+
+  /** Whether any sample needs a gradient (shading, gradient opacity, Levoy's contours). */
+  bool NeedsGradient() const;
+};
+
+/** One ray: origin and direction in index space per world unit of t, and the [t0, t1] to cover. */
+template<typename Real>
+struct IndexRay
+{
+  Real Origin[3];
+  Real Direction[3];
+  Real Enter;
+  Real Exit;
+  Real Jitter;     // in [0, 1): offset of the sample lattice, in sample distances
+  Real ViewDir[3]; // world direction from the eye along the ray (unit length)
+};
+
+/**
+ * Evaluates the volume rendering integral along one ray (the seed's discretisation): segments
+ * of length Δs (the last one shorter), each sampled at its midpoint, classified, opacity-corrected
+ * for its own length, shaded, and composited front to back,
+ *   C' = C' + (1 − A')·Cᵢ,  A' = A' + (1 − A')·αᵢ,
+ * or back to front, C' = Cᵢ + (1 − αᵢ)·C', for checking. The other blend modes project the
+ * sample values (maximum, minimum, average) and classify the result, add the emission of every
+ * sample (additive), or stop at the first crossing of the iso-value, refined by bisection to
+ * 1/100 voxel and shaded as a surface. Returns premultiplied RGBA in [0, 1].
+ */
+template<typename Real>
+void IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4]);
+
+extern template void IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
+extern template void IntegrateRay<double>(const IntegrationSetup&,
+  const IndexRay<double>&,
+  double[4]);
+}
+
+#endif

@@ -1,0 +1,143 @@
+#ifndef lumenVolumeGrid_h
+#define lumenVolumeGrid_h
+
+#include <vtkType.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lumen
+{
+enum class SampleInterpolation
+{
+  Nearest,
+  Linear,
+  CatmullRom
+};
+
+/**
+ * The sampling part of the shared integration core: a scalar volume as float voxels, sampled at
+ * continuous index positions (voxel centres at integers) by nearest neighbour, trilinear, or
+ * tricubic Catmull-Rom interpolation. Catmull-Rom interpolates (it passes through the voxel
+ * values, unlike the smoothing cubic B-spline), which keeps measured values true at the voxels at
+ * the cost of small overshoots next to steps. Positions outside the grid are clamped to its edge.
+ * Gradients are finite differences of the interpolated field one voxel apart: central,
+ * (f(p+e) − f(p−e))/2, or forward, f(p+e) − f(p), per index step.
+ */
+struct VolumeGrid
+{
+  const float* Data = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  vtkIdType Stride[3] = { 0, 0, 0 };
+
+  inline float At(int i, int j, int k) const
+  {
+    i = std::clamp(i, 0, this->Dims[0] - 1);
+    j = std::clamp(j, 0, this->Dims[1] - 1);
+    k = std::clamp(k, 0, this->Dims[2] - 1);
+    return this->Data[i * this->Stride[0] + j * this->Stride[1] + k * this->Stride[2]];
+  }
+
+  template<typename Real>
+  inline float Sample(const Real p[3], SampleInterpolation mode) const
+  {
+    switch (mode)
+    {
+      case SampleInterpolation::Nearest:
+        return this->At(static_cast<int>(std::floor(p[0] + Real(0.5))),
+          static_cast<int>(std::floor(p[1] + Real(0.5))),
+          static_cast<int>(std::floor(p[2] + Real(0.5))));
+      case SampleInterpolation::Linear:
+        return this->Trilinear(p);
+      case SampleInterpolation::CatmullRom:
+        return this->Cubic(p);
+    }
+    return 0.f;
+  }
+
+  template<typename Real>
+  inline float Trilinear(const Real p[3]) const
+  {
+    int base[3];
+    Real f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
+      base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
+      f[a] = x - static_cast<Real>(base[a]);
+    }
+    const int i1 = std::min(base[0] + 1, this->Dims[0] - 1) - base[0];
+    const int j1 = std::min(base[1] + 1, this->Dims[1] - 1) - base[1];
+    const int k1 = std::min(base[2] + 1, this->Dims[2] - 1) - base[2];
+    const float* c = this->Data + base[0] * this->Stride[0] + base[1] * this->Stride[1] +
+      base[2] * this->Stride[2];
+    const vtkIdType di = i1 * this->Stride[0], dj = j1 * this->Stride[1], dk = k1 * this->Stride[2];
+    const Real c00 = c[0] + f[0] * (c[di] - c[0]);
+    const Real c10 = c[dj] + f[0] * (c[dj + di] - c[dj]);
+    const Real c01 = c[dk] + f[0] * (c[dk + di] - c[dk]);
+    const Real c11 = c[dk + dj] + f[0] * (c[dk + dj + di] - c[dk + dj]);
+    const Real c0 = c00 + f[1] * (c10 - c00);
+    const Real c1 = c01 + f[1] * (c11 - c01);
+    return static_cast<float>(c0 + f[2] * (c1 - c0));
+  }
+
+  template<typename Real>
+  inline float Cubic(const Real p[3]) const
+  {
+    int base[3];
+    Real w[3][4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
+      base[a] = static_cast<int>(std::floor(x));
+      const Real t = x - static_cast<Real>(base[a]);
+      const Real t2 = t * t, t3 = t2 * t;
+      w[a][0] = Real(0.5) * (-t3 + Real(2) * t2 - t);
+      w[a][1] = Real(0.5) * (Real(3) * t3 - Real(5) * t2 + Real(2));
+      w[a][2] = Real(0.5) * (Real(-3) * t3 + Real(4) * t2 + t);
+      w[a][3] = Real(0.5) * (t3 - t2);
+    }
+    Real sum = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        Real row = 0;
+        for (int i = 0; i < 4; ++i)
+        {
+          row += w[0][i] * this->At(base[0] - 1 + i, base[1] - 1 + j, base[2] - 1 + k);
+        }
+        sum += w[1][j] * w[2][k] * row;
+      }
+    }
+    return static_cast<float>(sum);
+  }
+
+  /** Gradient per index step at p; `center` is the already sampled f(p) (forward differences). */
+  template<typename Real>
+  inline void IndexGradient(const Real p[3],
+    SampleInterpolation mode,
+    bool central,
+    float center,
+    Real g[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      Real q[3] = { p[0], p[1], p[2] };
+      q[a] += Real(1);
+      const Real ahead = this->Sample(q, mode);
+      if (central)
+      {
+        q[a] -= Real(2);
+        g[a] = Real(0.5) * (ahead - static_cast<Real>(this->Sample(q, mode)));
+      }
+      else
+      {
+        g[a] = ahead - static_cast<Real>(center);
+      }
+    }
+  }
+};
+}
+
+#endif
