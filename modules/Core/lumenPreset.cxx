@@ -206,7 +206,8 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
     "specular",
     "specular_power",
     "interpolation",
-    "blend" };
+    "blend",
+    "iso_contour" };
   for (const auto& key : root.getMemberNames())
   {
     if (!known.count(key))
@@ -304,6 +305,31 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
       preset.TransferFunction2D.push_back(
         { value[0], value[1], gradient[0], gradient[1], color[0], color[1], color[2], alpha });
     }
+  }
+  if (root.isMember("iso_contour"))
+  {
+    const Json::Value& c = root["iso_contour"];
+    if (!c.isObject())
+    {
+      p.Fail("iso_contour", "expected an object with value, opacity and radius");
+    }
+    for (const auto& key : c.getMemberNames())
+    {
+      if (key != "value" && key != "opacity" && key != "radius")
+      {
+        p.Fail("iso_contour.'" + key + "'", "unknown key");
+      }
+    }
+    for (const char* key : { "value", "opacity", "radius" })
+    {
+      if (!c.isMember(key))
+      {
+        p.Fail(std::string("iso_contour.") + key, "missing");
+      }
+    }
+    preset.IsoContour = lumen::IsoContourSettings{ p.Number(c["value"], "iso_contour.value", -1e300, 1e300),
+      p.Number(c["opacity"], "iso_contour.opacity", 0.0, 1.0),
+      p.Number(c["radius"], "iso_contour.radius", 1e-9, 1e9) };
   }
   if (root.isMember("scalar_opacity_unit_distance"))
   {
@@ -418,6 +444,12 @@ std::string lumen::WritePreset(const Preset& preset)
       region["opacity"] = r.Alpha;
       regions.append(region);
     }
+  }
+  if (preset.IsoContour)
+  {
+    root["iso_contour"]["value"] = preset.IsoContour->Value;
+    root["iso_contour"]["opacity"] = preset.IsoContour->Opacity;
+    root["iso_contour"]["radius"] = preset.IsoContour->Radius;
   }
   root["scalar_opacity_unit_distance"] = preset.ScalarOpacityUnitDistance;
   root["shade"] = preset.Shade;

@@ -53,6 +53,14 @@ struct TransferFunction2DRegion
   double R, G, B, Alpha;
 };
 
+/** Levoy's iso-value contour opacity: α_v at the iso-value f_v, falling off over r·|∇f|. */
+struct IsoContourSettings
+{
+  double Value;   // f_v
+  double Opacity; // α_v in [0, 1]
+  double Radius;  // r in mm (the transition's thickness at unit gradient)
+};
+
 /**
  * A transfer function with its shading: the preset format of ARCHITECTURE.md.
  *
@@ -68,6 +76,7 @@ struct Preset
   std::vector<OpacityPoint> Opacity;
   std::vector<OpacityPoint> GradientOpacity; // empty: no gradient-magnitude modulation
   std::vector<TransferFunction2DRegion> TransferFunction2D; // empty: 1D classification
+  std::optional<IsoContourSettings> IsoContour;                    // replaces the scalar opacity
   double ScalarOpacityUnitDistance = 1.0;
   bool Shade = false;
   double Ambient = 0.1;

@@ -82,6 +82,11 @@ Overrides of the preset
   --classification MODE   pre or post
   --shade | --no-shade    shading on or off
   --gradient MODE         central or forward
+Lumen extensions (refused by mappers that lack them)
+  --image-sample-distance N  one ray per NxN pixels, upsampled (1..16)
+  --jitter                deterministic per-pixel offset of the ray start, against wood grain
+  --early-termination A   front-to-back compositing stops at opacity A (0.5..1)
+  --back-to-front         composite back to front instead of front to back (to verify)
 Camera (applied to VTK's default camera after ResetCamera)
   --azimuth DEG --elevation DEG --zoom F
   --parallel              parallel projection
@@ -268,6 +273,22 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
       {
         s.Background[c] = ParseInRange("--background", parts[c], 0.0, 1.0);
       }
+    }
+    else if (option == "--image-sample-distance")
+    {
+      s.ImageSampleDistance = ParseInteger("--image-sample-distance", value(), 1, 16);
+    }
+    else if (option == "--jitter")
+    {
+      s.Jitter = true;
+    }
+    else if (option == "--early-termination")
+    {
+      s.EarlyTermination = ParseInRange("--early-termination", value(), 0.5, 1.0);
+    }
+    else if (option == "--back-to-front")
+    {
+      s.BackToFront = true;
     }
     else if (option == "--frames")
     {

@@ -46,6 +46,10 @@ struct RenderSettings
   std::optional<GradientMode> Gradient;
   CameraSpec Camera;
   std::array<double, 3> Background{ { 0.0, 0.0, 0.0 } };
+  std::optional<int> ImageSampleDistance;    // pixels per ray along each axis, 1..16
+  bool Jitter = false;                       // per-pixel offset of the ray start
+  std::optional<double> EarlyTermination;    // front-to-back stops at this opacity, 0.5..1
+  bool BackToFront = false;                  // composite back to front (to verify)
   int Frames = 0;           // > 0: a turntable of that many frames, timed
   bool Interactive = false; // the mapper may coarsen sampling while the camera moves
   std::string Output;       // PNG path

@@ -88,9 +88,33 @@ void lumen::RenderingMethodRegistry::Validate(const RenderingMethod& method,
   {
     fail("2D transfer functions (preset " + effective.Name + ")");
   }
+  if (effective.IsoContour && !c.IsoContourOpacity)
+  {
+    fail("iso-contour opacity (preset " + effective.Name + ")");
+  }
   if (settings.SampleDistance && !c.SampleDistance)
   {
     fail("--sample-distance");
+  }
+  if (settings.ImageSampleDistance && !c.ImageSampleDistance)
+  {
+    fail("--image-sample-distance");
+  }
+  if (settings.Jitter && !c.Jitter)
+  {
+    fail("--jitter");
+  }
+  if (settings.EarlyTermination && !c.EarlyTermination)
+  {
+    fail("--early-termination");
+  }
+  if (settings.BackToFront && !c.BackToFront)
+  {
+    fail("--back-to-front");
+  }
+  if (settings.BackToFront && blend != BlendMode::Composite)
+  {
+    throw lumen::Error("--back-to-front applies to --blend composite only");
   }
   if (blend == BlendMode::IsoSurface && !settings.IsoValue)
   {

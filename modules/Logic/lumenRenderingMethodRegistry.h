@@ -25,7 +25,12 @@ struct RenderingCapabilities
   bool Shading = true;
   bool GradientOpacity = true;
   bool TransferFunction2D = false;
+  bool IsoContourOpacity = false; // Levoy's gradient-based iso-contour opacity
   bool SampleDistance = true;
+  bool ImageSampleDistance = false;
+  bool Jitter = false;
+  bool EarlyTermination = false; // a configurable early-ray-termination opacity
+  bool BackToFront = false;
 };
 
 /** One way to render a volume, found by name by the CLI, the GUI, the tests and the benchmark. */

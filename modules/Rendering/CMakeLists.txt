@@ -4,6 +4,7 @@ lumen_add_module(Rendering
     lumenEmptySpaceMap.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
+    lumenVolumeGrid.cxx
   PUBLIC_LINK
     lumen::Core VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK

@@ -7,8 +7,14 @@
 #include <algorithm>
 #include <limits>
 
-void lumen::EmptySpaceMap::Build(const VolumeGrid& grid)
+void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
 {
+  this->Apron = apron;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Dims[a] = grid.Dims[a];
+    this->Coarse[a] = (grid.Dims[a] + BlockSize * CoarseFactor - 1) / (BlockSize * CoarseFactor);
+  }
   for (int a = 0; a < 3; ++a)
   {
     this->Blocks[a] = (grid.Dims[a] + BlockSize - 1) / BlockSize;
@@ -17,6 +23,8 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid)
   this->Min.assign(count, std::numeric_limits<float>::max());
   this->Max.assign(count, std::numeric_limits<float>::lowest());
   this->Visible.assign(count, 1);
+  this->CoarseVisible.assign(
+    static_cast<size_t>(this->Coarse[0]) * this->Coarse[1] * this->Coarse[2], 1);
   vtkSMPTools::For(0,
     this->Blocks[2],
     [&](vtkIdType kb0, vtkIdType kb1)
@@ -27,22 +35,22 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid)
         {
           for (int ib = 0; ib < this->Blocks[0]; ++ib)
           {
-            const int lo[3] = { ib * BlockSize - Apron,
-              jb * BlockSize - Apron,
-              static_cast<int>(kb) * BlockSize - Apron };
+          const int lo[3] = { ib * BlockSize - apron,
+              jb * BlockSize - apron,
+              static_cast<int>(kb) * BlockSize - apron };
             float mn = std::numeric_limits<float>::max();
             float mx = std::numeric_limits<float>::lowest();
             for (int k = std::max(lo[2], 0);
-                 k <= std::min(lo[2] + BlockSize + 2 * Apron, grid.Dims[2] - 1);
+                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1);
                  ++k)
             {
               for (int j = std::max(lo[1], 0);
-                   j <= std::min(lo[1] + BlockSize + 2 * Apron, grid.Dims[1] - 1);
+                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1);
                    ++j)
               {
                 const float* row = grid.Data + j * grid.Stride[1] + k * grid.Stride[2];
                 for (int i = std::max(lo[0], 0);
-                     i <= std::min(lo[0] + BlockSize + 2 * Apron, grid.Dims[0] - 1);
+                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1);
                      ++i)
                 {
                   mn = std::min(mn, row[i]);
@@ -65,6 +73,28 @@ void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
   {
     this->Visible[i] = classifier.AnyVisible(this->Min[i], this->Max[i]) ? 1 : 0;
   }
+  this->UpdateCoarse();
+}
+
+void lumen::EmptySpaceMap::UpdateCoarse()
+{
+  std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 0);
+  for (int k = 0; k < this->Blocks[2]; ++k)
+  {
+    for (int j = 0; j < this->Blocks[1]; ++j)
+    {
+      for (int i = 0; i < this->Blocks[0]; ++i)
+      {
+        if (this->Visible[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i])
+        {
+          this->CoarseVisible[(static_cast<size_t>(k / CoarseFactor) * this->Coarse[1] +
+                                j / CoarseFactor) *
+              this->Coarse[0] +
+            i / CoarseFactor] = 1;
+        }
+      }
+    }
+  }
 }
 
 void lumen::EmptySpaceMap::ClassifyContaining(float value)
@@ -73,9 +103,11 @@ void lumen::EmptySpaceMap::ClassifyContaining(float value)
   {
     this->Visible[i] = (this->Min[i] <= value && value <= this->Max[i]) ? 1 : 0;
   }
+  this->UpdateCoarse();
 }
 
 void lumen::EmptySpaceMap::MarkAllVisible()
 {
   std::fill(this->Visible.begin(), this->Visible.end(), 1);
+  std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 1);
 }

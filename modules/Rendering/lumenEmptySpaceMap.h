@@ -10,43 +10,72 @@ namespace lumen
 class Classifier;
 
 /**
- * Min-max blocks over the volume for empty-space skipping. Each block of BlockSize³ voxels keeps
- * the range of the voxels it and an apron of Apron voxels around it hold, which covers every
- * voxel that trilinear or Catmull-Rom interpolation and the gradient stencil read from inside the
- * block. Classify marks a block visible when the transfer function gives any of its values
- * non-zero opacity, so skipping a block leaves the image exactly as it is.
- * Ranges are rebuilt when the data change (Build), the flags when the transfer function does.
+ * Min-max blocks over the volume for empty-space skipping. A block holds the samples whose
+ * nearest voxel lies in its BlockSize³ voxels, and keeps the range of those voxels and of an
+ * apron around them wide enough for every voxel the interpolation stencil reads (1 for nearest
+ * and trilinear, 3 for Catmull-Rom with on-the-fly gradients). Classify marks a block visible
+ * when the transfer function gives any value in its range non-zero opacity, so skipping a block
+ * leaves the image exactly as it is. Ranges are rebuilt when the data or the apron change
+ * (Build), the flags when the transfer function does.
  */
 class EmptySpaceMap
 {
 public:
   static constexpr int BlockSize = 8;
-  static constexpr int Apron = 3;
 
-  void Build(const VolumeGrid& grid);
+  void Build(const VolumeGrid& grid, int apron);
+  int GetApron() const { return this->Apron; }
   void Classify(const Classifier& classifier);
   /** Marks the blocks whose range holds `value` (isosurface search). */
   void ClassifyContaining(float value);
   /** Marks every block visible (no skipping). */
   void MarkAllVisible();
 
-  /** The block holding index position p (clamped). */
-  template<typename Real>
-  inline int BlockOf(const Real p[3], int block[3]) const
+  /** Blocks of CoarseFactor³ fine blocks: one test skips a whole empty region. */
+  static constexpr int CoarseFactor = 4;
+
+  /**
+   * For a sample at index position p: 0 when its block is visible; else the edge length in
+   * voxels of the largest empty block holding it (coarse first, then fine), with that block's
+   * coordinates in units of its edge length.
+   */
+  template <typename Real>
+  inline int EmptyBlock(const Real p[3], int block[3]) const
   {
+    int n[3];
     for (int a = 0; a < 3; ++a)
     {
-      int b = static_cast<int>(std::floor(p[a] + Real(0.5))) / BlockSize;
-      block[a] = b < 0 ? 0 : (b >= this->Blocks[a] ? this->Blocks[a] - 1 : b);
+      const int v = static_cast<int>(std::floor(p[a] + Real(0.5)));
+      n[a] = v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v);
     }
-    return (block[2] * this->Blocks[1] + block[1]) * this->Blocks[0] + block[0];
+    constexpr int coarse = BlockSize * CoarseFactor;
+    const int c[3] = { n[0] / coarse, n[1] / coarse, n[2] / coarse };
+    if (!this->CoarseVisible[(c[2] * this->Coarse[1] + c[1]) * this->Coarse[0] + c[0]])
+    {
+      block[0] = c[0];
+      block[1] = c[1];
+      block[2] = c[2];
+      return coarse;
+    }
+    const int f[3] = { n[0] / BlockSize, n[1] / BlockSize, n[2] / BlockSize };
+    if (!this->Visible[(f[2] * this->Blocks[1] + f[1]) * this->Blocks[0] + f[0]])
+    {
+      block[0] = f[0];
+      block[1] = f[1];
+      block[2] = f[2];
+      return BlockSize;
+    }
+    return 0;
   }
 
-  bool IsVisible(int index) const { return this->Visible[index] != 0; }
-  int GetBlocks(int axis) const { return this->Blocks[axis]; }
-
 private:
+  void UpdateCoarse();
+
+  int Apron = -1;
+  int Dims[3] = { 0, 0, 0 };
   int Blocks[3] = { 0, 0, 0 };
+  int Coarse[3] = { 0, 0, 0 };
+  std::vector<unsigned char> CoarseVisible;
   std::vector<float> Min;
   std::vector<float> Max;
   std::vector<unsigned char> Visible;

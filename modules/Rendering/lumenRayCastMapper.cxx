@@ -94,6 +94,10 @@ struct lumenRayCastMapper::Internals
   lumen::IsoContourOpacity IsoContour;
   vtkTimeStamp IsoContourTime;
 
+  std::vector<float> Gradients;
+  vtkMTimeType GradientTime = 0;
+  int GradientMode = -1;
+
   lumen::EmptySpaceMap EmptySpace;
   vtkMTimeType EmptySpaceDataTime = 0;
   vtkMTimeType EmptySpaceClassTime = 0;
@@ -392,9 +396,10 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
     blend == lumen::BlendMode::Additive || blend == lumen::BlendMode::IsoSurface;
   if (this->EmptySpaceSkipping && skippable && !impl.IsoContour.Enabled)
   {
-    if (impl.EmptySpaceDataTime != impl.VoxelTime)
+    const int apron = this->CubicInterpolation ? 3 : 1;
+    if (impl.EmptySpaceDataTime != impl.VoxelTime || impl.EmptySpace.GetApron() != apron)
     {
-      impl.EmptySpace.Build(impl.Grid);
+      impl.EmptySpace.Build(impl.Grid, apron);
       impl.EmptySpaceDataTime = impl.VoxelTime;
       impl.EmptySpaceMode = -1;
     }
@@ -535,6 +540,20 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
   setup.Specular = property->GetSpecular();
   setup.SpecularPower = property->GetSpecularPower();
   setup.TwoSidedLighting = ren->GetTwoSidedLighting() != 0;
+
+  // Lattice gradients, kept while the data and the difference scheme stay, when a gradient is
+  // needed and the interpolation is one they reproduce exactly (nearest, trilinear).
+  impl.Grid.Gradient = nullptr;
+  if (setup.NeedsGradient() && !this->CubicInterpolation)
+  {
+    if (impl.GradientTime != impl.VoxelTime || impl.GradientMode != this->GradientMode)
+    {
+      lumen::ComputeLatticeGradients(impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
+      impl.GradientTime = impl.VoxelTime;
+      impl.GradientMode = this->GradientMode;
+    }
+    impl.Grid.Gradient = impl.Gradients.data();
+  }
 
   frame.Width = width;
   frame.Height = height;

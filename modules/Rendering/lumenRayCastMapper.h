@@ -33,6 +33,10 @@ class vtkImageData;
  * from the property (Cubic overrides it), post-classification, central differences, front to back,
  * single precision, empty-space skipping on.
  *
+ * Memory: the volume is kept as float voxels (4 bytes each), plus lattice gradients (12 bytes per
+ * voxel) while shading, gradient opacity or Levoy's opacity need them with nearest or trilinear
+ * interpolation; they are computed once per data change, not per frame.
+ *
  * Limits: one-component point scalars of any type (converted once to float; NaN voxels read as
  * the lowest finite value, ±Inf as the extreme finite values); at most 1e6 samples per ray (a
  * finer step is coarsened with a warning); pre-classification needs nearest or linear

@@ -21,16 +21,24 @@ struct RayWalker
   const lumen::IntegrationSetup& S;
   const lumen::IndexRay<Real>& R;
   const Real Step;
+  const Real InverseStep;
   const Real UnitDistance;
   const bool Gradient;
+  Real InverseDirection[3];
 
   RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
     : S(setup)
     , R(ray)
     , Step(static_cast<Real>(setup.SampleDistance))
+    , InverseStep(Real(1) / static_cast<Real>(setup.SampleDistance))
     , UnitDistance(static_cast<Real>(setup.Tables->GetUnitDistance()))
     , Gradient(setup.NeedsGradient())
   {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->InverseDirection[a] =
+        ray.Direction[a] != Real(0) ? Real(1) / ray.Direction[a] : Real(0);
+    }
   }
 
   // The segment lattice: boundaries at Enter + (k − jitter)·Δs for k ≥ 1, clipped to the ray.
@@ -61,26 +69,24 @@ struct RayWalker
     }
   }
 
-  // The first segment whose midpoint lies beyond the block that holds p = ray(tp).
-  long long SkipBlock(Real tp, const Real p[3], const int block[3], long long k) const
+  // The first segment whose midpoint lies beyond the empty block (edge `size` voxels, at
+  // `block` in units of size) that holds the current sample. Blocks hold the samples whose nearest
+  // voxel they contain: index positions [b·size − ½, (b + 1)·size − ½).
+  long long SkipBlock(int size, const int block[3], long long k) const
   {
-    const int b = lumen::EmptySpaceMap::BlockSize;
     Real exit = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a)
     {
-      const Real d = this->R.Direction[a];
-      if (d > Real(0))
+      if (this->InverseDirection[a] != Real(0))
       {
-        exit = std::min(exit, (static_cast<Real>(block[a] * b + b) - Real(0.5) - p[a]) / d);
-      }
-      else if (d < Real(0))
-      {
-        exit = std::min(exit, (static_cast<Real>(block[a] * b) - Real(0.5) - p[a]) / d);
+        const int edge = this->R.Direction[a] > Real(0) ? block[a] + 1 : block[a];
+        const Real boundary = static_cast<Real>(edge * size) - Real(0.5);
+        exit = std::min(exit, (boundary - this->R.Origin[a]) * this->InverseDirection[a]);
       }
     }
-    const Real tExit = tp + std::max(exit, Real(0));
-    const Real next = std::ceil((tExit - this->R.Enter) / this->Step + this->R.Jitter - Real(0.5));
-    return std::max(k + 1, static_cast<long long>(next));
+    const Real next =
+      std::ceil((exit - this->R.Enter) * this->InverseStep + this->R.Jitter - Real(0.5));
+    return next > static_cast<Real>(k + 1) ? static_cast<long long>(next) : k + 1;
   }
 
   // World gradient and its magnitude at p.
@@ -168,7 +174,8 @@ struct RayWalker
   bool Classify(const Real p[3], Real length, Real rgb[3], Real& alpha) const
   {
     const auto& tables = *this->S.Tables;
-    const bool full = length == this->Step;
+    // Segments of the lattice are Δs long up to rounding; those use the table corrected for Δs.
+    const bool full = std::abs(length - this->Step) <= Real(1e-4) * this->Step;
     const Real ratio = length / this->UnitDistance;
     const float value = this->S.Grid->Sample(p, this->S.Interpolation);
     Real g[3] = { 0, 0, 0 };
@@ -274,10 +281,10 @@ struct RayWalker
     return true;
   }
 
-  bool Skippable(const Real p[3], int block[3]) const
+  // 0 when the sample at p may be visible, else the edge of the empty block holding it.
+  int EmptyBlock(const Real p[3], int block[3]) const
   {
-    return this->S.EmptySpace &&
-      !this->S.EmptySpace->IsVisible(this->S.EmptySpace->BlockOf(p, block));
+    return this->S.EmptySpace ? this->S.EmptySpace->EmptyBlock(p, block) : 0;
   }
 
   void Composite(Real rgba[4]) const
@@ -309,9 +316,9 @@ struct RayWalker
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       int block[3];
-      if (this->Skippable(p, block))
+      if (const int size = this->EmptyBlock(p, block))
       {
-        k = this->SkipBlock(t, p, block, k);
+        k = this->SkipBlock(size, block, k);
         continue;
       }
       if (e > s && this->Classify(p, e - s, rgb, a))
@@ -340,9 +347,9 @@ struct RayWalker
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       int block[3];
-      if (this->Skippable(p, block))
+      if (const int size = this->EmptyBlock(p, block))
       {
-        k = this->SkipBlock(t, p, block, k);
+        k = this->SkipBlock(size, block, k);
         continue;
       }
       if (e > s && this->Classify(p, e - s, rgb, a))
@@ -423,9 +430,9 @@ struct RayWalker
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       int block[3];
-      if (this->Skippable(p, block))
+      if (const int size = this->EmptyBlock(p, block))
       {
-        k = this->SkipBlock(t, p, block, k);
+        k = this->SkipBlock(size, block, k);
         continue;
       }
       const Real v = this->S.Grid->Sample(p, this->S.Interpolation);

@@ -3,8 +3,16 @@
 
 #include <vtkType.h>
 
+// The sampling functions sit in the innermost loop of every ray; make sure they are inlined.
+#if defined(__GNUC__)
+#define LUMEN_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define LUMEN_ALWAYS_INLINE inline
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace lumen
 {
@@ -22,15 +30,21 @@ enum class SampleInterpolation
  * values, unlike the smoothing cubic B-spline), which keeps measured values true at the voxels at
  * the cost of small overshoots next to steps. Positions outside the grid are clamped to its edge.
  * Gradients are finite differences of the interpolated field one voxel apart: central,
- * (f(p+e) − f(p−e))/2, or forward, f(p+e) − f(p), per index step.
+ * (f(p+e) − f(p−e))/2, or forward, f(p+e) − f(p), per index step. Trilinear interpolation is
+ * linear in the voxels and a shift by one voxel keeps its weights, so for nearest and trilinear
+ * sampling that equals interpolating the differences taken on the lattice; when Gradient holds
+ * them (ComputeLatticeGradients), one interpolation of the precomputed vectors replaces six
+ * samples.
  */
 struct VolumeGrid
 {
   const float* Data = nullptr;
+  /** Lattice gradients, three floats per voxel (index-space), or nullptr to difference on the fly. */
+  const float* Gradient = nullptr;
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Stride[3] = { 0, 0, 0 };
 
-  inline float At(int i, int j, int k) const
+  LUMEN_ALWAYS_INLINE float At(int i, int j, int k) const
   {
     i = std::clamp(i, 0, this->Dims[0] - 1);
     j = std::clamp(j, 0, this->Dims[1] - 1);
@@ -39,7 +53,7 @@ struct VolumeGrid
   }
 
   template<typename Real>
-  inline float Sample(const Real p[3], SampleInterpolation mode) const
+  LUMEN_ALWAYS_INLINE float Sample(const Real p[3], SampleInterpolation mode) const
   {
     switch (mode)
     {
@@ -56,7 +70,7 @@ struct VolumeGrid
   }
 
   template<typename Real>
-  inline float Trilinear(const Real p[3]) const
+  LUMEN_ALWAYS_INLINE float Trilinear(const Real p[3]) const
   {
     int base[3];
     Real f[3];
@@ -137,7 +151,56 @@ struct VolumeGrid
       }
     }
   }
+
+  /** The precomputed lattice gradients, interpolated like the values. */
+  template <typename Real>
+  LUMEN_ALWAYS_INLINE void LatticeGradient(const Real p[3], SampleInterpolation mode, Real g[3]) const
+  {
+    if (mode == SampleInterpolation::Nearest)
+    {
+      int n[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        n[a] = std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, this->Dims[a] - 1);
+      }
+      const float* v = this->Gradient +
+        3 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
+      g[0] = v[0];
+      g[1] = v[1];
+      g[2] = v[2];
+      return;
+    }
+    int base[3];
+    Real f[3];
+    int step[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
+      base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
+      f[a] = x - static_cast<Real>(base[a]);
+      step[a] = (base[a] + 1 < this->Dims[a]) ? 1 : 0;
+    }
+    g[0] = g[1] = g[2] = Real(0);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+      const Real w = (di ? f[0] : Real(1) - f[0]) * (dj ? f[1] : Real(1) - f[1]) *
+        (dk ? f[2] : Real(1) - f[2]);
+      const float* v = this->Gradient +
+        3 * ((base[0] + di * step[0]) * this->Stride[0] + (base[1] + dj * step[1]) * this->Stride[1] +
+              (base[2] + dk * step[2]) * this->Stride[2]);
+      g[0] += w * v[0];
+      g[1] += w * v[1];
+      g[2] += w * v[2];
+    }
+  }
 };
+
+/**
+ * Differences on the lattice, three floats per voxel: central (f[i+1] − f[i−1])/2 or forward
+ * f[i+1] − f[i], each with the neighbour clamped to the grid as on-the-fly sampling does.
+ */
+void ComputeLatticeGradients(const VolumeGrid& grid, bool central, std::vector<float>& out);
 }
 
 #endif

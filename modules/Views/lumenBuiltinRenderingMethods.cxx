@@ -75,6 +75,8 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
     BlendMode::AverageIntensity,
     BlendMode::Additive,
     BlendMode::IsoSurface };
+  gpu.Capabilities.ImageSampleDistance = true;
+  gpu.Capabilities.Jitter = true;
   gpu.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); };
   gpu.Configure = [](vtkVolumeMapper* m,
@@ -86,7 +88,8 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
     ConfigureBlend(mapper, property, preset, settings);
     mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
     mapper->SetLockSampleDistanceToInputSpacing(0);
-    mapper->SetUseJittering(0);
+    mapper->SetUseJittering(settings.Jitter ? 1 : 0);
+    mapper->SetImageSampleDistance(static_cast<float>(settings.ImageSampleDistance.value_or(1)));
     if (settings.SampleDistance)
     {
       mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
@@ -98,6 +101,7 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   fixed.Name = "vtk-fixed";
   fixed.Description = "VTK's CPU fixed-point ray caster (vtkFixedPointVolumeRayCastMapper)";
   fixed.Capabilities.Blends = FixedBlends;
+  fixed.Capabilities.ImageSampleDistance = true;
   fixed.Create = []
   {
     return vtkSmartPointer<vtkVolumeMapper>(
@@ -112,7 +116,7 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
     ConfigureBlend(mapper, property, preset, settings);
     mapper->SetAutoAdjustSampleDistances(settings.Interactive ? 1 : 0);
     mapper->SetLockSampleDistanceToInputSpacing(0);
-    mapper->SetImageSampleDistance(1.0f);
+    mapper->SetImageSampleDistance(static_cast<float>(settings.ImageSampleDistance.value_or(1)));
     if (settings.SampleDistance)
     {
       mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
@@ -160,6 +164,11 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   };
   raycast.Capabilities.Classifications = { Classification::Pre, Classification::Post };
   raycast.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
+  raycast.Capabilities.IsoContourOpacity = true;
+  raycast.Capabilities.ImageSampleDistance = true;
+  raycast.Capabilities.Jitter = true;
+  raycast.Capabilities.EarlyTermination = true;
+  raycast.Capabilities.BackToFront = true;
   raycast.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenRayCastMapper>::New()); };
   raycast.Configure = [](vtkVolumeMapper* m,
@@ -179,7 +188,19 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
         ? lumenRayCastMapper::FORWARD_DIFFERENCES
         : lumenRayCastMapper::CENTRAL_DIFFERENCES);
     mapper->SetAutoAdjustSampleDistances(settings.Interactive);
-    mapper->SetImageSampleDistance(1);
+    mapper->SetImageSampleDistance(settings.ImageSampleDistance.value_or(1));
+    mapper->SetJittering(settings.Jitter);
+    mapper->SetBackToFront(settings.BackToFront);
+    mapper->SetEarlyRayTerminationOpacity(settings.EarlyTermination.value_or(1.0 - 1.0 / 512.0));
+    if (preset.IsoContour)
+    {
+      mapper->SetIsoContourOpacity(
+        true, preset.IsoContour->Value, preset.IsoContour->Opacity, preset.IsoContour->Radius);
+    }
+    else
+    {
+      mapper->SetIsoContourOpacity(false, 0.0, 1.0, 1.0);
+    }
   };
   registry.Register(raycast);
 }

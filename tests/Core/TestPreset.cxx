@@ -222,3 +222,24 @@ TEST(Preset, FeaturesVTKPropertiesCannotHoldAreRefusedNotDropped)
   p.TransferFunction2D = { { 0, 1, 0, 1, 1, 1, 1, 1 } };
   EXPECT_THROW(lumen::ApplyPreset(p, property), lumen::Error);
 }
+
+TEST(Preset, IsoContourOpacity)
+{
+  const auto p = lumen::ParsePreset(R"({"color": [[0, 0, 0, 0], [100, 1, 1, 1]],
+    "opacity": [[0, 0], [100, 1]], "iso_contour": {"value": 40, "opacity": 0.8, "radius": 2}})",
+    "levoy");
+  ASSERT_TRUE(p.IsoContour.has_value());
+  EXPECT_DOUBLE_EQ(p.IsoContour->Value, 40);
+  EXPECT_DOUBLE_EQ(p.IsoContour->Opacity, 0.8);
+  EXPECT_DOUBLE_EQ(p.IsoContour->Radius, 2);
+  const auto q = lumen::ParsePreset(lumen::WritePreset(p), "written");
+  ASSERT_TRUE(q.IsoContour.has_value());
+  EXPECT_DOUBLE_EQ(q.IsoContour->Radius, 2);
+  EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
+    "iso_contour": {"value": 40, "opacity": 0.8}})").find("radius"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
+    "iso_contour": {"value": 40, "opacity": 2, "radius": 1}})").find("opacity"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
+    "iso_contour": {"value": 40, "opacity": 1, "radius": 1, "width": 3}})").find("width"),
+    std::string::npos);
+}

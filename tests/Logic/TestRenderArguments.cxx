@@ -147,3 +147,18 @@ TEST(RenderArguments, BadInputIsAnErrorNamingTheOptionAndValue)
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
 }
+
+TEST(RenderArguments, LumenExtensions)
+{
+  const auto s = lumen::ParseRenderArguments({ "--out", "x.png", "--image-sample-distance", "2",
+                                               "--jitter", "--early-termination", "0.9",
+                                               "--back-to-front" })
+                   .Settings;
+  EXPECT_EQ(s.ImageSampleDistance, 2);
+  EXPECT_TRUE(s.Jitter);
+  EXPECT_DOUBLE_EQ(*s.EarlyTermination, 0.9);
+  EXPECT_TRUE(s.BackToFront);
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--image-sample-distance", "0" }), "");
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--image-sample-distance", "17" }), "");
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--early-termination", "0.3" }), "");
+}

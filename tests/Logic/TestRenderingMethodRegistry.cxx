@@ -136,3 +136,44 @@ TEST(RenderingMethodRegistry, PresetBlendCountsLikeTheOption)
   s.Blend = lumen::BlendMode::Composite; // the option overrides the preset
   EXPECT_EQ(ErrorOf("vtk-fixed", mip, s), "");
 }
+
+TEST(RenderingMethodRegistry, LumenExtensionsAreRefusedByMethodsWithoutThem)
+{
+  lumen::RenderSettings s;
+  s.Jitter = true;
+  EXPECT_NE(ErrorOf("vtk-fixed", Composite(), s).find("--jitter"), std::string::npos);
+  EXPECT_EQ(ErrorOf("vtk-gpu", Composite(), s), "");
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+  s = {};
+  s.ImageSampleDistance = 2;
+  EXPECT_NE(ErrorOf("vtk-smart", Composite(), s).find("--image-sample-distance"), std::string::npos);
+  s = {};
+  s.EarlyTermination = 0.9;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--early-termination"), std::string::npos);
+  s = {};
+  s.BackToFront = true;
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--back-to-front"), std::string::npos);
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+  s.Blend = lumen::BlendMode::MaximumIntensity;
+  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("composite only"), std::string::npos);
+  auto levoy = Composite();
+  levoy.IsoContour = lumen::IsoContourSettings{ 0.5, 1.0, 2.0 };
+  EXPECT_NE(ErrorOf("vtk-gpu", levoy, {}).find("iso-contour"), std::string::npos);
+  EXPECT_EQ(ErrorOf("lumen-raycast", levoy, {}), "");
+}
+
+TEST(RenderingMethodRegistry, TheRayCasterTakesEveryInterpolationClassificationAndGradient)
+{
+  for (auto interpolation :
+    { lumen::Interpolation::Nearest, lumen::Interpolation::Linear, lumen::Interpolation::Cubic })
+  {
+    lumen::RenderSettings s;
+    s.InterpolationMode = interpolation;
+    EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+  }
+  lumen::RenderSettings s;
+  s.ClassificationMode = lumen::Classification::Pre;
+  s.Gradient = lumen::GradientMode::Forward;
+  s.Blend = lumen::BlendMode::AverageIntensity;
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+}
