@@ -2,7 +2,12 @@
 
 #include "lumenError.h"
 
+#include <algorithm>
+
 #include <vtkColorTransferFunction.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkVolumeProperty.h>
@@ -13,11 +18,6 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
   {
     throw lumen::Error("preset " + preset.Name +
       ": cubic interpolation cannot be expressed in vtkVolumeProperty (VTK 9.1)");
-  }
-  if (!preset.TransferFunction2D.empty())
-  {
-    throw lumen::Error("preset " + preset.Name +
-      ": 2D transfer functions are not supported by this rendering method yet");
   }
   vtkNew<vtkColorTransferFunction> color;
   for (const auto& c : preset.Color)
@@ -31,6 +31,15 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
   }
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
+  if (preset.TransferFunction2D.empty())
+  {
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  }
+  else
+  {
+    property->SetTransferFunction2D(MakeTransferFunction2D(preset.TransferFunction2D));
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  }
   if (preset.GradientOpacity.empty())
   {
     property->DisableGradientOpacityOn();
@@ -57,4 +66,48 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
         ? VTK_NEAREST_INTERPOLATION
         : VTK_LINEAR_INTERPOLATION);
   }
+}
+
+vtkSmartPointer<vtkImageData> lumen::MakeTransferFunction2D(
+  const std::vector<TransferFunction2DRegion>& regions)
+{
+  constexpr int width = 256, height = 128;
+  double lo = regions.front().ValueMin, hi = regions.front().ValueMax, top = 0.0;
+  for (const auto& r : regions)
+  {
+    lo = std::min(lo, r.ValueMin);
+    hi = std::max(hi, r.ValueMax);
+    top = std::max(top, r.GradientMax);
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(width, height, 1);
+  image->SetOrigin(lo, 0.0, 0.0);
+  image->SetSpacing((hi - lo) / (width - 1), std::max(top, 1e-12) / (height - 1), 1.0);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(width * height);
+  float* out = rgba->GetPointer(0);
+  for (int j = 0; j < height; ++j)
+  {
+    const double g = image->GetOrigin()[1] + j * image->GetSpacing()[1];
+    for (int i = 0; i < width; ++i)
+    {
+      const double v = lo + i * image->GetSpacing()[0];
+      float* texel = out + 4 * (j * width + i);
+      texel[0] = texel[1] = texel[2] = texel[3] = 0.f;
+      for (const auto& r : regions)
+      {
+        if (v >= r.ValueMin && v <= r.ValueMax && g >= r.GradientMin && g <= r.GradientMax &&
+          r.Alpha >= texel[3])
+        {
+          texel[0] = static_cast<float>(r.R);
+          texel[1] = static_cast<float>(r.G);
+          texel[2] = static_cast<float>(r.B);
+          texel[3] = static_cast<float>(r.Alpha);
+        }
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(rgba);
+  return image;
 }

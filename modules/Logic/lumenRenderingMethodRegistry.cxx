@@ -88,6 +88,17 @@ void lumen::RenderingMethodRegistry::Validate(const RenderingMethod& method,
   {
     fail("2D transfer functions (preset " + effective.Name + ")");
   }
+  if (settings.ClassificationMode == Classification::Pre && interpolation == Interpolation::Cubic)
+  {
+    throw lumen::Error("--classification pre interpolates classified voxels trilinearly; it "
+                       "needs --interpolation nearest or linear, not cubic");
+  }
+  if (!effective.TransferFunction2D.empty() &&
+    settings.ClassificationMode == Classification::Pre)
+  {
+    throw lumen::Error("--classification pre classifies voxels by value alone; the 2D transfer "
+                       "function of preset " + effective.Name + " needs post");
+  }
   if (effective.IsoContour && !c.IsoContourOpacity)
   {
     fail("iso-contour opacity (preset " + effective.Name + ")");

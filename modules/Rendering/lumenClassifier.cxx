@@ -3,6 +3,9 @@
 #include "lumenOpacityCorrection.h"
 
 #include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkVolumeProperty.h>
 
@@ -78,6 +81,37 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
   this->UnitDistance = property->GetScalarOpacityUnitDistance();
   this->Ratio = -1.0;
   this->Corrected = this->Alpha;
+
+  vtkImageData* table = property->GetTransferFunction2D();
+  this->Has2D = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && table &&
+    table->GetNumberOfScalarComponents() == 4 && table->GetDimensions()[0] >= 2 &&
+    table->GetDimensions()[1] >= 2;
+  if (this->Has2D)
+  {
+    this->Size2D[0] = table->GetDimensions()[0];
+    this->Size2D[1] = table->GetDimensions()[1];
+    for (int a = 0; a < 2; ++a)
+    {
+      this->Origin2D[a] = static_cast<float>(table->GetOrigin()[a]);
+      this->InverseSpacing2D[a] = static_cast<float>(1.0 / table->GetSpacing()[a]);
+    }
+    const size_t n = static_cast<size_t>(this->Size2D[0]) * this->Size2D[1];
+    this->RGB2D.resize(3 * n);
+    this->Alpha2D.resize(n);
+    this->ColumnMax2D.assign(this->Size2D[0], 0.f);
+    for (size_t t = 0; t < n; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->RGB2D[3 * t + c] = std::clamp(table->GetPointData()->GetScalars()->GetComponent(t, c), 0.0, 1.0);
+      }
+      this->Alpha2D[t] = static_cast<float>(
+        std::clamp(table->GetPointData()->GetScalars()->GetComponent(t, 3), 0.0, 1.0));
+      float& column = this->ColumnMax2D[t % this->Size2D[0]];
+      column = std::max(column, this->Alpha2D[t]);
+    }
+    this->Corrected2D = this->Alpha2D;
+  }
 }
 
 void lumen::Classifier::CorrectFor(double ratio)
@@ -87,6 +121,11 @@ void lumen::Classifier::CorrectFor(double ratio)
     return;
   }
   this->Ratio = ratio;
+  for (size_t i = 0; i < this->Alpha2D.size(); ++i)
+  {
+    this->Corrected2D[i] =
+      static_cast<float>(CorrectOpacity(static_cast<double>(this->Alpha2D[i]), ratio));
+  }
   this->Corrected.resize(this->Alpha.size());
   for (size_t i = 0; i < this->Alpha.size(); ++i)
   {
@@ -100,6 +139,22 @@ bool lumen::Classifier::AnyVisible(float lo, float hi) const
   if (this->IsoContour.Enabled)
   {
     return true; // Levoy's opacity depends on the gradient, not on the value alone
+  }
+  if (this->Has2D)
+  {
+    // Any texel of the value columns that [lo, hi] touches, whatever the gradient.
+    const float x0 = (lo - this->Origin2D[0]) * this->InverseSpacing2D[0];
+    const float x1 = (hi - this->Origin2D[0]) * this->InverseSpacing2D[0];
+    const int a = std::max(static_cast<int>(std::floor(x0)), 0);
+    const int b = std::min(static_cast<int>(std::ceil(x1)), this->Size2D[0] - 1);
+    for (int i = a; i <= b; ++i)
+    {
+      if (this->ColumnMax2D[i] > 0.f)
+      {
+        return true;
+      }
+    }
+    return false;
   }
   // Interpolated lookups at lo or hi touch the entries around them.
   const int a = std::max(static_cast<int>(std::floor(this->Position(lo))) - 1, 0);

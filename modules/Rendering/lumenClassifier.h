@@ -1,6 +1,7 @@
 #ifndef lumenClassifier_h
 #define lumenClassifier_h
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -69,7 +70,7 @@ public:
   /** Gradient-opacity factor at a gradient magnitude (1 when disabled). */
   inline float GradientFactor(float magnitude) const
   {
-    if (!this->UseGradientOpacity)
+    if (!this->UseGradientOpacity || this->Has2D)
     {
       return 1.f;
     }
@@ -84,7 +85,52 @@ public:
   /** True when some value in [lo, hi] has non-zero opacity. */
   bool AnyVisible(float lo, float hi) const;
 
-  bool UsesGradientOpacity() const { return this->UseGradientOpacity; }
+  /** Whether the property's TF_2D table over (value, |∇f|) classifies instead of the 1D functions. */
+  bool Uses2D() const { return this->Has2D; }
+
+  /**
+   * Colour and opacity per unit distance from the 2D table at (value, gradient magnitude),
+   * bilinear; outside the table, transparent. `corrected` picks the table corrected for Δs.
+   */
+  inline void Classify2D(float value, float magnitude, bool corrected, float rgb[3], float& alpha) const
+  {
+    const float x = (value - this->Origin2D[0]) * this->InverseSpacing2D[0];
+    const float y = magnitude * this->InverseSpacing2D[1];
+    if (!(x >= 0.f) || !(y >= 0.f) || x > static_cast<float>(this->Size2D[0] - 1) ||
+      y > static_cast<float>(this->Size2D[1] - 1))
+    {
+      alpha = 0.f;
+      return;
+    }
+    const int i = std::min(static_cast<int>(x), this->Size2D[0] - 2);
+    const int j = std::min(static_cast<int>(y), this->Size2D[1] - 2);
+    const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
+    const float w[4] = { (1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy };
+    const int index[4] = { j * this->Size2D[0] + i, j * this->Size2D[0] + i + 1,
+      (j + 1) * this->Size2D[0] + i, (j + 1) * this->Size2D[0] + i + 1 };
+    const std::vector<float>& a = corrected ? this->Corrected2D : this->Alpha2D;
+    alpha = 0.f;
+    rgb[0] = rgb[1] = rgb[2] = 0.f;
+    float weight = 0.f;
+    for (int c = 0; c < 4; ++c)
+    {
+      alpha += w[c] * a[index[c]];
+      // Colour weighted by opacity, so transparent texels do not darken the edges.
+      const float wa = w[c] * this->Alpha2D[index[c]];
+      rgb[0] += wa * this->RGB2D[3 * index[c]];
+      rgb[1] += wa * this->RGB2D[3 * index[c] + 1];
+      rgb[2] += wa * this->RGB2D[3 * index[c] + 2];
+      weight += wa;
+    }
+    if (weight > 0.f)
+    {
+      rgb[0] /= weight;
+      rgb[1] /= weight;
+      rgb[2] /= weight;
+    }
+  }
+
+  bool UsesGradientOpacity() const { return this->UseGradientOpacity && !this->Has2D; }
   double GetUnitDistance() const { return this->UnitDistance; }
   const std::array<double, 2>& GetRange() const { return this->Range; }
 
@@ -116,6 +162,15 @@ private:
   double UnitDistance = 1.0;
   double Ratio = -1.0;
   std::array<double, 2> Range{ { 0.0, 0.0 } };
+
+  bool Has2D = false;
+  int Size2D[2] = { 0, 0 };
+  float Origin2D[2] = { 0.f, 0.f };
+  float InverseSpacing2D[2] = { 0.f, 0.f };
+  std::vector<float> RGB2D;
+  std::vector<float> Alpha2D;
+  std::vector<float> Corrected2D;
+  std::vector<float> ColumnMax2D; // the most opaque texel of each value column
 };
 }
 

@@ -58,6 +58,14 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
                 }
               }
             }
+            if (apron >= 3)
+            {
+              // Catmull-Rom leaves its stencil's range by up to the weight of its negative
+              // lobes, (1.25³ − 1)/2 of the range in 3D.
+              const float overshoot = 0.4765625f * (mx - mn);
+              mn -= overshoot;
+              mx += overshoot;
+            }
             const size_t index = (kb * this->Blocks[1] + jb) * this->Blocks[0] + ib;
             this->Min[index] = mn;
             this->Max[index] = mx;

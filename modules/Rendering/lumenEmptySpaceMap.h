@@ -13,7 +13,8 @@ class Classifier;
  * Min-max blocks over the volume for empty-space skipping. A block holds the samples whose
  * nearest voxel lies in its BlockSize³ voxels, and keeps the range of those voxels and of an
  * apron around them wide enough for every voxel the interpolation stencil reads (1 for nearest
- * and trilinear, 3 for Catmull-Rom with on-the-fly gradients). Classify marks a block visible
+ * and trilinear, 3 for Catmull-Rom with on-the-fly gradients; with 3 the range is widened by
+ * Catmull-Rom's overshoot, which can leave the stencil's range). Classify marks a block visible
  * when the transfer function gives any value in its range non-zero opacity, so skipping a block
  * leaves the image exactly as it is. Ranges are rebuilt when the data or the apron change
  * (Build), the flags when the transfer function does.

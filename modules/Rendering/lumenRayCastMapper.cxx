@@ -336,6 +336,12 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
     vtkErrorMacro("blend mode " << this->BlendMode << " is not supported");
     return false;
   }
+  if (this->PreClassification && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    vtkErrorMacro("pre-classification classifies voxels by value alone; a 2D transfer function "
+                  "needs post-classification");
+    return false;
+  }
   if (this->PreClassification && this->CubicInterpolation)
   {
     vtkErrorMacro("pre-classification needs nearest or linear interpolation, not cubic");
@@ -663,7 +669,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       lowerLeft[1],
       lowerLeft[0] + viewport[0] - 1,
       lowerLeft[1] + viewport[1] - 1,
-      windowDepth.data()) != 0)
+      windowDepth.data()) != VTK_OK)
   {
     std::fill(windowDepth.begin(), windowDepth.end(), 1.f);
   }

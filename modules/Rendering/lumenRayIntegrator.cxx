@@ -8,7 +8,8 @@
 
 bool lumen::IntegrationSetup::NeedsGradient() const
 {
-  return this->Shade || this->Tables->UsesGradientOpacity() || this->Tables->IsoContour.Enabled;
+  return this->Shade || this->Tables->UsesGradientOpacity() || this->Tables->IsoContour.Enabled ||
+    this->Tables->Uses2D();
 }
 
 namespace
@@ -188,6 +189,31 @@ struct RayWalker
       {
         return false;
       }
+    }
+    else if (tables.Uses2D())
+    {
+      // The 2D table replaces the 1D functions: classify by (value, |∇f|).
+      this->WorldGradient(p, value, g, magnitude);
+      haveGradient = true;
+      float c[3], a2;
+      tables.Classify2D(value, static_cast<float>(magnitude), false, c, a2);
+      if (!(a2 > 0.f))
+      {
+        return false;
+      }
+      if (full)
+      {
+        float unused[3];
+        tables.Classify2D(value, static_cast<float>(magnitude), true, unused, a2);
+        alpha = a2;
+      }
+      else
+      {
+        alpha = lumen::CorrectOpacity(static_cast<Real>(a2), ratio);
+      }
+      rgb[0] = c[0];
+      rgb[1] = c[1];
+      rgb[2] = c[2];
     }
     else
     {
@@ -430,11 +456,7 @@ struct RayWalker
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       int block[3];
-      if (const int size = this->EmptyBlock(p, block))
-      {
-        k = this->SkipBlock(size, block, k);
-        continue;
-      }
+      const int size = this->EmptyBlock(p, block);
       const Real v = this->S.Grid->Sample(p, this->S.Interpolation);
       if (havePrevious && (previous - iso) * (v - iso) <= Real(0) && previous != v)
       {
@@ -444,6 +466,22 @@ struct RayWalker
       previousT = t;
       previous = v;
       havePrevious = true;
+      if (size)
+      {
+        // An empty block's samples all lie on one side of the iso-value: no crossing between
+        // its first (just tested against the sample before it) and its last, which is the
+        // previous sample of the one after the block, as without skipping.
+        const long long next = this->SkipBlock(size, block, k);
+        if (next - 1 > k && next - 1 < n)
+        {
+          this->Segment(next - 1, s, e);
+          previousT = Real(0.5) * (s + e);
+          this->At(previousT, p);
+          previous = this->S.Grid->Sample(p, this->S.Interpolation);
+        }
+        k = next;
+        continue;
+      }
       ++k;
     }
   }

@@ -111,6 +111,9 @@ struct VolumeGrid
       w[a][2] = Real(0.5) * (Real(-3) * t3 + Real(4) * t2 + t);
       w[a][3] = Real(0.5) * (t3 - t2);
     }
+    // Relative to the base voxel: the weights sum to 1 only up to rounding, and a constant
+    // neighbourhood must give its value exactly (and so a zero gradient, i.e. no normal).
+    const Real reference = this->At(base[0], base[1], base[2]);
     Real sum = 0;
     for (int k = 0; k < 4; ++k)
     {
@@ -119,12 +122,13 @@ struct VolumeGrid
         Real row = 0;
         for (int i = 0; i < 4; ++i)
         {
-          row += w[0][i] * this->At(base[0] - 1 + i, base[1] - 1 + j, base[2] - 1 + k);
+          row +=
+            w[0][i] * (this->At(base[0] - 1 + i, base[1] - 1 + j, base[2] - 1 + k) - reference);
         }
         sum += w[1][j] * w[2][k] * row;
       }
     }
-    return static_cast<float>(sum);
+    return static_cast<float>(reference + sum);
   }
 
   /** Gradient per index step at p; `center` is the already sampled f(p) (forward differences). */

@@ -165,6 +165,7 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   raycast.Capabilities.Classifications = { Classification::Pre, Classification::Post };
   raycast.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
   raycast.Capabilities.IsoContourOpacity = true;
+  raycast.Capabilities.TransferFunction2D = true;
   raycast.Capabilities.ImageSampleDistance = true;
   raycast.Capabilities.Jitter = true;
   raycast.Capabilities.EarlyTermination = true;

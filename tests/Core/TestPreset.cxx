@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <vtkColorTransferFunction.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkVolumeProperty.h>
 #include <vtksys/Directory.hxx>
 
+#include <cmath>
 #include <string>
 
 namespace
@@ -218,9 +220,33 @@ TEST(Preset, FeaturesVTKPropertiesCannotHoldAreRefusedNotDropped)
   vtkNew<vtkVolumeProperty> property;
   p.InterpolationMode = lumen::Interpolation::Cubic;
   EXPECT_THROW(lumen::ApplyPreset(p, property), lumen::Error);
-  p.InterpolationMode.reset();
-  p.TransferFunction2D = { { 0, 1, 0, 1, 1, 1, 1, 1 } };
-  EXPECT_THROW(lumen::ApplyPreset(p, property), lumen::Error);
+}
+
+TEST(Preset, A2DTransferFunctionBecomesTheProperty2DTable)
+{
+  auto p = lumen::ParsePreset(Minimal, "minimal");
+  p.TransferFunction2D = { { 100, 300, 10, 50, 1, 0, 0, 0.5 }, { 200, 400, 0, 20, 0, 0, 1, 0.25 } };
+  vtkNew<vtkVolumeProperty> property;
+  lumen::ApplyPreset(p, property);
+  EXPECT_EQ(property->GetTransferFunctionMode(), vtkVolumeProperty::TF_2D);
+  vtkImageData* table = property->GetTransferFunction2D();
+  ASSERT_NE(table, nullptr);
+  EXPECT_DOUBLE_EQ(table->GetOrigin()[0], 100);
+  // Texel at value 150, gradient 30: inside the first region only.
+  const double* o = table->GetOrigin();
+  const double* s = table->GetSpacing();
+  const int i = static_cast<int>(std::lround((150 - o[0]) / s[0]));
+  const int j = static_cast<int>(std::lround((30 - o[1]) / s[1]));
+  EXPECT_FLOAT_EQ(table->GetScalarComponentAsFloat(i, j, 0, 0), 1.f);
+  EXPECT_FLOAT_EQ(table->GetScalarComponentAsFloat(i, j, 0, 3), 0.5f);
+  // Value 350, gradient 10: the second region only.
+  const int i2 = static_cast<int>(std::lround((350 - o[0]) / s[0]));
+  const int j2 = static_cast<int>(std::lround((10 - o[1]) / s[1]));
+  EXPECT_FLOAT_EQ(table->GetScalarComponentAsFloat(i2, j2, 0, 2), 1.f);
+  EXPECT_FLOAT_EQ(table->GetScalarComponentAsFloat(i2, j2, 0, 3), 0.25f);
+  // Value 150, gradient 5: in neither region.
+  const int j3 = static_cast<int>(std::lround((5 - o[1]) / s[1]));
+  EXPECT_FLOAT_EQ(table->GetScalarComponentAsFloat(i, j3, 0, 3), 0.f);
 }
 
 TEST(Preset, IsoContourOpacity)
