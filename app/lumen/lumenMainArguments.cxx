@@ -1,27 +1,57 @@
 #include "lumenMainArguments.h"
 
+#include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
 
-const char* lumen::MainUsage()
+namespace
 {
-  return R"(usage: lumen [--screenshot FILE.png] [PATH]
+std::string MapperNames()
+{
+  std::string names;
+  for (const std::string& name : lumen::BuiltinRenderingMethods().Names())
+  {
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  return names;
+}
+
+std::string CheckedMapper(const std::string& name)
+{
+  if (name.empty())
+  {
+    throw lumen::Error("--mapper needs a rendering-method name (" + MapperNames() + ")");
+  }
+  lumen::BuiltinRenderingMethods().Get(name); // throws, listing the known names
+  return name;
+}
+}
+
+std::string lumen::MainUsage()
+{
+  return R"(usage: lumen [--mapper NAME] [--screenshot FILE.png] [PATH]
 
 Shows a volume in a 3D view and in linked axial, coronal and sagittal views. PATH is a .vti,
 .mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file; without it, the embedded CT-angiography phantom.
+The 3D view's rendering method and its settings are chosen in View > 3D rendering settings.
 
+  --mapper NAME          render the 3D view with this method instead of vtk-smart, as if
+                         chosen in the settings panel; NAME is one of
+                         )" +
+    MapperNames() + R"(
   --screenshot FILE.png  after the first render of all views, save the whole window as PNG
                          and exit
   -h, --help             show this help and exit
 
 Qt takes its settings from the environment (QT_QPA_PLATFORM, QT_SCALE_FACTOR, ...), not from
-options. Exit status: 0 on success, 1 when PATH cannot be loaded or FILE.png cannot be written,
-2 on a bad command line.
+options. Exit status: 0 on success, 1 when PATH cannot be loaded, the mapper cannot render the
+default preset or FILE.png cannot be written, 2 on a bad command line (an unknown NAME included).
 )";
 }
 
 lumen::MainArguments lumen::ParseMainArguments(const std::vector<std::string>& arguments)
 {
   const std::string screenshotEquals = "--screenshot=";
+  const std::string mapperEquals = "--mapper=";
   MainArguments parsed;
   bool optionsEnded = false;
   bool havePath = false;
@@ -53,6 +83,14 @@ lumen::MainArguments lumen::ParseMainArguments(const std::vector<std::string>& a
         throw lumen::Error("--screenshot needs a file name");
       }
       parsed.Screenshot = arguments[++i];
+    }
+    else if (argument == "--mapper")
+    {
+      parsed.Mapper = CheckedMapper(i + 1 < arguments.size() ? arguments[++i] : std::string());
+    }
+    else if (argument.rfind(mapperEquals, 0) == 0)
+    {
+      parsed.Mapper = CheckedMapper(argument.substr(mapperEquals.size()));
     }
     else if (argument.rfind(screenshotEquals, 0) == 0)
     {

@@ -6,22 +6,24 @@
 
 namespace lumen
 {
-/** The command line of the main window: `lumen [--screenshot FILE.png] [PATH]`. */
+/** The command line of the main window: `lumen [--mapper NAME] [--screenshot FILE.png] [PATH]`. */
 struct MainArguments
 {
   std::string Path;       // empty: the embedded phantom
+  std::string Mapper;     // empty: the 3D view's default (vtk-smart); else a built-in method
   std::string Screenshot; // non-empty: save the window there after the first render, then exit
   bool Help = false;
 };
 
 /**
  * Parses the arguments after the program name. Throws lumen::Error on an unknown option, a
- * missing option value or a second PATH.
+ * missing option value, a mapper that lumen::BuiltinRenderingMethods() does not know or a
+ * second PATH.
  */
 MainArguments ParseMainArguments(const std::vector<std::string>& arguments);
 
 /** The text of --help. */
-const char* MainUsage();
+std::string MainUsage();
 }
 
 #endif

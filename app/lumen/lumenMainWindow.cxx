@@ -4,11 +4,13 @@
 #include "lumenError.h"
 #include "lumenPresetComboBox.h"
 #include "lumenPresetLibrary.h"
+#include "lumenRenderSettingsPanel.h"
 #include "lumenSliceViewWidget.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeViewWidget.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
@@ -19,6 +21,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QProgressDialog>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QThread>
 #include <QToolBar>
@@ -89,10 +92,11 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
 
   this->VolumeInfo = new QLabel(this);
   this->statusBar()->addPermanentWidget(this->VolumeInfo);
+  this->CreateSettingsPanel();
   this->CreateActions();
 
   this->ChoosePreset("ct-angio");
-  this->resize(1280, 960);
+  this->resize(1560, 960);
 }
 
 lumenMainWindow::~lumenMainWindow()
@@ -103,6 +107,27 @@ lumenMainWindow::~lumenMainWindow()
     this->Loader->wait();
     delete this->Loader;
   }
+}
+
+void lumenMainWindow::CreateSettingsPanel()
+{
+  this->SettingsDock = new QDockWidget(tr("3D rendering"), this);
+  this->SettingsDock->setObjectName("RenderSettingsDock");
+  this->SettingsDock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
+  auto* scroll = new QScrollArea(this->SettingsDock);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  this->SettingsPanel = new lumenRenderSettingsPanel(scroll);
+  this->SettingsPanel->setSettings(this->VolumeView->GetRenderSettings());
+  scroll->setWidget(this->SettingsPanel);
+  scroll->setMinimumWidth(this->SettingsPanel->sizeHint().width());
+  this->SettingsDock->setWidget(scroll);
+  this->addDockWidget(Qt::RightDockWidgetArea, this->SettingsDock);
+  connect(this->SettingsPanel,
+    &lumenRenderSettingsPanel::settingsChanged,
+    this,
+    &lumenMainWindow::ApplyRenderSettings);
 }
 
 void lumenMainWindow::CreateActions()
@@ -116,6 +141,11 @@ void lumenMainWindow::CreateActions()
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = this->menuBar()->addMenu(tr("&View"));
+  QAction* settings = this->SettingsDock->toggleViewAction();
+  settings->setText(tr("3D &rendering settings"));
+  view->addAction(settings);
 
   QToolBar* toolbar = this->addToolBar(tr("Scene"));
   toolbar->setObjectName("SceneToolBar");
@@ -217,6 +247,7 @@ bool lumenMainWindow::ShowVolume(vtkImageData* image, const QString& source, QSt
   {
     view->SetImage(image);
   }
+  this->SettingsPanel->setImage(image);
   this->VolumeInfo->setText(DescribeVolume(image));
   this->setWindowTitle(tr("Lumen — %1").arg(QFileInfo(source).fileName()));
   this->statusBar()->showMessage(tr("Loaded %1").arg(source), 5000);
@@ -259,7 +290,9 @@ void lumenMainWindow::ChoosePreset(const QString& name)
 {
   try
   {
-    this->VolumeView->ApplyPreset(lumen::PresetLibrary().Load(name.toStdString()));
+    const lumen::Preset preset = lumen::PresetLibrary().Load(name.toStdString());
+    this->VolumeView->ApplyPreset(preset);
+    this->SettingsPanel->setPreset(preset);
     this->CurrentPreset = name;
     this->statusBar()->showMessage(tr("Preset %1").arg(name), 3000);
   }
@@ -268,6 +301,37 @@ void lumenMainWindow::ChoosePreset(const QString& name)
     this->ReportError(QString::fromUtf8(e.what()), this->isVisible());
   }
   this->Presets->setCurrentPreset(this->CurrentPreset);
+}
+
+void lumenMainWindow::SetMapper(const QString& name)
+{
+  lumen::RenderSettings settings = this->VolumeView->GetRenderSettings();
+  settings.Mapper = name.toStdString();
+  this->VolumeView->SetRenderSettings(settings);
+  this->SettingsPanel->setSettings(this->VolumeView->GetRenderSettings());
+  this->SettingsPanel->setError(QString());
+}
+
+void lumenMainWindow::ApplyRenderSettings(const lumen::RenderSettings& settings)
+{
+  try
+  {
+    this->VolumeView->SetRenderSettings(settings);
+  }
+  catch (const lumen::Error& e)
+  {
+    // The view still shows the last settings that worked; so does the panel from now on. A
+    // panel edit is reported without a dialog: the panel shows the message itself.
+    const QString message = tr("Not applied: %1").arg(QString::fromUtf8(e.what()));
+    this->SettingsPanel->setSettings(this->VolumeView->GetRenderSettings());
+    this->SettingsPanel->setError(message);
+    this->ReportError(message, false);
+    return;
+  }
+  this->SettingsPanel->setError(QString());
+  this->statusBar()->showMessage(
+    tr("3D view: %1").arg(QString::fromStdString(this->VolumeView->GetRenderSettings().Mapper)),
+    3000);
 }
 
 void lumenMainWindow::SetCursor(double x, double y, double z)

@@ -8,20 +8,30 @@
 #include <memory>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QProgressDialog;
 class QThread;
 class lumenPresetComboBox;
+class lumenRenderSettingsPanel;
 class lumenSliceViewWidget;
 class lumenVolumeViewWidget;
 class vtkImageData;
 
+namespace lumen
+{
+struct RenderSettings;
+}
+
 /**
  * The workstation window: the 3D view and the linked axial, coronal and sagittal views in a 2x2
- * grid, a preset selector, and File > Open volume, Save screenshot and Quit.
+ * grid, a preset selector, the 3D view's rendering method and settings in a dock
+ * (View > 3D rendering), and File > Open volume, Save screenshot and Quit.
  *
  * Volumes load on a worker thread behind a busy progress dialog; a new volume replaces the
- * previous one in all four views, and a failed load leaves what was shown.
+ * previous one in all four views, and a failed load leaves what was shown. Rendering settings
+ * that the 3D view cannot apply are reported in the status bar and the panel, which returns to
+ * the last settings that worked; the view keeps showing them.
  */
 class lumenMainWindow : public QMainWindow
 {
@@ -38,6 +48,13 @@ public:
    */
   void LoadVolume(const QString& path, bool reportInDialog);
 
+  /**
+   * Renders the 3D view with this rendering method (a name of lumen::BuiltinRenderingMethods()),
+   * as if chosen in the settings panel. Throws lumen::Error, changing nothing, when the name is
+   * unknown or the method cannot render the current settings and preset.
+   */
+  void SetMapper(const QString& name);
+
   /** The whole window with the rendered pixels of every view. */
   QImage GrabWindow();
 
@@ -48,6 +65,7 @@ signals:
 private:
   struct LoadResult;
 
+  void CreateSettingsPanel();
   void CreateActions();
   void OpenVolume();
   void SaveScreenshot();
@@ -56,10 +74,14 @@ private:
   void FinishLoad();
   bool ShowVolume(vtkImageData* image, const QString& source, QString& error);
   void ReportError(const QString& message, bool inDialog);
+  /** Applies the panel's settings to the 3D view; on failure puts the panel back. */
+  void ApplyRenderSettings(const lumen::RenderSettings& settings);
 
   lumenVolumeViewWidget* VolumeView = nullptr;
   std::array<lumenSliceViewWidget*, 3> SliceViews{};
   lumenPresetComboBox* Presets = nullptr;
+  lumenRenderSettingsPanel* SettingsPanel = nullptr;
+  QDockWidget* SettingsDock = nullptr;
   QLabel* VolumeInfo = nullptr;
   QAction* OpenAction = nullptr;
   QProgressDialog* Progress = nullptr;

@@ -73,6 +73,19 @@ int main(int argc, char* argv[])
   QApplication::setApplicationName("Lumen");
 
   lumenMainWindow window;
+  if (!arguments.Mapper.empty())
+  {
+    try
+    {
+      window.SetMapper(QString::fromStdString(arguments.Mapper));
+    }
+    catch (const lumen::Error& e)
+    {
+      // A known name that cannot render the default scene (its preset) is not a usage error.
+      std::cerr << "lumen: " << e.what() << "\n";
+      return 1;
+    }
+  }
   const QString screenshot = QString::fromStdString(arguments.Screenshot);
   // Only the first load comes from the command line; later ones are the user's, from the menu.
   QMetaObject::Connection first;

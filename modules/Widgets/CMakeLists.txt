@@ -1,6 +1,7 @@
 lumen_add_module(Widgets
   SOURCES
     lumenPresetComboBox.cxx
+    lumenRenderSettingsPanel.cxx
     lumenSliceCursor.cxx
     lumenSliceInteractorStyle.cxx
     lumenSliceViewWidget.cxx

@@ -1,6 +1,8 @@
 #include "lumenVolumeViewWidget.h"
 
 #include "lumenBuiltinRenderingMethods.h"
+#include "lumenError.h"
+#include "lumenVTKMessageCapture.h"
 #include "lumenVolumeScene.h"
 
 #include <vtkCamera.h>
@@ -10,6 +12,8 @@
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+
+#include <string>
 
 lumenVolumeViewWidget::lumenVolumeViewWidget(QWidget* parent)
   : QVTKOpenGLNativeWidget(parent)
@@ -53,7 +57,7 @@ void lumenVolumeViewWidget::ApplyPreset(const lumen::Preset& preset)
 {
   if (this->Scene->GetImage())
   {
-    this->Scene->Apply(preset, this->Settings);
+    this->ApplyAndRender(preset, this->Settings);
   }
   else
   {
@@ -63,9 +67,59 @@ void lumenVolumeViewWidget::ApplyPreset(const lumen::Preset& preset)
     lumen::RenderingMethodRegistry::Validate(registry.Get(this->Settings.Mapper),
       lumen::EffectivePreset(preset, this->Settings),
       this->Settings);
+    this->renderWindow()->Render();
   }
   this->CurrentPreset = preset;
-  this->renderWindow()->Render();
+}
+
+void lumenVolumeViewWidget::SetRenderSettings(const lumen::RenderSettings& settings)
+{
+  lumen::RenderSettings next = settings;
+  next.Interactive = true;
+  const lumen::Preset preset = this->CurrentPreset.value_or(lumen::Preset());
+  if (this->Scene->GetImage() && this->CurrentPreset)
+  {
+    this->ApplyAndRender(preset, next);
+  }
+  else
+  {
+    // As in ApplyPreset: without a volume (or a preset), only check; the first volume with a
+    // preset configures the mapper.
+    lumen::RenderingMethodRegistry::Validate(lumen::BuiltinRenderingMethods().Get(next.Mapper),
+      lumen::EffectivePreset(preset, next),
+      next);
+    this->renderWindow()->Render();
+  }
+  this->Settings = next;
+}
+
+const lumen::RenderSettings& lumenVolumeViewWidget::GetRenderSettings() const
+{
+  return this->Settings;
+}
+
+void lumenVolumeViewWidget::ApplyAndRender(const lumen::Preset& preset,
+  const lumen::RenderSettings& settings)
+{
+  this->Scene->Apply(preset, settings);
+  std::string error;
+  {
+    lumen::VTKMessageCapture capture;
+    this->renderWindow()->Render();
+    if (!capture.HasError())
+    {
+      return;
+    }
+    error = capture.FirstError();
+  }
+  // Some combinations only the mapper refuses, when it renders (lumen-raycast: pre-classification
+  // with cubic interpolation): put back what was shown before.
+  if (this->CurrentPreset)
+  {
+    this->Scene->Apply(*this->CurrentPreset, this->Settings);
+    this->renderWindow()->Render();
+  }
+  throw lumen::Error("mapper " + settings.Mapper + ": " + error);
 }
 
 void lumenVolumeViewWidget::ResetCamera()

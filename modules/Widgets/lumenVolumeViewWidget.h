@@ -17,8 +17,9 @@ class VolumeScene;
 }
 
 /**
- * The 3D view: a lumen::VolumeScene rendered with vtk-smart, with trackball camera interaction.
- * The mapper may coarsen its sampling while the camera moves (RenderSettings::Interactive).
+ * The 3D view: a lumen::VolumeScene, rendered with vtk-smart unless SetRenderSettings names
+ * another method, with trackball camera interaction. The mapper may coarsen its sampling while
+ * the camera moves (RenderSettings::Interactive, always on here).
  */
 class lumenVolumeViewWidget : public QVTKOpenGLNativeWidget
 {
@@ -41,6 +42,16 @@ public:
    */
   void ApplyPreset(const lumen::Preset& preset);
 
+  /**
+   * Renders with these settings (mapper, blend, sampling, ...; Interactive is forced on) from
+   * now on, re-applying the current preset; the camera stays where it is. Throws lumen::Error,
+   * and keeps the previous settings and what was shown, when the method cannot render them:
+   * when Apply refuses them or the mapper reports an error rendering them.
+   */
+  void SetRenderSettings(const lumen::RenderSettings& settings);
+  /** The settings in force, initially vtk-smart with the preset's choices. */
+  const lumen::RenderSettings& GetRenderSettings() const;
+
   /** The anterior view, head up, fitted to the volume. */
   void ResetCamera();
 
@@ -48,6 +59,13 @@ public:
   QImage GrabImage();
 
 private:
+  /**
+   * Applies preset and settings and renders. Throws lumen::Error when Apply refuses them, or
+   * when VTK reports an error while rendering them; the latter puts the previous preset and
+   * settings back first.
+   */
+  void ApplyAndRender(const lumen::Preset& preset, const lumen::RenderSettings& settings);
+
   std::unique_ptr<lumen::VolumeScene> Scene;
   lumen::RenderSettings Settings;
   std::optional<lumen::Preset> CurrentPreset;

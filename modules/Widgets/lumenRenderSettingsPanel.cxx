@@ -1,0 +1,697 @@
+#include "lumenRenderSettingsPanel.h"
+
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenVolumeScene.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QSpinBox>
+#include <QStandardItemModel>
+#include <QStringList>
+#include <QVBoxLayout>
+
+#include <vtkImageData.h>
+
+#include <algorithm>
+#include <functional>
+
+namespace
+{
+// The data of a list's "preset default" entry; the others hold their enum value.
+constexpr int PresetDefault = -1;
+
+// The early-termination opacity offered when the user first leaves the mapper's default.
+constexpr double SuggestedEarlyTermination = 0.95;
+
+const lumen::BlendMode Blends[] = { lumen::BlendMode::Composite,
+  lumen::BlendMode::MaximumIntensity,
+  lumen::BlendMode::MinimumIntensity,
+  lumen::BlendMode::AverageIntensity,
+  lumen::BlendMode::Additive,
+  lumen::BlendMode::IsoSurface };
+const lumen::Interpolation Interpolations[] = { lumen::Interpolation::Nearest,
+  lumen::Interpolation::Linear,
+  lumen::Interpolation::Cubic };
+const lumen::Classification Classifications[] = { lumen::Classification::Pre,
+  lumen::Classification::Post };
+const lumen::GradientMode Gradients[] = { lumen::GradientMode::Central,
+  lumen::GradientMode::Forward };
+
+template<class Enum>
+int Data(Enum value)
+{
+  return static_cast<int>(value);
+}
+
+void Select(QComboBox* combo, int data)
+{
+  combo->setCurrentIndex(combo->findData(data));
+}
+
+/**
+ * Enables the entries of a list that `supported` accepts (by their data) and disables the others
+ * with a tooltip naming the mapper. Returns the texts of the disabled entries.
+ */
+QStringList MarkEntries(QComboBox* combo,
+  const std::function<bool(int)>& supported,
+  const QString& mapper,
+  int& enabledCount)
+{
+  auto* model = qobject_cast<QStandardItemModel*>(combo->model());
+  QStringList lacking;
+  enabledCount = 0;
+  for (int i = 0; i < combo->count(); ++i)
+  {
+    const bool ok = supported(combo->itemData(i).toInt());
+    if (QStandardItem* item = model ? model->item(i) : nullptr)
+    {
+      item->setEnabled(ok);
+      item->setToolTip(ok ? QString()
+                          : lumenRenderSettingsPanel::tr("Mapper %1 does not support %2.")
+                              .arg(mapper, item->text()));
+    }
+    if (ok)
+    {
+      ++enabledCount;
+    }
+    else
+    {
+      lacking << combo->itemText(i);
+    }
+  }
+  return lacking;
+}
+
+QLabel* NewLabel(const QString& text, QWidget* parent)
+{
+  auto* label = new QLabel(text, parent);
+  label->setWordWrap(true);
+  return label;
+}
+}
+
+lumenRenderSettingsPanel::lumenRenderSettingsPanel(QWidget* parent)
+  : QWidget(parent)
+{
+  this->CreateControls();
+  this->UpdateControls();
+}
+
+lumenRenderSettingsPanel::~lumenRenderSettingsPanel() = default;
+
+void lumenRenderSettingsPanel::CreateControls()
+{
+  auto* layout = new QVBoxLayout(this);
+
+  // Rendering method
+  auto* methodBox = new QGroupBox(tr("Rendering method"), this);
+  auto* methodForm = new QFormLayout(methodBox);
+  this->Mapper = new QComboBox(methodBox);
+  this->Mapper->setObjectName("mapper");
+  const lumen::RenderingMethodRegistry& registry = lumen::BuiltinRenderingMethods();
+  for (const std::string& name : registry.Names())
+  {
+    const QString text = QString::fromStdString(name);
+    this->Mapper->addItem(text, text);
+    this->Mapper->setItemData(this->Mapper->count() - 1,
+      QString::fromStdString(registry.Get(name).Description),
+      Qt::ToolTipRole);
+  }
+  methodForm->addRow(tr("Mapper:"), this->Mapper);
+  this->MapperDescription = NewLabel(QString(), methodBox);
+  this->MapperDescription->setObjectName("mapperDescription");
+  methodForm->addRow(this->MapperDescription);
+  layout->addWidget(methodBox);
+
+  // Blending
+  auto* blendBox = new QGroupBox(tr("Blending"), this);
+  auto* blendForm = new QFormLayout(blendBox);
+  this->BlendLabel = NewLabel(tr("Blend:"), blendBox);
+  this->Blend = new QComboBox(blendBox);
+  this->Blend->setObjectName("blend");
+  this->Blend->addItem(QString(), PresetDefault);
+  for (lumen::BlendMode mode : Blends)
+  {
+    this->Blend->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
+  }
+  this->ToolTips[this->Blend] = tr("How the samples along a ray are combined (--blend)");
+  blendForm->addRow(this->BlendLabel, this->Blend);
+
+  this->IsoLabel = NewLabel(tr("Iso-value:"), blendBox);
+  this->IsoValue = new QDoubleSpinBox(blendBox);
+  this->IsoValue->setObjectName("isoValue");
+  this->IsoValue->setRange(-1e9, 1e9);
+  this->IsoValue->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+  this->IsoValue->setKeyboardTracking(false);
+  this->ToolTips[this->IsoValue] = tr("The scalar value of the isosurface (--iso)");
+  blendForm->addRow(this->IsoLabel, this->IsoValue);
+
+  this->EarlyTerminationLabel = NewLabel(tr("Early termination:"), blendBox);
+  auto* earlyTermination = new QWidget(blendBox);
+  auto* earlyTerminationLayout = new QVBoxLayout(earlyTermination);
+  earlyTerminationLayout->setContentsMargins(0, 0, 0, 0);
+  this->EarlyTerminationDefault = new QCheckBox(tr("mapper default"), earlyTermination);
+  this->EarlyTerminationDefault->setObjectName("earlyTerminationDefault");
+  this->EarlyTermination = new QDoubleSpinBox(earlyTermination);
+  this->EarlyTermination->setObjectName("earlyTermination");
+  this->EarlyTermination->setRange(0.5, 1.0);
+  this->EarlyTermination->setDecimals(3);
+  this->EarlyTermination->setSingleStep(0.01);
+  this->EarlyTermination->setKeyboardTracking(false);
+  this->EarlyTermination->setValue(SuggestedEarlyTermination);
+  earlyTerminationLayout->addWidget(this->EarlyTerminationDefault);
+  earlyTerminationLayout->addWidget(this->EarlyTermination);
+  this->ToolTips[this->EarlyTerminationDefault] =
+    tr("Front-to-back compositing stops at the mapper's own opacity threshold");
+  this->ToolTips[this->EarlyTermination] =
+    tr("Front-to-back compositing stops at this opacity, 0.5 to 1 (--early-termination)");
+  blendForm->addRow(this->EarlyTerminationLabel, earlyTermination);
+
+  this->BackToFront = new QCheckBox(tr("Composite back to front"), blendBox);
+  this->BackToFront->setObjectName("backToFront");
+  this->ToolTips[this->BackToFront] =
+    tr("Composite back to front instead of front to back, to verify (--back-to-front)");
+  blendForm->addRow(this->BackToFront);
+  layout->addWidget(blendBox);
+
+  // Sampling
+  auto* samplingBox = new QGroupBox(tr("Sampling"), this);
+  auto* samplingForm = new QFormLayout(samplingBox);
+  this->SampleDistanceLabel = NewLabel(tr("Sample distance:"), samplingBox);
+  auto* sampleDistance = new QWidget(samplingBox);
+  auto* sampleDistanceLayout = new QVBoxLayout(sampleDistance);
+  sampleDistanceLayout->setContentsMargins(0, 0, 0, 0);
+  this->SampleDistanceDefault =
+    new QCheckBox(tr("default (half the smallest spacing)"), sampleDistance);
+  this->SampleDistanceDefault->setObjectName("sampleDistanceDefault");
+  this->SampleDistance = new QDoubleSpinBox(sampleDistance);
+  this->SampleDistance->setObjectName("sampleDistance");
+  this->SampleDistance->setRange(0.001, 1000.0);
+  this->SampleDistance->setDecimals(3);
+  this->SampleDistance->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+  this->SampleDistance->setSuffix(tr(" mm"));
+  this->SampleDistance->setKeyboardTracking(false);
+  sampleDistanceLayout->addWidget(this->SampleDistanceDefault);
+  sampleDistanceLayout->addWidget(this->SampleDistance);
+  this->ToolTips[this->SampleDistanceDefault] =
+    tr("Step along the ray of half the smallest voxel spacing, the same for every mapper");
+  this->ToolTips[this->SampleDistance] = tr("Step along the ray in mm (--sample-distance)");
+  samplingForm->addRow(this->SampleDistanceLabel, sampleDistance);
+
+  this->ImageSampleDistanceLabel = NewLabel(tr("Image sample distance:"), samplingBox);
+  this->ImageSampleDistance = new QSpinBox(samplingBox);
+  this->ImageSampleDistance->setObjectName("imageSampleDistance");
+  this->ImageSampleDistance->setRange(1, 16);
+  this->ImageSampleDistance->setSuffix(tr(" px"));
+  this->ImageSampleDistance->setKeyboardTracking(false);
+  this->ToolTips[this->ImageSampleDistance] =
+    tr("One ray per N×N pixels, upsampled; 1 casts a ray per pixel (--image-sample-distance)");
+  samplingForm->addRow(this->ImageSampleDistanceLabel, this->ImageSampleDistance);
+
+  this->InterpolationLabel = NewLabel(tr("Interpolation:"), samplingBox);
+  this->InterpolationMode = new QComboBox(samplingBox);
+  this->InterpolationMode->setObjectName("interpolation");
+  this->InterpolationMode->addItem(QString(), PresetDefault);
+  for (lumen::Interpolation mode : Interpolations)
+  {
+    this->InterpolationMode->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
+  }
+  this->ToolTips[this->InterpolationMode] =
+    tr("How the volume is sampled between voxel centres (--interpolation)");
+  samplingForm->addRow(this->InterpolationLabel, this->InterpolationMode);
+
+  this->Jitter = new QCheckBox(tr("Jitter the ray start"), samplingBox);
+  this->Jitter->setObjectName("jitter");
+  this->ToolTips[this->Jitter] =
+    tr("Deterministic per-pixel offset of the ray start, against wood-grain artefacts (--jitter)");
+  samplingForm->addRow(this->Jitter);
+  layout->addWidget(samplingBox);
+
+  // Classification and shading
+  auto* shadingBox = new QGroupBox(tr("Classification and shading"), this);
+  auto* shadingForm = new QFormLayout(shadingBox);
+  this->ClassificationLabel = NewLabel(tr("Classification:"), shadingBox);
+  this->ClassificationMode = new QComboBox(shadingBox);
+  this->ClassificationMode->setObjectName("classification");
+  for (lumen::Classification mode : Classifications)
+  {
+    this->ClassificationMode->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
+  }
+  this->ToolTips[this->ClassificationMode] =
+    tr("pre: classify the voxels, then interpolate; post: interpolate, then classify "
+       "(--classification)");
+  shadingForm->addRow(this->ClassificationLabel, this->ClassificationMode);
+
+  this->ShadeLabel = NewLabel(tr("Shading:"), shadingBox);
+  this->Shade = new QComboBox(shadingBox);
+  this->Shade->setObjectName("shade");
+  this->Shade->addItem(QString(), PresetDefault);
+  this->Shade->addItem(tr("on"), 1);
+  this->Shade->addItem(tr("off"), 0);
+  this->ToolTips[this->Shade] = tr("Gradient shading of the samples (--shade, --no-shade)");
+  shadingForm->addRow(this->ShadeLabel, this->Shade);
+
+  this->GradientLabel = NewLabel(tr("Gradient:"), shadingBox);
+  this->Gradient = new QComboBox(shadingBox);
+  this->Gradient->setObjectName("gradient");
+  for (lumen::GradientMode mode : Gradients)
+  {
+    this->Gradient->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
+  }
+  this->ToolTips[this->Gradient] =
+    tr("Finite differences of the gradient for shading and gradient opacity (--gradient)");
+  shadingForm->addRow(this->GradientLabel, this->Gradient);
+  layout->addWidget(shadingBox);
+
+  this->Error = NewLabel(QString(), this);
+  this->Error->setObjectName("error");
+  this->Error->setStyleSheet("color: #d04040;");
+  this->Error->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  this->Error->hide();
+  layout->addWidget(this->Error);
+  layout->addStretch(1);
+
+  for (QWidget* label : { static_cast<QWidget*>(this->BlendLabel),
+         static_cast<QWidget*>(this->IsoLabel),
+         static_cast<QWidget*>(this->EarlyTerminationLabel),
+         static_cast<QWidget*>(this->SampleDistanceLabel),
+         static_cast<QWidget*>(this->ImageSampleDistanceLabel),
+         static_cast<QWidget*>(this->InterpolationLabel),
+         static_cast<QWidget*>(this->ClassificationLabel),
+         static_cast<QWidget*>(this->ShadeLabel),
+         static_cast<QWidget*>(this->GradientLabel) })
+  {
+    this->ToolTips[label] = QString();
+  }
+
+  // User changes only: combo boxes report `activated` and check boxes `clicked`; a spin box's
+  // valueChanged also follows UpdateControls, which the Updating flag filters out.
+
+  connect(this->Mapper,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      const std::string name = this->Mapper->itemData(index).toString().toStdString();
+      if (name != this->Settings.Mapper)
+      {
+        this->Settings.Mapper = name;
+        this->Commit();
+      }
+    });
+  connect(this->Blend,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      const int data = this->Blend->itemData(index).toInt();
+      this->Settings.Blend.reset();
+      if (data != PresetDefault)
+      {
+        this->Settings.Blend = static_cast<lumen::BlendMode>(data);
+      }
+      this->SyncIsoValue();
+      this->Commit();
+    });
+  connect(this->IsoValue,
+    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
+    this,
+    [this](double value)
+    {
+      if (!this->Updating && this->EffectiveBlend() == lumen::BlendMode::IsoSurface)
+      {
+        this->Settings.IsoValue = value;
+        this->Commit();
+      }
+    });
+  connect(this->EarlyTerminationDefault,
+    &QCheckBox::clicked,
+    this,
+    [this](bool useDefault)
+    {
+      this->Settings.EarlyTermination.reset();
+      if (!useDefault)
+      {
+        this->Settings.EarlyTermination = this->EarlyTermination->value();
+      }
+      this->Commit();
+    });
+  connect(this->EarlyTermination,
+    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
+    this,
+    [this](double value)
+    {
+      if (!this->Updating && this->Settings.EarlyTermination)
+      {
+        this->Settings.EarlyTermination = value;
+        this->Commit();
+      }
+    });
+  connect(this->BackToFront,
+    &QCheckBox::clicked,
+    this,
+    [this](bool on)
+    {
+      this->Settings.BackToFront = on;
+      this->Commit();
+    });
+  connect(this->SampleDistanceDefault,
+    &QCheckBox::clicked,
+    this,
+    [this](bool useDefault)
+    {
+      this->Settings.SampleDistance.reset();
+      if (!useDefault)
+      {
+        this->Settings.SampleDistance = this->SampleDistance->value();
+      }
+      this->Commit();
+    });
+  connect(this->SampleDistance,
+    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
+    this,
+    [this](double value)
+    {
+      if (!this->Updating && this->Settings.SampleDistance)
+      {
+        this->Settings.SampleDistance = value;
+        this->Commit();
+      }
+    });
+  connect(this->ImageSampleDistance,
+    QOverload<int>::of(&QSpinBox::valueChanged),
+    this,
+    [this](int value)
+    {
+      if (this->Updating)
+      {
+        return;
+      }
+      // One ray per pixel is what every mapper does without the option.
+      this->Settings.ImageSampleDistance.reset();
+      if (value != 1)
+      {
+        this->Settings.ImageSampleDistance = value;
+      }
+      this->Commit();
+    });
+  connect(this->InterpolationMode,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      const int data = this->InterpolationMode->itemData(index).toInt();
+      this->Settings.InterpolationMode.reset();
+      if (data != PresetDefault)
+      {
+        this->Settings.InterpolationMode = static_cast<lumen::Interpolation>(data);
+      }
+      this->Commit();
+    });
+  connect(this->Jitter,
+    &QCheckBox::clicked,
+    this,
+    [this](bool on)
+    {
+      this->Settings.Jitter = on;
+      this->Commit();
+    });
+  connect(this->ClassificationMode,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      this->Settings.ClassificationMode =
+        static_cast<lumen::Classification>(this->ClassificationMode->itemData(index).toInt());
+      this->Commit();
+    });
+  connect(this->Shade,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      const int data = this->Shade->itemData(index).toInt();
+      this->Settings.Shade.reset();
+      if (data != PresetDefault)
+      {
+        this->Settings.Shade = data == 1;
+      }
+      this->Commit();
+    });
+  connect(this->Gradient,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      this->Settings.Gradient =
+        static_cast<lumen::GradientMode>(this->Gradient->itemData(index).toInt());
+      this->Commit();
+    });
+}
+
+void lumenRenderSettingsPanel::setSettings(const lumen::RenderSettings& settings)
+{
+  lumen::BuiltinRenderingMethods().Get(settings.Mapper);
+  this->Settings = settings;
+  this->UpdateControls();
+}
+
+const lumen::RenderSettings& lumenRenderSettingsPanel::settings() const
+{
+  return this->Settings;
+}
+
+void lumenRenderSettingsPanel::setPreset(const lumen::Preset& preset)
+{
+  this->Preset = preset;
+  this->UpdateControls();
+}
+
+void lumenRenderSettingsPanel::setImage(vtkImageData* image)
+{
+  this->DefaultSampleDistance = lumen::VolumeScene::DefaultSampleDistance(image);
+  this->HaveScalarRange = image != nullptr;
+  if (image)
+  {
+    image->GetScalarRange(this->ScalarRange);
+    if (!this->Settings.IsoValue)
+    {
+      // Until the user picks one: the middle of the range, a surface for most CT and MR.
+      this->Updating = true;
+      this->IsoValue->setRange(this->ScalarRange[0], this->ScalarRange[1]);
+      this->IsoValue->setValue(0.5 * (this->ScalarRange[0] + this->ScalarRange[1]));
+      this->Updating = false;
+    }
+  }
+  this->UpdateControls();
+}
+
+void lumenRenderSettingsPanel::setError(const QString& message)
+{
+  this->Error->setText(message);
+  this->Error->setVisible(!message.isEmpty());
+}
+
+lumen::BlendMode lumenRenderSettingsPanel::EffectiveBlend() const
+{
+  return lumen::EffectivePreset(this->Preset, this->Settings)
+    .Blend.value_or(lumen::BlendMode::Composite);
+}
+
+void lumenRenderSettingsPanel::SyncIsoValue()
+{
+  if (this->EffectiveBlend() != lumen::BlendMode::IsoSurface)
+  {
+    this->Settings.IsoValue.reset();
+  }
+  else if (!this->Settings.IsoValue)
+  {
+    this->Settings.IsoValue = this->IsoValue->value();
+  }
+}
+
+void lumenRenderSettingsPanel::Commit()
+{
+  this->UpdateControls();
+  emit this->settingsChanged(this->Settings);
+}
+
+void lumenRenderSettingsPanel::SetSupported(std::initializer_list<QWidget*> widgets,
+  bool supported,
+  const QString& why)
+{
+  for (QWidget* widget : widgets)
+  {
+    widget->setEnabled(supported);
+    widget->setToolTip(supported ? this->ToolTips.value(widget) : why);
+  }
+}
+
+void lumenRenderSettingsPanel::UpdateControls()
+{
+  const lumen::RenderingMethod& method =
+    lumen::BuiltinRenderingMethods().Get(this->Settings.Mapper);
+  const lumen::RenderingCapabilities& c = method.Capabilities;
+  const QString mapper = QString::fromStdString(method.Name);
+  const lumen::RenderSettings& s = this->Settings;
+  const lumen::Preset& preset = this->Preset;
+  const auto lacks = [&mapper](const QString& what)
+  { return tr("Mapper %1 does not support %2.").arg(mapper, what); };
+  this->Updating = true;
+
+  this->Mapper->setCurrentIndex(this->Mapper->findData(mapper));
+  this->Mapper->setToolTip(QString::fromStdString(method.Description));
+  this->MapperDescription->setText(QString::fromStdString(method.Description));
+
+  // A list whose entries the mapper partly lacks names them in its tooltip; one that leaves a
+  // single choice is disabled as a whole.
+  const auto updateList = [&](QLabel* label,
+                            QComboBox* combo,
+                            const std::function<bool(int)>& supported,
+                            const QString& option)
+  {
+    int enabled = 0;
+    const QStringList lacking = MarkEntries(combo, supported, mapper, enabled);
+    if (enabled <= 1)
+    {
+      this->SetSupported({ label, combo },
+        false,
+        tr("Mapper %1 supports %2 %3 only.").arg(mapper, combo->currentText(), option));
+      return;
+    }
+    this->SetSupported({ label, combo }, true, QString());
+    if (!lacking.isEmpty())
+    {
+      combo->setToolTip(this->ToolTips.value(combo) + "\n" +
+        tr("Mapper %1 does not support %2.").arg(mapper, lacking.join(", ")));
+    }
+  };
+
+  // Blend and iso-value
+  const lumen::BlendMode presetBlend = preset.Blend.value_or(lumen::BlendMode::Composite);
+  this->Blend->setItemText(
+    0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetBlend))));
+  Select(this->Blend, s.Blend ? Data(*s.Blend) : PresetDefault);
+  updateList(
+    this->BlendLabel,
+    this->Blend,
+    [&](int data)
+    {
+      return c.Blends.count(
+               data == PresetDefault ? presetBlend : static_cast<lumen::BlendMode>(data)) > 0;
+    },
+    tr("the blend"));
+  const lumen::BlendMode blend = this->EffectiveBlend();
+  if (this->HaveScalarRange)
+  {
+    double lo = this->ScalarRange[0], hi = this->ScalarRange[1];
+    if (s.IsoValue)
+    {
+      lo = std::min(lo, *s.IsoValue);
+      hi = std::max(hi, *s.IsoValue);
+    }
+    const double span = hi - lo;
+    this->IsoValue->setDecimals(span <= 1.0 ? 4 : (span <= 100.0 ? 2 : 1));
+    this->IsoValue->setRange(lo, hi);
+  }
+  if (s.IsoValue)
+  {
+    this->IsoValue->setValue(*s.IsoValue);
+  }
+  this->SetSupported({ this->IsoLabel, this->IsoValue },
+    blend == lumen::BlendMode::IsoSurface,
+    tr("The iso-value applies to the isosurface blend only."));
+
+  // Early termination and back-to-front
+  this->EarlyTerminationDefault->setChecked(!s.EarlyTermination);
+  if (s.EarlyTermination)
+  {
+    this->EarlyTermination->setValue(*s.EarlyTermination);
+  }
+  this->SetSupported(
+    { this->EarlyTerminationLabel, this->EarlyTerminationDefault, this->EarlyTermination },
+    c.EarlyTermination,
+    lacks("--early-termination"));
+  if (c.EarlyTermination)
+  {
+    this->EarlyTermination->setEnabled(s.EarlyTermination.has_value());
+  }
+  this->BackToFront->setChecked(s.BackToFront);
+  if (!c.BackToFront)
+  {
+    this->SetSupported({ this->BackToFront }, false, lacks("--back-to-front"));
+  }
+  else
+  {
+    // Left enabled while checked, so that a request the blend refuses can be taken back.
+    this->SetSupported({ this->BackToFront },
+      blend == lumen::BlendMode::Composite || s.BackToFront,
+      tr("Back-to-front compositing applies to the composite blend only."));
+  }
+
+  // Sampling
+  this->SampleDistanceDefault->setChecked(!s.SampleDistance);
+  this->SampleDistance->setValue(s.SampleDistance.value_or(this->DefaultSampleDistance));
+  this->SetSupported(
+    { this->SampleDistanceLabel, this->SampleDistanceDefault, this->SampleDistance },
+    c.SampleDistance,
+    lacks("--sample-distance"));
+  if (c.SampleDistance)
+  {
+    this->SampleDistance->setEnabled(s.SampleDistance.has_value());
+  }
+  this->ImageSampleDistance->setValue(s.ImageSampleDistance.value_or(1));
+  this->SetSupported({ this->ImageSampleDistanceLabel, this->ImageSampleDistance },
+    c.ImageSampleDistance,
+    lacks("--image-sample-distance"));
+  const lumen::Interpolation presetInterpolation =
+    preset.InterpolationMode.value_or(lumen::Interpolation::Nearest);
+  this->InterpolationMode->setItemText(
+    0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetInterpolation))));
+  Select(this->InterpolationMode, s.InterpolationMode ? Data(*s.InterpolationMode) : PresetDefault);
+  updateList(
+    this->InterpolationLabel,
+    this->InterpolationMode,
+    [&](int data)
+    {
+      return c.Interpolations.count(data == PresetDefault
+                 ? presetInterpolation
+                 : static_cast<lumen::Interpolation>(data)) > 0;
+    },
+    tr("interpolation"));
+  this->Jitter->setChecked(s.Jitter);
+  this->SetSupported({ this->Jitter }, c.Jitter, lacks("--jitter"));
+
+  // Classification and shading; without a choice, the mappers classify after interpolation and
+  // take central differences.
+  Select(
+    this->ClassificationMode, Data(s.ClassificationMode.value_or(lumen::Classification::Post)));
+  updateList(
+    this->ClassificationLabel,
+    this->ClassificationMode,
+    [&](int data) { return c.Classifications.count(static_cast<lumen::Classification>(data)) > 0; },
+    tr("classification"));
+  this->Shade->setItemText(0, tr("preset default (%1)").arg(preset.Shade ? tr("on") : tr("off")));
+  Select(this->Shade, s.Shade ? (*s.Shade ? 1 : 0) : PresetDefault);
+  updateList(
+    this->ShadeLabel,
+    this->Shade,
+    [&](int data)
+    {
+      const bool on = data == PresetDefault ? preset.Shade : data == 1;
+      return !on || c.Shading;
+    },
+    tr("shading"));
+  Select(this->Gradient, Data(s.Gradient.value_or(lumen::GradientMode::Central)));
+  updateList(
+    this->GradientLabel,
+    this->Gradient,
+    [&](int data) { return c.Gradients.count(static_cast<lumen::GradientMode>(data)) > 0; },
+    tr("gradient"));
+
+  this->Updating = false;
+}
