@@ -13,6 +13,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QGridLayout>
 #include <QKeySequence>
 #include <QLabel>
@@ -96,7 +98,13 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
   this->CreateActions();
 
   this->ChoosePreset("ct-angio");
-  this->resize(1560, 960);
+  // The four views and the settings dock want 1560 x 960; smaller screens get what they have.
+  QSize size(1560, 960);
+  if (const QScreen* screen = QGuiApplication::primaryScreen())
+  {
+    size = size.boundedTo(screen->availableSize());
+  }
+  this->resize(size);
 }
 
 lumenMainWindow::~lumenMainWindow()
