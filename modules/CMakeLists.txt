@@ -1,6 +1,7 @@
 # Modules in dependency order: each links only modules listed before it.
 add_subdirectory(Core)
 add_subdirectory(IO)
+add_subdirectory(Imaging)
 add_subdirectory(Rendering)
 add_subdirectory(Logic)
 add_subdirectory(Views)

@@ -34,7 +34,7 @@ Shows a volume in a 3D view and in linked axial, coronal and sagittal views. PAT
 .mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file; without it, the embedded CT-angiography phantom.
 The 3D view's rendering method and its settings are chosen in View > 3D rendering settings.
 
-  --mapper NAME          render the 3D view with this method instead of vtk-smart, as if
+  --mapper NAME          render the 3D view with this method instead of lumen-raycast, as if
                          chosen in the settings panel; NAME is one of
                          )" +
     MapperNames() + R"(

@@ -10,7 +10,7 @@ namespace lumen
 struct MainArguments
 {
   std::string Path;       // empty: the embedded phantom
-  std::string Mapper;     // empty: the 3D view's default (vtk-smart); else a built-in method
+  std::string Mapper;     // empty: the 3D view's default (lumen-raycast); else a built-in method
   std::string Screenshot; // non-empty: save the window there after the first render, then exit
   bool Help = false;
 };

@@ -72,7 +72,7 @@ Scene
   --phantom               the embedded CT-angiography phantom (the default without --input)
   --out FILE.png          where the image goes (required unless --frames is given)
   --size WxH              image size, 16..8192 each; default 512x512
-  --mapper NAME           rendering method; default vtk-smart (see --list-mappers)
+  --mapper NAME           rendering method; default lumen-raycast (see --list-mappers)
   --preset NAME|FILE.json transfer function and shading; default ct-angio (see --list-presets)
 Overrides of the preset
   --blend MODE            composite, mip, minip, average, additive, isosurface

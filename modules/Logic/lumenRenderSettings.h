@@ -35,7 +35,7 @@ struct RenderSettings
 {
   std::string Input;                   // empty: the embedded phantom
   std::string PresetName = "ct-angio"; // shipped preset name or a .json path
-  std::string Mapper = "vtk-smart";    // a rendering-method registry name
+  std::string Mapper = "lumen-raycast"; // a rendering-method registry name
   std::array<int, 2> Size{ { 512, 512 } };
   std::optional<BlendMode> Blend;
   std::optional<double> IsoValue;

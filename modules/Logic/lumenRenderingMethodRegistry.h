@@ -27,6 +27,7 @@ struct RenderingCapabilities
   bool TransferFunction2D = false;
   bool IsoContourOpacity = false; // Levoy's gradient-based iso-contour opacity
   bool SampleDistance = true;
+  bool DirectionMatrix = true; // honours vtkImageData's direction matrix
   bool ImageSampleDistance = false;
   bool Jitter = false;
   bool EarlyTermination = false; // a configurable early-ray-termination opacity

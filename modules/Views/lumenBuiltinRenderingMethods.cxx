@@ -102,6 +102,9 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   fixed.Description = "VTK's CPU fixed-point ray caster (vtkFixedPointVolumeRayCastMapper)";
   fixed.Capabilities.Blends = FixedBlends;
   fixed.Capabilities.ImageSampleDistance = true;
+  // VTK 9.1's fixed-point mapper ignores the direction matrix: it would show such a volume
+  // mirrored or rotated.
+  fixed.Capabilities.DirectionMatrix = false;
   fixed.Create = []
   {
     return vtkSmartPointer<vtkVolumeMapper>(
@@ -128,6 +131,7 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   smart.Name = "vtk-smart";
   smart.Description = "VTK's smart mapper (vtkSmartVolumeMapper), GPU when available";
   smart.Capabilities.Blends = FixedBlends;
+  smart.Capabilities.DirectionMatrix = false; // it may fall back to the fixed-point mapper
   smart.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); };
   smart.Configure = [](vtkVolumeMapper* m,

@@ -11,6 +11,8 @@ namespace lumen
  * - vtk-fixed: vtkFixedPointVolumeRayCastMapper, composite, MIP, MinIP and additive;
  * - vtk-smart: vtkSmartVolumeMapper, limited to what both of its back ends render, since it
  *   may pick either.
+ * vtk-fixed (and so vtk-smart) ignores vtkImageData's direction matrix in VTK 9.1; a volume with
+ * a non-identity direction is refused for them.
  * All three classify after interpolation and take central-difference gradients, so `pre`
  * classification, forward gradients and cubic interpolation are refused for them.
  */

@@ -4,6 +4,7 @@
 #include "lumenVolumePropertyBuilder.h"
 
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
@@ -11,6 +12,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <cmath>
 
 struct lumen::VolumeScene::Internals
 {
@@ -60,6 +62,24 @@ void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& setti
   const RenderingMethod& method = this->Impl->Registry->Get(settings.Mapper);
   const Preset effective = EffectivePreset(preset, settings);
   RenderingMethodRegistry::Validate(method, effective, settings);
+  if (!method.Capabilities.DirectionMatrix && this->Impl->Image)
+  {
+    vtkMatrix3x3* d = this->Impl->Image->GetDirectionMatrix();
+    bool identity = true;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        identity = identity && std::abs(d->GetElement(r, c) - (r == c ? 1.0 : 0.0)) < 1e-9;
+      }
+    }
+    if (!identity)
+    {
+      throw lumen::Error("mapper " + method.Name +
+        " ignores the volume's direction matrix (VTK 9.1) and would show it mirrored or "
+        "rotated; use lumen-raycast or vtk-gpu");
+    }
+  }
 
   vtkNew<vtkVolumeProperty> property;
   // VTK 9.1's property holds nearest or linear only; cubic reaches the mapper through Configure

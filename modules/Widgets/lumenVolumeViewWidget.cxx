@@ -19,7 +19,7 @@ lumenVolumeViewWidget::lumenVolumeViewWidget(QWidget* parent)
   : QVTKOpenGLNativeWidget(parent)
   , Scene(std::make_unique<lumen::VolumeScene>(lumen::BuiltinRenderingMethods()))
 {
-  this->Settings.Mapper = "vtk-smart";
+  this->Settings.Mapper = "lumen-raycast";
   this->Settings.Interactive = true;
   this->Settings.Camera.Elevation = -90.0;
   this->Settings.Camera.Zoom = 1.3;

@@ -17,7 +17,7 @@ class VolumeScene;
 }
 
 /**
- * The 3D view: a lumen::VolumeScene, rendered with vtk-smart unless SetRenderSettings names
+ * The 3D view: a lumen::VolumeScene, rendered with lumen-raycast unless SetRenderSettings names
  * another method, with trackball camera interaction. The mapper may coarsen its sampling while
  * the camera moves (RenderSettings::Interactive, always on here).
  */
@@ -49,7 +49,7 @@ public:
    * when Apply refuses them or the mapper reports an error rendering them.
    */
   void SetRenderSettings(const lumen::RenderSettings& settings);
-  /** The settings in force, initially vtk-smart with the preset's choices. */
+  /** The settings in force, initially lumen-raycast with the preset's choices. */
   const lumen::RenderSettings& GetRenderSettings() const;
 
   /** The anterior view, head up, fitted to the volume. */

@@ -85,3 +85,35 @@ TEST(SceneReplacement, AnAbsurdSampleDistanceIsRefusedBeforeRendering)
   settings.SampleDistance = 1e-6;
   EXPECT_THROW(volume.Apply(lumen::PresetLibrary().Load("ct-angio"), settings), lumen::Error);
 }
+
+TEST(SceneReplacement, MethodsThatIgnoreTheDirectionMatrixRefuseARotatedVolume)
+{
+  auto image = SmallPhantom(1).Image;
+  const double mirror[9] = { -1, 0, 0, 0, -1, 0, 0, 0, 1 };
+  image->SetDirectionMatrix(mirror);
+  const auto preset = lumen::PresetLibrary().Load("ct-angio");
+  for (const char* mapper : { "vtk-fixed", "vtk-smart" })
+  {
+    lumen::VolumeScene volume(lumen::BuiltinRenderingMethods());
+    volume.SetImage(image);
+    lumen::RenderSettings settings;
+    settings.Mapper = mapper;
+    try
+    {
+      volume.Apply(preset, settings);
+      ADD_FAILURE() << mapper << " accepted a mirrored volume";
+    }
+    catch (const lumen::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("direction matrix"), std::string::npos) << e.what();
+    }
+  }
+  for (const char* mapper : { "vtk-gpu", "lumen-raycast" })
+  {
+    lumen::VolumeScene volume(lumen::BuiltinRenderingMethods());
+    volume.SetImage(image);
+    lumen::RenderSettings settings;
+    settings.Mapper = mapper;
+    EXPECT_NO_THROW(volume.Apply(preset, settings)) << mapper;
+  }
+}
