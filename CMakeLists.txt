@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(LUMEN_BUILD_TESTING "Build Lumen's tests" ON)
 option(LUMEN_BUILD_GUI "Build the Qt main window (lumen)" ON)
+option(LUMEN_BUILD_BENCHMARKS "Build lumen-bench, the speed/accuracy benchmark (not a test)" ON)
 option(LUMEN_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LUMEN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(LUMEN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
@@ -33,6 +34,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingFreeType RenderingAnnotation RenderingImage TestingRendering jsoncpp vtksys
   OPTIONAL_COMPONENTS GUISupportQt RenderingQt)
 
+# Private to the Imaging module (image metrics, plots).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+
 if(LUMEN_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL)
 endif()
@@ -42,6 +46,9 @@ set(LUMEN_PRESET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources/presets")
 
 add_subdirectory(modules)
 add_subdirectory(app)
+if(LUMEN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 if(LUMEN_BUILD_TESTING)
   enable_testing()

@@ -25,6 +25,7 @@ function(lumen_add_test_executable name)
 endfunction()
 
 lumen_add_test_executable(lumenCoreTests SOURCES
+  Core/TestCamera.cxx
   Core/TestPhantom.cxx
   Core/TestPreset.cxx
   Core/TestVolumeFileReader.cxx)
@@ -46,3 +47,25 @@ lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 add_dependencies(lumenCommandLineTests lumen-render)
+
+# The ray caster's correctness: closed forms, invariances and extremes through RenderToImage
+# (no display), agreement with vtk-gpu and baselines through lumen::RenderScene (a display).
+lumen_add_test_executable(lumenRayCastTests SOURCES
+  Rendering/lumenRayCastTestScene.cxx
+  Rendering/TestOpacityCorrection.cxx
+  Rendering/TestRayCastIntegral.cxx
+  Rendering/TestRayCastInvariance.cxx
+  Rendering/TestRayCastProjection.cxx
+  Rendering/TestRayCastExtremes.cxx
+  Rendering/TestRayCastBaselines.cxx
+  Rendering/TestTransferFunction2D.cxx
+  Rendering/TestRayCastDepth.cxx
+  Rendering/TestRayCastDirection.cxx
+  LINK lumen::Rendering
+  PROPERTIES TIMEOUT 300 ${gl_test_environment})
+
+# Image metrics and the benchmark's plot writer (OpenCV inside lumen::Imaging); no display needed.
+lumen_add_test_executable(lumenImagingTests SOURCES
+  Imaging/TestImageMetrics.cxx
+  Imaging/TestScatterPlot.cxx
+  LINK lumen::Imaging)

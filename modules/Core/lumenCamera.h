@@ -15,8 +15,8 @@ struct CameraSpec
 };
 
 /**
- * Resets the renderer's active camera on its visible props, then applies the spec in VTK's
- * order: Azimuth, Elevation, OrthogonalizeViewUp, Zoom (Dolly for perspective, ParallelScale for
+ * Puts the renderer's active camera back to VTK's default orientation (at +z looking down −z,
+ * y up), resets it on the visible props, then applies the spec in VTK's order: Azimuth, Elevation, OrthogonalizeViewUp, Zoom (Dolly for perspective, ParallelScale for
  * parallel), and resets the clipping range.
  */
 void ApplyCamera(const CameraSpec& spec, vtkRenderer* renderer);

@@ -1,0 +1,230 @@
+#include "lumenBenchOptions.h"
+
+#include "lumenBenchScenes.h"
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenError.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
+
+namespace
+{
+int ParseInteger(const std::string& option, const std::string& text, int lo, int hi)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE)
+  {
+    throw lumen::Error(option + ": '" + text + "' is not an integer");
+  }
+  if (value < lo || value > hi)
+  {
+    throw lumen::Error(option + ": " + text + " is outside [" + std::to_string(lo) + ", " +
+      std::to_string(hi) + "]");
+  }
+  return static_cast<int>(value);
+}
+
+// A comma-separated list without empty or repeated entries.
+std::vector<std::string> ParseList(const std::string& option, const std::string& text)
+{
+  std::vector<std::string> items;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+  {
+    if (item.empty())
+    {
+      throw lumen::Error(option + ": '" + text + "' has an empty entry");
+    }
+    if (std::find(items.begin(), items.end(), item) != items.end())
+    {
+      throw lumen::Error(option + ": '" + item + "' is listed twice");
+    }
+    items.push_back(item);
+  }
+  if (items.empty() || text.back() == ',')
+  {
+    throw lumen::Error(option + ": '" + text + "' has an empty entry");
+  }
+  return items;
+}
+
+std::array<int, 2> ParseSize(const std::string& text)
+{
+  const auto x = text.find('x');
+  const std::string w = x == std::string::npos ? "" : text.substr(0, x);
+  const std::string h = x == std::string::npos ? "" : text.substr(x + 1);
+  const auto digits = [](const std::string& s)
+  { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; };
+  if (!digits(w) || !digits(h))
+  {
+    throw lumen::Error("--size: '" + text + "' is not WxH");
+  }
+  return { { ParseInteger("--size", w, 16, 4096), ParseInteger("--size", h, 16, 4096) } };
+}
+}
+
+lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& args)
+{
+  BenchOptions o;
+  o.DataDirectory = LUMEN_DATA_DIR;
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& option = args[i];
+    const auto value = [&]() -> const std::string&
+    {
+      if (i + 1 >= args.size())
+      {
+        throw lumen::Error(option + ": missing value");
+      }
+      return args[++i];
+    };
+    if (option == "--help" || option == "-h")
+    {
+      o.Help = true;
+    }
+    else if (option == "--out")
+    {
+      o.OutputDirectory = value();
+      if (o.OutputDirectory.empty())
+      {
+        throw lumen::Error("--out: empty directory name");
+      }
+    }
+    else if (option == "--scenes")
+    {
+      o.Scenes = ParseList(option, value());
+      for (const auto& scene : o.Scenes)
+      {
+        const auto& known = BenchSceneNames();
+        if (std::find(known.begin(), known.end(), scene) == known.end())
+        {
+          throw lumen::Error("--scenes: unknown scene '" + scene + "' (phantom, aneurism, aorta)");
+        }
+      }
+    }
+    else if (option == "--mappers")
+    {
+      o.Mappers = ParseList(option, value());
+      for (const auto& mapper : o.Mappers)
+      {
+        if (!BuiltinRenderingMethods().Find(mapper))
+        {
+          // Get names the known methods in its message.
+          try
+          {
+            BuiltinRenderingMethods().Get(mapper);
+          }
+          catch (const lumen::Error& e)
+          {
+            throw lumen::Error(std::string("--mappers: ") + e.what());
+          }
+        }
+      }
+    }
+    else if (option == "--size")
+    {
+      o.Size = ParseSize(value());
+    }
+    else if (option == "--frames")
+    {
+      o.Frames = ParseInteger(option, value(), 1, 1000);
+    }
+    else if (option == "--views")
+    {
+      o.Views = ParseInteger(option, value(), 1, static_cast<int>(BenchViews().size()));
+    }
+    else if (option == "--data-dir")
+    {
+      o.DataDirectory = value();
+    }
+    else
+    {
+      throw lumen::Error("unknown option '" + option + "' (see --help)");
+    }
+  }
+  // "/work/main/../shared/data" reads better in messages and results.md as "/work/shared/data".
+  o.DataDirectory = vtksys::SystemTools::CollapseFullPath(o.DataDirectory);
+  if (!o.Help && o.OutputDirectory.empty())
+  {
+    throw lumen::Error("--out DIR is required (see --help)");
+  }
+  return o;
+}
+
+std::string lumen::BenchUsage()
+{
+  std::ostringstream os;
+  os << "Usage: lumen-bench --out DIR [options]\n"
+        "\n"
+        "Measures the speed and accuracy of volume mappers: every scene is rendered by every\n"
+        "mapper at every setting with the same preset, camera, image size and sample distance,\n"
+        "timed, and compared with a converged reference image.\n"
+        "\n"
+        "Options:\n"
+        "  --out DIR             where the results go (created; required)\n"
+        "  --scenes LIST         comma-separated, default phantom,aneurism,aorta:\n"
+        "                          phantom   lumen::MakePhantom(), preset ct-angio\n"
+        "                          aneurism  DATA/aneurism.vti, preset ra-vessels\n"
+        "                          aorta     aorta.mha from DATA/vessel-aorta-vmtk.tar.xz\n"
+        "                                    (extracted with tar -xJf into DIR/data), preset\n"
+        "                                    cta-aorta\n"
+        "                        a scene whose data is missing is skipped with a message\n"
+        "  --mappers LIST        rendering-method registry names, default\n"
+        "                        lumen-raycast,vtk-fixed,vtk-gpu\n"
+        "  --size WxH            image size, 16..4096 each; default 512x512\n"
+        "  --frames N            timed renders per view and setting, 1..1000; default 5\n"
+        "  --views N             how many of anterior, lateral, axial; default 3\n"
+        "  --data-dir PATH       DATA, the third-party data folder; default\n"
+        "                        "
+     << vtksys::SystemTools::CollapseFullPath(LUMEN_DATA_DIR)
+     << "\n"
+        "  --help                this text\n"
+        "\n"
+        "Views (each with zoom 1.3 after VTK's ResetCamera):\n"
+        "  anterior  elevation -90\n"
+        "  lateral   elevation -90, then azimuth 90 about the new view-up\n"
+        "  axial     VTK's default camera, looking down -z\n"
+        "\n"
+        "Settings: each mapper renders at sample distances of 1, 1/2 (the default of\n"
+        "lumen-render) and 1/4 of the volume's smallest voxel spacing, labelled spacing/1,\n"
+        "spacing/2 and spacing/4. Everything else comes from the preset. A volume with a\n"
+        "direction matrix is rendered with the identity instead (same origin and spacing),\n"
+        "since vtk-fixed ignores it in VTK 9.1 and the mappers must see the same scene.\n"
+        "\n"
+        "Timing: an offscreen window of fixed size without multisampling; per view and setting\n"
+        "one untimed warm-up render, then N renders of the same view, each timed with\n"
+        "std::chrono around Render() and WaitForCompletion(); median_ms is their median.\n"
+        "\n"
+        "Reference: lumen-raycast in double precision, early ray termination off (opacity 1.0),\n"
+        "sample distance = smallest spacing / 16, rendered once per view through the same window\n"
+        "path. Its convergence is checked by rendering again at spacing / 32; the change\n"
+        "between the two (RMSE, max) is reported as the reference's own error floor.\n"
+        "\n"
+        "Error: the 8-bit RGB image read back from the window against the reference's, in [0,1]:\n"
+        "rmse, max_abs (largest channel difference), psnr_db (10 log10(1/MSE); inf when\n"
+        "identical) and ssim (Wang et al., 11x11 Gaussian window, sigma 1.5, mean over RGB).\n"
+        "\n"
+        "Output in DIR:\n"
+        "  results.csv           scene,view,mapper,setting,sample_distance_mm,median_ms,rmse,\n"
+        "                        max_abs,psnr_db,ssim: one row per scene, view, mapper, setting\n"
+        "  reference.csv         the reference per scene and view: its step, render time and\n"
+        "                        its change against the half step\n"
+        "  results.md            per scene a table (mean over views; max_abs the maximum),\n"
+        "                        lumen-raycast's speed-up over vtk-fixed at equal or lower\n"
+        "                        error, the per-view table, reference convergence, and the\n"
+        "                        machine (nproc, CPU model, OpenGL renderer, date, load)\n"
+        "  pareto-SCENE.png      RMSE against median time, both log axes, a colour per mapper\n"
+        "  SCENE-VIEW-MAPPER-sN.png  each mapper and setting (sN: spacing/N), first view only\n"
+        "  SCENE-VIEW-reference.png  the reference of every view\n"
+        "\n"
+        "Progress goes to stdout. Needs an X display; without DISPLAY a private Xvfb is started.\n"
+        "Exit status: 0 on success, 2 for a bad command line, 1 when a scene or rendering\n"
+        "failed (the results of the others are still written).\n";
+  return os.str();
+}

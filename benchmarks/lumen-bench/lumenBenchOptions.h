@@ -1,0 +1,34 @@
+#ifndef lumenBenchOptions_h
+#define lumenBenchOptions_h
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace lumen
+{
+/** lumen-bench's command line. */
+struct BenchOptions
+{
+  std::string OutputDirectory; // --out, required
+  std::vector<std::string> Scenes{ "phantom", "aneurism", "aorta" };
+  std::vector<std::string> Mappers{ "lumen-raycast", "vtk-fixed", "vtk-gpu" };
+  std::array<int, 2> Size{ { 512, 512 } };
+  int Frames = 5;
+  int Views = 3;
+  std::string DataDirectory; // --data-dir; the compiled-in LUMEN_DATA_DIR by default
+  bool Help = false;
+};
+
+/**
+ * Parses the arguments (without the program name). Throws lumen::Error with a one-line message
+ * naming the option and value on anything unknown, missing or out of range. Mapper names are
+ * checked against the rendering-method registry.
+ */
+BenchOptions ParseBenchOptions(const std::vector<std::string>& args);
+
+/** The --help text: every option, what is measured and what is written. */
+std::string BenchUsage();
+}
+
+#endif

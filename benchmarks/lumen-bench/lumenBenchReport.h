@@ -1,0 +1,83 @@
+#ifndef lumenBenchReport_h
+#define lumenBenchReport_h
+
+#include "lumenImageMetrics.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace lumen
+{
+/** One measurement: a scene, view, mapper and setting, its time and its error. */
+struct BenchRow
+{
+  std::string Scene, View, Mapper, Setting;
+  double SampleDistance = 0.0; // mm
+  double MedianMilliseconds = 0.0;
+  ImageMetrics Error; // against the reference of the same scene and view
+};
+
+/** The reference of one scene and view, and how much it changed when the step was halved. */
+struct ReferenceRow
+{
+  std::string Scene, View;
+  double SampleDistance = 0.0;
+  double Milliseconds = 0.0;
+  double CheckSampleDistance = 0.0;
+  double CheckMilliseconds = 0.0;
+  ImageMetrics Change;
+};
+
+struct SceneInfo
+{
+  std::string Name, Preset, Source;
+  std::string Grid; // dimensions and spacing
+  std::string Note; // what was done to the volume, or why the scene was skipped
+  bool Skipped = false;
+};
+
+struct MachineInfo
+{
+  unsigned Cores = 0;
+  std::string CPU, OpenGL, VTK, Date;
+};
+
+/** Cores (std::thread::hardware_concurrency), /proc/cpuinfo's model name, VTK, today. */
+MachineInfo DescribeMachine(const std::string& openGLRenderer);
+
+/** The 1, 5 and 15 minute load averages from /proc/loadavg ("unknown" without it). */
+std::string LoadAverage();
+
+/** What results.md says about the run besides the rows. */
+struct BenchRun
+{
+  std::string CommandLine;
+  std::array<int, 2> Size{ { 0, 0 } };
+  int Frames = 0;
+  MachineInfo Machine;
+  std::vector<SceneInfo> Scenes;
+  std::vector<std::string> Mappers;
+  double Seconds = 0.0; // wall time of the whole run
+  /** Other work on the machine skews the timings: the load when the run started and ended. */
+  std::string LoadAtStart, LoadAtEnd;
+};
+
+/** results.csv: the columns of BenchRow, PSNR "inf" for identical images. */
+void WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows);
+/** reference.csv: the reference per scene and view with its convergence check. */
+void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>& references);
+/** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
+void WriteResultsMarkdown(const std::string& path,
+  const BenchRun& run,
+  const std::vector<BenchRow>& rows,
+  const std::vector<ReferenceRow>& references);
+/** pareto-<scene>.png: RMSE against median time, log axes, one colour per mapper. */
+void WritePareto(const std::string& path,
+  const BenchRun& run,
+  const std::string& scene,
+  const std::vector<BenchRow>& rows,
+  const std::vector<ReferenceRow>& references);
+}
+
+#endif

@@ -1,0 +1,174 @@
+#include "lumenBenchScenes.h"
+
+#include "lumenError.h"
+#include "lumenPhantom.h"
+#include "lumenVolumeFileReader.h"
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtksys/Process.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+
+const std::vector<lumen::BenchView>& lumen::BenchViews()
+{
+  static const std::vector<BenchView> views = []
+  {
+    std::vector<BenchView> v(3);
+    v[0].Name = "anterior";
+    v[0].Description = "elevation -90 (rays along the patient's y axis)";
+    v[0].Camera.Elevation = -90.0;
+    // Lateral is the anterior view turned about its view-up axis, so that the head stays up
+    // and rays run along x; azimuth before elevation would only roll the anterior view.
+    v[1].Name = "lateral";
+    v[1].Description = "elevation -90, then azimuth 90 (rays along x)";
+    v[1].Camera.Elevation = -90.0;
+    v[1].AzimuthAfterElevation = 90.0;
+    v[2].Name = "axial";
+    v[2].Description = "VTK's default camera (rays along z)";
+    for (auto& view : v)
+    {
+      view.Camera.Zoom = 1.3;
+    }
+    return v;
+  }();
+  return views;
+}
+
+void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
+{
+  // ResetCamera keeps the current view direction and view-up, so on a renderer that already
+  // showed another view lumen::ApplyCamera would turn from there: start from a new camera.
+  vtkNew<vtkCamera> camera;
+  renderer->SetActiveCamera(camera);
+  ApplyCamera(view.Camera, renderer);
+  if (view.AzimuthAfterElevation != 0.0)
+  {
+    camera->Azimuth(view.AzimuthAfterElevation);
+    camera->OrthogonalizeViewUp();
+    renderer->ResetCameraClippingRange();
+  }
+}
+
+const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
+{
+  static const std::vector<BenchSetting> settings = {
+    { "spacing/1", "s1", 1.0 }, { "spacing/2", "s2", 2.0 }, { "spacing/4", "s4", 4.0 }
+  };
+  return settings;
+}
+
+double lumen::SmallestSpacing(vtkImageData* image)
+{
+  const double* s = image->GetSpacing();
+  return std::min({ s[0], s[1], s[2] });
+}
+
+const std::vector<std::string>& lumen::BenchSceneNames()
+{
+  static const std::vector<std::string> names = { "phantom", "aneurism", "aorta" };
+  return names;
+}
+
+namespace
+{
+// Runs tar -xJf archive -C directory; returns "" or why it failed.
+std::string Extract(const std::string& archive, const std::string& directory)
+{
+  vtksys::SystemTools::MakeDirectory(directory);
+  const char* command[] = { "tar", "-xJf", archive.c_str(), "-C", directory.c_str(), nullptr };
+  vtksysProcess* process = vtksysProcess_New();
+  vtksysProcess_SetCommand(process, command);
+  vtksysProcess_SetOption(process, vtksysProcess_Option_HideWindow, 1);
+  vtksysProcess_Execute(process);
+  // tar's messages are not wanted on the benchmark's output; discard what it prints.
+  char* data = nullptr;
+  int length = 0;
+  while (vtksysProcess_WaitForData(process, &data, &length, nullptr) != vtksysProcess_Pipe_None)
+  {
+  }
+  vtksysProcess_WaitForExit(process, nullptr);
+  const int state = vtksysProcess_GetState(process);
+  const int code = state == vtksysProcess_State_Exited ? vtksysProcess_GetExitValue(process) : -1;
+  vtksysProcess_Delete(process);
+  if (state != vtksysProcess_State_Exited || code != 0)
+  {
+    return "tar -xJf " + archive + " -C " + directory + " failed";
+  }
+  return "";
+}
+
+// vtkFixedPointVolumeRayCastMapper in VTK 9.1 ignores vtkImageData's direction matrix while
+// the other mappers honour it, so they would render different scenes. The benchmark compares
+// mappers, not anatomy: every mapper gets the same axis-aligned grid (same origin and spacing).
+std::string DropDirection(vtkSmartPointer<vtkImageData>& volume)
+{
+  if (volume->GetDirectionMatrix()->IsIdentity())
+  {
+    return "";
+  }
+  auto aligned = vtkSmartPointer<vtkImageData>::New();
+  aligned->ShallowCopy(volume);
+  aligned->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  volume = aligned;
+  return "direction matrix replaced by the identity (vtk-fixed ignores it in VTK 9.1)";
+}
+}
+
+lumen::BenchScene lumen::LoadBenchScene(const std::string& name,
+  const std::string& dataDirectory,
+  const std::string& workDirectory)
+{
+  BenchScene scene;
+  scene.Name = name;
+  if (name == "phantom")
+  {
+    scene.PresetName = "ct-angio";
+    scene.Source = "lumen::MakePhantom()";
+    scene.Volume = MakePhantom().Image;
+  }
+  else if (name == "aneurism")
+  {
+    scene.PresetName = "ra-vessels";
+    scene.Source = dataDirectory + "/aneurism.vti";
+    if (!vtksys::SystemTools::FileExists(scene.Source, true))
+    {
+      scene.Note = scene.Source + " not found";
+      return scene;
+    }
+    scene.Volume = ReadVolumeFile(scene.Source);
+  }
+  else if (name == "aorta")
+  {
+    scene.PresetName = "cta-aorta";
+    const std::string archive = dataDirectory + "/vessel-aorta-vmtk.tar.xz";
+    if (!vtksys::SystemTools::FileExists(archive, true))
+    {
+      scene.Note = archive + " not found";
+      return scene;
+    }
+    const std::string why = Extract(archive, workDirectory);
+    if (!why.empty())
+    {
+      scene.Note = why;
+      return scene;
+    }
+    scene.Source = workDirectory + "/vessel-aorta-vmtk/aorta.mha";
+    if (!vtksys::SystemTools::FileExists(scene.Source, true))
+    {
+      scene.Note = archive + " holds no vessel-aorta-vmtk/aorta.mha";
+      return scene;
+    }
+    scene.Volume = ReadVolumeFile(scene.Source);
+  }
+  else
+  {
+    throw lumen::Error("--scenes: unknown scene '" + name + "'");
+  }
+  scene.Note = DropDirection(scene.Volume);
+  return scene;
+}

@@ -1,0 +1,73 @@
+#ifndef lumenBenchScenes_h
+#define lumenBenchScenes_h
+
+#include "lumenCamera.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkRenderer;
+
+namespace lumen
+{
+/** A camera of the benchmark: lumen-render's camera, then an optional turn about view-up. */
+struct BenchView
+{
+  std::string Name;
+  std::string Description;
+  CameraSpec Camera;
+  /** Degrees of azimuth applied after Camera's elevation (lumen-render applies it before). */
+  double AzimuthAfterElevation = 0.0;
+};
+
+/** anterior, lateral, axial: --views N takes the first N. */
+const std::vector<BenchView>& BenchViews();
+
+/** Resets the camera on the renderer's props and applies the view. */
+void ApplyBenchView(const BenchView& view, vtkRenderer* renderer);
+
+/** A mapper setting: the sample distance as a fraction of the smallest voxel spacing. */
+struct BenchSetting
+{
+  std::string Label;   // "spacing/2"
+  std::string FileTag; // "s2", for file names
+  double Divisor;      // sample distance = smallest spacing / Divisor
+};
+
+/** spacing/1, spacing/2 (VolumeScene's default) and spacing/4, coarse to fine. */
+const std::vector<BenchSetting>& BenchSettings();
+
+/** The reference's sample distance is the smallest spacing over this; its check uses twice it. */
+constexpr double ReferenceDivisor = 16.0;
+
+double SmallestSpacing(vtkImageData* image);
+
+/** The scenes --scenes accepts, in the default order. */
+const std::vector<std::string>& BenchSceneNames();
+
+struct BenchScene
+{
+  std::string Name;
+  std::string PresetName;
+  std::string Source; // where the volume came from
+  /** Null when the scene is skipped; Note then says why. */
+  vtkSmartPointer<vtkImageData> Volume;
+  /** What was done to the volume, or why the scene is skipped. */
+  std::string Note;
+};
+
+/**
+ * Loads a scene's volume: phantom (lumen::MakePhantom), aneurism (DATA/aneurism.vti) or aorta
+ * (DATA/vessel-aorta-vmtk.tar.xz, extracted with tar into workDir). Missing data gives a scene
+ * without a volume and a note; a file that exists but cannot be read throws lumen::Error.
+ * A volume with a non-identity direction matrix is given the identity (see the .cxx for why).
+ */
+BenchScene LoadBenchScene(const std::string& name,
+  const std::string& dataDirectory,
+  const std::string& workDirectory);
+}
+
+#endif

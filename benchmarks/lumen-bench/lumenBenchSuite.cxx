@@ -1,0 +1,238 @@
+#include "lumenBenchSuite.h"
+
+#include "lumenBatchRender.h"
+#include "lumenBenchRunner.h"
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenError.h"
+#include "lumenImageMetrics.h"
+#include "lumenPresetLibrary.h"
+#include "lumenRayCastMapper.h"
+#include "lumenVolumeScene.h"
+
+#include <vtkImageData.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+namespace
+{
+std::string Number(double value, const char* format = "%.4g")
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+std::string Grid(vtkImageData* volume)
+{
+  int d[3];
+  volume->GetDimensions(d);
+  const double* s = volume->GetSpacing();
+  return std::to_string(d[0]) + "×" + std::to_string(d[1]) + "×" + std::to_string(d[2]) +
+    " voxels of " + Number(s[0]) + "×" + Number(s[1]) + "×" + Number(s[2]) + " mm, " +
+    volume->GetScalarTypeAsString();
+}
+
+lumen::RenderSettings Settings(const std::string& mapper,
+  const std::array<int, 2>& size,
+  double sampleDistance)
+{
+  lumen::RenderSettings settings;
+  settings.Mapper = mapper;
+  settings.Size = size;
+  settings.SampleDistance = sampleDistance;
+  return settings;
+}
+
+// The reference goes through the registry like every method, then asks the mapper for what no
+// setting expresses: double-precision accumulation and no early ray termination.
+void MakeReference(lumen::VolumeScene& scene)
+{
+  auto* mapper = lumenRayCastMapper::SafeDownCast(scene.GetMapper());
+  if (!mapper)
+  {
+    throw lumen::Error("internal: the reference method did not create a lumenRayCastMapper");
+  }
+  mapper->SetDoublePrecision(true);
+  mapper->SetEarlyRayTerminationOpacity(1.0);
+}
+}
+
+lumen::BenchSuite::BenchSuite(const BenchOptions& options)
+  : Options(options)
+  , Registry(BuiltinRenderingMethods())
+{
+  const auto& views = BenchViews();
+  this->Views.assign(views.begin(), views.begin() + options.Views);
+}
+
+void lumen::BenchSuite::RunScene(const std::string& name)
+{
+  std::cout << "== " << name << std::endl;
+  SceneInfo info;
+  info.Name = name;
+  BenchScene scene;
+  try
+  {
+    scene =
+      LoadBenchScene(name, this->Options.DataDirectory, this->Options.OutputDirectory + "/data");
+  }
+  catch (const lumen::Error& e)
+  {
+    std::cerr << "lumen-bench: " << name << ": " << e.what() << std::endl;
+    scene.Note = e.what();
+    this->Failed = true;
+  }
+  info.Preset = scene.PresetName;
+  info.Source = scene.Source;
+  info.Note = scene.Note;
+  if (!scene.Volume)
+  {
+    std::cout << "[" << name << "] skipped: " << scene.Note << std::endl;
+    info.Skipped = true;
+    this->Run.Scenes.push_back(info);
+    return;
+  }
+  info.Grid = Grid(scene.Volume);
+  this->Run.Scenes.push_back(info);
+  std::cout << "[" << name << "] " << info.Grid << ", preset " << scene.PresetName
+            << (scene.Note.empty() ? "" : "; " + scene.Note) << std::endl;
+  try
+  {
+    const Preset preset = PresetLibrary().Load(scene.PresetName);
+    this->RenderReferences(scene, preset);
+    for (const auto& mapper : this->Options.Mappers)
+    {
+      for (const auto& setting : BenchSettings())
+      {
+        this->RenderMapper(scene, preset, mapper, setting);
+      }
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    std::cerr << "lumen-bench: " << name << ": " << e.what() << std::endl;
+    this->Failed = true;
+  }
+}
+
+std::string lumen::BenchSuite::ImagePath(const std::string& scene,
+  const std::string& view,
+  const std::string& what) const
+{
+  return this->Options.OutputDirectory + "/" + scene + "-" + view + "-" + what + ".png";
+}
+
+void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& preset)
+{
+  const double step = SmallestSpacing(scene.Volume) / ReferenceDivisor;
+  VolumeScene reference(this->Registry);
+  reference.SetImage(scene.Volume);
+  reference.Apply(preset, Settings("lumen-raycast", this->Options.Size, step));
+  MakeReference(reference);
+  BenchWindow window(reference, this->Options.Size);
+  this->ReferenceImages.clear();
+  std::vector<ReferenceRow> rows;
+  for (const auto& view : this->Views)
+  {
+    const BenchFrame frame = window.RenderOnce(view);
+    if (this->Run.Machine.OpenGL.empty())
+    {
+      this->Run.Machine = DescribeMachine(window.OpenGLRenderer());
+    }
+    this->ReferenceImages[view.Name] = frame.Image;
+    WritePNG(frame.Image, this->ImagePath(scene.Name, view.Name, "reference"));
+    ReferenceRow row;
+    row.Scene = scene.Name;
+    row.View = view.Name;
+    row.SampleDistance = step;
+    row.Milliseconds = frame.MedianMilliseconds;
+    rows.push_back(row);
+    std::cout << "[" << scene.Name << "/" << view.Name << "] reference spacing/16 (" << Number(step)
+              << " mm): " << Number(frame.MedianMilliseconds, "%.0f") << " ms" << std::endl;
+  }
+  // Halving the step once more shows how far the reference itself is from converged.
+  reference.Apply(preset, Settings("lumen-raycast", this->Options.Size, step / 2));
+  MakeReference(reference);
+  for (size_t v = 0; v < this->Views.size(); ++v)
+  {
+    const BenchView& view = this->Views[v];
+    ReferenceRow& row = rows[v];
+    const BenchFrame frame = window.RenderOnce(view);
+    row.CheckSampleDistance = step / 2;
+    row.CheckMilliseconds = frame.MedianMilliseconds;
+    row.Change = CompareImages(frame.Image, this->ReferenceImages[view.Name]);
+    std::cout << "[" << scene.Name << "/" << view.Name << "] reference check spacing/32 ("
+              << Number(step / 2) << " mm): " << Number(frame.MedianMilliseconds, "%.0f")
+              << " ms, change RMSE " << Number(row.Change.RMSE) << ", max "
+              << Number(row.Change.MaxAbsError) << std::endl;
+    this->References.push_back(row);
+  }
+}
+
+void lumen::BenchSuite::RenderMapper(const BenchScene& scene,
+  const Preset& preset,
+  const std::string& mapper,
+  const BenchSetting& setting)
+{
+  const double step = SmallestSpacing(scene.Volume) / setting.Divisor;
+  try
+  {
+    // A scene and window per setting, as lumen-render builds them: nothing a previous mapper
+    // cached can help the next one.
+    VolumeScene volume(this->Registry);
+    volume.SetImage(scene.Volume);
+    volume.Apply(preset, Settings(mapper, this->Options.Size, step));
+    BenchWindow window(volume, this->Options.Size);
+    for (size_t v = 0; v < this->Views.size(); ++v)
+    {
+      const auto& view = this->Views[v];
+      const BenchFrame frame = window.RenderTimed(view, this->Options.Frames);
+      BenchRow row;
+      row.Scene = scene.Name;
+      row.View = view.Name;
+      row.Mapper = mapper;
+      row.Setting = setting.Label;
+      row.SampleDistance = step;
+      row.MedianMilliseconds = frame.MedianMilliseconds;
+      row.Error = CompareImages(frame.Image, this->ReferenceImages.at(view.Name));
+      this->Rows.push_back(row);
+      if (v == 0)
+      {
+        WritePNG(
+          frame.Image, this->ImagePath(scene.Name, view.Name, mapper + "-" + setting.FileTag));
+      }
+      std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper << " " << setting.Label
+                << " (" << Number(step) << " mm): median " << Number(row.MedianMilliseconds, "%.1f")
+                << " ms, RMSE " << Number(row.Error.RMSE) << ", max "
+                << Number(row.Error.MaxAbsError) << ", SSIM " << Number(row.Error.SSIM, "%.4f")
+                << std::endl;
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    std::cerr << "lumen-bench: " << scene.Name << " " << mapper << " " << setting.Label << ": "
+              << e.what() << std::endl;
+    this->Failed = true;
+  }
+}
+
+void lumen::BenchSuite::WriteOutputs() const
+{
+  const std::string& out = this->Options.OutputDirectory;
+  WriteResultsCSV(out + "/results.csv", this->Rows);
+  WriteReferenceCSV(out + "/reference.csv", this->References);
+  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References);
+  for (const auto& scene : this->Run.Scenes)
+  {
+    if (!scene.Skipped)
+    {
+      WritePareto(out + "/pareto-" + scene.Name + ".png",
+        this->Run,
+        scene.Name,
+        this->Rows,
+        this->References);
+    }
+  }
+}

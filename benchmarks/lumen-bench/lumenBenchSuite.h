@@ -1,0 +1,60 @@
+#ifndef lumenBenchSuite_h
+#define lumenBenchSuite_h
+
+#include "lumenBenchOptions.h"
+#include "lumenBenchReport.h"
+#include "lumenBenchScenes.h"
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkImageData;
+
+namespace lumen
+{
+struct Preset;
+class RenderingMethodRegistry;
+
+/**
+ * The benchmark's loop: for each scene the reference images of every view, then every mapper
+ * at every setting, timed and compared with them. Progress lines go to stdout, failures to
+ * stderr; a failed scene or mapper does not stop the others. Needs an X display.
+ */
+class BenchSuite
+{
+public:
+  explicit BenchSuite(const BenchOptions& options);
+
+  /** Loads the scene, renders its references and every mapper and setting; never throws. */
+  void RunScene(const std::string& name);
+
+  /** Writes results.csv, reference.csv, results.md and pareto-<scene>.png into --out. */
+  void WriteOutputs() const;
+
+  BenchRun Run;
+  std::vector<BenchRow> Rows;
+  std::vector<ReferenceRow> References;
+  /** True once a scene or rendering failed (missing data is a skip, not a failure). */
+  bool Failed = false;
+
+private:
+  void RenderReferences(const BenchScene& scene, const Preset& preset);
+  void RenderMapper(const BenchScene& scene,
+    const Preset& preset,
+    const std::string& mapper,
+    const BenchSetting& setting);
+  std::string ImagePath(const std::string& scene,
+    const std::string& view,
+    const std::string& what) const;
+
+  const BenchOptions& Options;
+  const RenderingMethodRegistry& Registry;
+  std::vector<BenchView> Views;
+  std::map<std::string, vtkSmartPointer<vtkImageData>> ReferenceImages; // by view name
+};
+}
+
+#endif
