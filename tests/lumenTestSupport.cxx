@@ -42,9 +42,8 @@ void lumen::test::EnsureDisplay()
   static std::unique_ptr<lumen::HeadlessDisplay> display(new lumen::HeadlessDisplay);
 }
 
-std::string lumen::test::CompareWithBaseline(vtkImageData* image,
-  const std::string& name,
-  double threshold)
+std::string lumen::test::CompareWithBaseline(
+  vtkImageData* image, const std::string& name, double threshold)
 {
   const std::string produced = OutputDirectory() + "/" + name + ".png";
   vtkNew<vtkPNGWriter> writer;
@@ -80,8 +79,7 @@ std::string lumen::test::CompareWithBaseline(vtkImageData* image,
 }
 
 lumen::test::ProcessResult lumen::test::RunProgram(const std::string& program,
-  const std::vector<std::string>& args,
-  const std::vector<std::string>& environment)
+  const std::vector<std::string>& args, const std::vector<std::string>& environment)
 {
   ProcessResult result;
   const std::string dir = OutputDirectory();

@@ -29,9 +29,8 @@ void EnsureDisplay();
  * LUMEN_UPDATE_BASELINES=1 in the environment the produced image becomes the baseline instead.
  * Returns "" on success, else why it failed.
  */
-std::string CompareWithBaseline(vtkImageData* image,
-  const std::string& name,
-  double threshold = 10.0);
+std::string CompareWithBaseline(
+  vtkImageData* image, const std::string& name, double threshold = 10.0);
 
 struct ProcessResult
 {
@@ -45,8 +44,7 @@ struct ProcessResult
  * Runs build/bin/<program> with arguments; `environment` entries "KEY=VALUE" set a variable
  * for the child, "-KEY" removes it.
  */
-ProcessResult RunProgram(const std::string& program,
-  const std::vector<std::string>& args,
+ProcessResult RunProgram(const std::string& program, const std::vector<std::string>& args,
   const std::vector<std::string>& environment = {});
 }
 }

@@ -13,9 +13,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QGuiApplication>
-#include <QScreen>
 #include <QGridLayout>
+#include <QGuiApplication>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenu>
@@ -23,6 +22,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QProgressDialog>
+#include <QScreen>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QThread>
@@ -73,8 +73,7 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
   grid->setSpacing(2);
   this->VolumeView = new lumenVolumeViewWidget(central);
   const lumen::SliceOrientation orientations[3] = { lumen::SliceOrientation::Axial,
-    lumen::SliceOrientation::Coronal,
-    lumen::SliceOrientation::Sagittal };
+    lumen::SliceOrientation::Coronal, lumen::SliceOrientation::Sagittal };
   for (int i = 0; i < 3; ++i)
   {
     this->SliceViews[i] = new lumenSliceViewWidget(orientations[i], central);
@@ -132,9 +131,7 @@ void lumenMainWindow::CreateSettingsPanel()
   scroll->setMinimumWidth(this->SettingsPanel->sizeHint().width());
   this->SettingsDock->setWidget(scroll);
   this->addDockWidget(Qt::RightDockWidgetArea, this->SettingsDock);
-  connect(this->SettingsPanel,
-    &lumenRenderSettingsPanel::settingsChanged,
-    this,
+  connect(this->SettingsPanel, &lumenRenderSettingsPanel::settingsChanged, this,
     &lumenMainWindow::ApplyRenderSettings);
 }
 

@@ -29,10 +29,8 @@ void SaveScreenshotAndExit(lumenMainWindow& window, const QString& path)
 
 // A volume named on the command line that cannot be loaded ends the program, as a bad file
 // given to any command does; with --screenshot, a loaded one is saved and ends it too.
-void FinishCommandLineLoad(lumenMainWindow& window,
-  const QString& screenshot,
-  bool ok,
-  const QString& error)
+void FinishCommandLineLoad(
+  lumenMainWindow& window, const QString& screenshot, bool ok, const QString& error)
 {
   if (!ok)
   {
@@ -89,9 +87,7 @@ int main(int argc, char* argv[])
   const QString screenshot = QString::fromStdString(arguments.Screenshot);
   // Only the first load comes from the command line; later ones are the user's, from the menu.
   QMetaObject::Connection first;
-  first = QObject::connect(&window,
-    &lumenMainWindow::loadFinished,
-    &window,
+  first = QObject::connect(&window, &lumenMainWindow::loadFinished, &window,
     [&window, &first, screenshot](bool ok, const QString& error)
     {
       QObject::disconnect(first);

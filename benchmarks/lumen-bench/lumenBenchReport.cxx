@@ -77,8 +77,7 @@ std::vector<Summary> Summarise(const std::vector<lumen::BenchRow>& rows, const s
     {
       continue;
     }
-    auto it = std::find_if(summaries.begin(),
-      summaries.end(),
+    auto it = std::find_if(summaries.begin(), summaries.end(),
       [&](const Summary& s) { return s.Mapper == row.Mapper && s.Setting == row.Setting; });
     if (it == summaries.end())
     {
@@ -222,10 +221,8 @@ void lumen::WriteReferenceCSV(const std::string& path, const std::vector<Referen
   Close(out, path);
 }
 
-void lumen::WriteResultsMarkdown(const std::string& path,
-  const BenchRun& run,
-  const std::vector<BenchRow>& rows,
-  const std::vector<ReferenceRow>& references)
+void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references)
 {
   std::ofstream md = Open(path);
   md << "# lumen-bench results\n\n"
@@ -297,18 +294,12 @@ void lumen::WriteResultsMarkdown(const std::string& path,
   Close(md, path);
 }
 
-void lumen::WritePareto(const std::string& path,
-  const BenchRun& run,
-  const std::string& scene,
-  const std::vector<BenchRow>& rows,
-  const std::vector<ReferenceRow>& references)
+void lumen::WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references)
 {
   // Colours of a common qualitative palette (matplotlib's tab10), in --mappers order.
   const std::array<std::array<unsigned char, 3>, 6> palette = { { { { 214, 39, 40 } },
-    { { 31, 119, 180 } },
-    { { 44, 160, 44 } },
-    { { 255, 127, 14 } },
-    { { 148, 103, 189 } },
+    { { 31, 119, 180 } }, { { 44, 160, 44 } }, { { 255, 127, 14 } }, { { 148, 103, 189 } },
     { { 140, 86, 75 } } } };
   ScatterPlot plot;
   plot.Title = scene + ": error against frame time (" + std::to_string(run.Size[0]) + "x" +
@@ -363,8 +354,7 @@ void lumen::WritePareto(const std::string& path,
   {
     plot.Guides.push_back({ floor, "reference change, spacing/16 vs /32 (max over views)" });
   }
-  plot.Notes = {
-    "filled: mean over views", "hollow: one view", "s/N: step = smallest spacing / N"
-  };
+  plot.Notes = { "filled: mean over views", "hollow: one view",
+    "s/N: step = smallest spacing / N" };
   WriteScatterPlot(plot, path);
 }

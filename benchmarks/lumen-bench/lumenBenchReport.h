@@ -68,16 +68,11 @@ void WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows)
 /** reference.csv: the reference per scene and view with its convergence check. */
 void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>& references);
 /** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
-void WriteResultsMarkdown(const std::string& path,
-  const BenchRun& run,
-  const std::vector<BenchRow>& rows,
-  const std::vector<ReferenceRow>& references);
+void WriteResultsMarkdown(const std::string& path, const BenchRun& run,
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);
 /** pareto-<scene>.png: RMSE against median time, log axes, one colour per mapper. */
-void WritePareto(const std::string& path,
-  const BenchRun& run,
-  const std::string& scene,
-  const std::vector<BenchRow>& rows,
-  const std::vector<ReferenceRow>& references);
+void WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);
 }
 
 #endif

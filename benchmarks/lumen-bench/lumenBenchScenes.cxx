@@ -56,9 +56,8 @@ void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
 
 const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
 {
-  static const std::vector<BenchSetting> settings = {
-    { "spacing/1", "s1", 1.0 }, { "spacing/2", "s2", 2.0 }, { "spacing/4", "s4", 4.0 }
-  };
+  static const std::vector<BenchSetting> settings = { { "spacing/1", "s1", 1.0 },
+    { "spacing/2", "s2", 2.0 }, { "spacing/4", "s4", 4.0 } };
   return settings;
 }
 
@@ -119,9 +118,8 @@ std::string DropDirection(vtkSmartPointer<vtkImageData>& volume)
 }
 }
 
-lumen::BenchScene lumen::LoadBenchScene(const std::string& name,
-  const std::string& dataDirectory,
-  const std::string& workDirectory)
+lumen::BenchScene lumen::LoadBenchScene(
+  const std::string& name, const std::string& dataDirectory, const std::string& workDirectory)
 {
   BenchScene scene;
   scene.Name = name;

@@ -65,9 +65,8 @@ struct BenchScene
  * without a volume and a note; a file that exists but cannot be read throws lumen::Error.
  * A volume with a non-identity direction matrix is given the identity (see the .cxx for why).
  */
-BenchScene LoadBenchScene(const std::string& name,
-  const std::string& dataDirectory,
-  const std::string& workDirectory);
+BenchScene LoadBenchScene(
+  const std::string& name, const std::string& dataDirectory, const std::string& workDirectory);
 }
 
 #endif

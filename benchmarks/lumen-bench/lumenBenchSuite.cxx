@@ -34,9 +34,8 @@ std::string Grid(vtkImageData* volume)
     volume->GetScalarTypeAsString();
 }
 
-lumen::RenderSettings Settings(const std::string& mapper,
-  const std::array<int, 2>& size,
-  double sampleDistance)
+lumen::RenderSettings Settings(
+  const std::string& mapper, const std::array<int, 2>& size, double sampleDistance)
 {
   lumen::RenderSettings settings;
   settings.Mapper = mapper;
@@ -117,9 +116,8 @@ void lumen::BenchSuite::RunScene(const std::string& name)
   }
 }
 
-std::string lumen::BenchSuite::ImagePath(const std::string& scene,
-  const std::string& view,
-  const std::string& what) const
+std::string lumen::BenchSuite::ImagePath(
+  const std::string& scene, const std::string& view, const std::string& what) const
 {
   return this->Options.OutputDirectory + "/" + scene + "-" + view + "-" + what + ".png";
 }
@@ -171,10 +169,8 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
   }
 }
 
-void lumen::BenchSuite::RenderMapper(const BenchScene& scene,
-  const Preset& preset,
-  const std::string& mapper,
-  const BenchSetting& setting)
+void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& preset,
+  const std::string& mapper, const BenchSetting& setting)
 {
   const double step = SmallestSpacing(scene.Volume) / setting.Divisor;
   try
@@ -228,10 +224,7 @@ void lumen::BenchSuite::WriteOutputs() const
   {
     if (!scene.Skipped)
     {
-      WritePareto(out + "/pareto-" + scene.Name + ".png",
-        this->Run,
-        scene.Name,
-        this->Rows,
+      WritePareto(out + "/pareto-" + scene.Name + ".png", this->Run, scene.Name, this->Rows,
         this->References);
     }
   }

@@ -42,13 +42,10 @@ public:
 
 private:
   void RenderReferences(const BenchScene& scene, const Preset& preset);
-  void RenderMapper(const BenchScene& scene,
-    const Preset& preset,
-    const std::string& mapper,
+  void RenderMapper(const BenchScene& scene, const Preset& preset, const std::string& mapper,
     const BenchSetting& setting);
-  std::string ImagePath(const std::string& scene,
-    const std::string& view,
-    const std::string& what) const;
+  std::string ImagePath(
+    const std::string& scene, const std::string& view, const std::string& what) const;
 
   const BenchOptions& Options;
   const RenderingMethodRegistry& Registry;

@@ -16,8 +16,9 @@ struct CameraSpec
 
 /**
  * Puts the renderer's active camera back to VTK's default orientation (at +z looking down −z,
- * y up), resets it on the visible props, then applies the spec in VTK's order: Azimuth, Elevation, OrthogonalizeViewUp, Zoom (Dolly for perspective, ParallelScale for
- * parallel), and resets the clipping range.
+ * y up), resets it on the visible props, then applies the spec in VTK's order: Azimuth, Elevation,
+ * OrthogonalizeViewUp, Zoom (Dolly for perspective, ParallelScale for parallel), and resets the
+ * clipping range.
  */
 void ApplyCamera(const CameraSpec& spec, vtkRenderer* renderer);
 }

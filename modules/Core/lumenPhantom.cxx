@@ -133,9 +133,8 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
   const PhantomMaterials& m = parameters.Materials;
 
   const auto& dims = parameters.Dimensions;
-  const Vec3 spacing{
-    parameters.Extent[0] / dims[0], parameters.Extent[1] / dims[1], parameters.Extent[2] / dims[2]
-  };
+  const Vec3 spacing{ parameters.Extent[0] / dims[0], parameters.Extent[1] / dims[1],
+    parameters.Extent[2] / dims[2] };
   const double w = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
 
@@ -157,8 +156,7 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
   short* huData = hu->GetPointer(0);
   unsigned char* labelData = labels->GetPointer(0);
 
-  vtkSMPTools::For(0,
-    dims[2],
+  vtkSMPTools::For(0, dims[2],
     [&](vtkIdType zBegin, vtkIdType zEnd)
     {
       for (vtkIdType k = zBegin; k < zEnd; ++k)
@@ -203,9 +201,8 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
             {
               dVessel = std::min(dVessel, TubeDistance(g.Vessels[v], p));
             }
-            const Vec3 a{
-              x - g.AneurysmCentre[0], y - g.AneurysmCentre[1], z - g.AneurysmCentre[2]
-            };
+            const Vec3 a{ x - g.AneurysmCentre[0], y - g.AneurysmCentre[1],
+              z - g.AneurysmCentre[2] };
             const double dAneurysm = std::sqrt(Dot(a, a)) - g.AneurysmRadius;
             const double dLumen = std::min(dVessel, dAneurysm);
 

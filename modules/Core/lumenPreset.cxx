@@ -18,10 +18,8 @@ struct NamedBlend
   lumen::BlendMode Mode;
 };
 const NamedBlend BlendNames[] = { { "composite", lumen::BlendMode::Composite },
-  { "mip", lumen::BlendMode::MaximumIntensity },
-  { "minip", lumen::BlendMode::MinimumIntensity },
-  { "average", lumen::BlendMode::AverageIntensity },
-  { "additive", lumen::BlendMode::Additive },
+  { "mip", lumen::BlendMode::MaximumIntensity }, { "minip", lumen::BlendMode::MinimumIntensity },
+  { "average", lumen::BlendMode::AverageIntensity }, { "additive", lumen::BlendMode::Additive },
   { "isosurface", lumen::BlendMode::IsoSurface } };
 
 struct NamedInterpolation
@@ -30,8 +28,7 @@ struct NamedInterpolation
   lumen::Interpolation Mode;
 };
 const NamedInterpolation InterpolationNames[] = { { "nearest", lumen::Interpolation::Nearest },
-  { "linear", lumen::Interpolation::Linear },
-  { "cubic", lumen::Interpolation::Cubic } };
+  { "linear", lumen::Interpolation::Linear }, { "cubic", lumen::Interpolation::Cubic } };
 
 class Parser
 {
@@ -62,9 +59,8 @@ public:
     return x;
   }
 
-  std::vector<double> Tuple(const Json::Value& v,
-    const std::string& where,
-    Json::ArrayIndex size) const
+  std::vector<double> Tuple(
+    const Json::Value& v, const std::string& where, Json::ArrayIndex size) const
   {
     if (!v.isArray() || v.size() != size)
     {
@@ -80,9 +76,8 @@ public:
 
   // A list of control points [value, c1, ..., cN] with values strictly increasing and the
   // components in [0, 1].
-  std::vector<std::vector<double>> Points(const Json::Value& v,
-    const std::string& key,
-    Json::ArrayIndex size) const
+  std::vector<std::vector<double>> Points(
+    const Json::Value& v, const std::string& key, Json::ArrayIndex size) const
   {
     if (!v.isArray() || v.empty())
     {
@@ -193,21 +188,9 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
     p.Fail("top level", "expected a JSON object");
   }
 
-  static const std::set<std::string> known = { "name",
-    "description",
-    "color",
-    "opacity",
-    "gradient_opacity",
-    "transfer_function_2d",
-    "scalar_opacity_unit_distance",
-    "shade",
-    "ambient",
-    "diffuse",
-    "specular",
-    "specular_power",
-    "interpolation",
-    "blend",
-    "iso_contour" };
+  static const std::set<std::string> known = { "name", "description", "color", "opacity",
+    "gradient_opacity", "transfer_function_2d", "scalar_opacity_unit_distance", "shade", "ambient",
+    "diffuse", "specular", "specular_power", "interpolation", "blend", "iso_contour" };
   for (const auto& key : root.getMemberNames())
   {
     if (!known.count(key))
@@ -327,9 +310,10 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
         p.Fail(std::string("iso_contour.") + key, "missing");
       }
     }
-    preset.IsoContour = lumen::IsoContourSettings{ p.Number(c["value"], "iso_contour.value", -1e300, 1e300),
-      p.Number(c["opacity"], "iso_contour.opacity", 0.0, 1.0),
-      p.Number(c["radius"], "iso_contour.radius", 1e-9, 1e9) };
+    preset.IsoContour =
+      lumen::IsoContourSettings{ p.Number(c["value"], "iso_contour.value", -1e300, 1e300),
+        p.Number(c["opacity"], "iso_contour.opacity", 0.0, 1.0),
+        p.Number(c["radius"], "iso_contour.radius", 1e-9, 1e9) };
   }
   if (root.isMember("scalar_opacity_unit_distance"))
   {

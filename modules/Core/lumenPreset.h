@@ -76,7 +76,7 @@ struct Preset
   std::vector<OpacityPoint> Opacity;
   std::vector<OpacityPoint> GradientOpacity; // empty: no gradient-magnitude modulation
   std::vector<TransferFunction2DRegion> TransferFunction2D; // empty: 1D classification
-  std::optional<IsoContourSettings> IsoContour;                    // replaces the scalar opacity
+  std::optional<IsoContourSettings> IsoContour;             // replaces the scalar opacity
   double ScalarOpacityUnitDistance = 1.0;
   bool Shade = false;
   double Ambient = 0.1;

@@ -7,9 +7,9 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
 void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)

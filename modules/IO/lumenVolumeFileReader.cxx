@@ -144,17 +144,9 @@ void CheckDataSize(const std::string& path, long long available, long long expec
 
 int MetaTypeSize(const std::string& type)
 {
-  static const std::pair<const char*, int> sizes[] = { { "MET_CHAR", 1 },
-    { "MET_UCHAR", 1 },
-    { "MET_SHORT", 2 },
-    { "MET_USHORT", 2 },
-    { "MET_INT", 4 },
-    { "MET_UINT", 4 },
-    { "MET_LONG", 4 },
-    { "MET_ULONG", 4 },
-    { "MET_LONG_LONG", 8 },
-    { "MET_ULONG_LONG", 8 },
-    { "MET_FLOAT", 4 },
+  static const std::pair<const char*, int> sizes[] = { { "MET_CHAR", 1 }, { "MET_UCHAR", 1 },
+    { "MET_SHORT", 2 }, { "MET_USHORT", 2 }, { "MET_INT", 4 }, { "MET_UINT", 4 }, { "MET_LONG", 4 },
+    { "MET_ULONG", 4 }, { "MET_LONG_LONG", 8 }, { "MET_ULONG_LONG", 8 }, { "MET_FLOAT", 4 },
     { "MET_DOUBLE", 8 } };
   for (const auto& s : sizes)
     if (type == s.first)

@@ -209,14 +209,8 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
     cv::line(image, cv::Point(px, y.PixelHigh), cv::Point(px, y.PixelLow), Grid, 1);
     const std::string text = Format(v);
     const cv::Size size = cv::getTextSize(text, Font, FontScale, 1, nullptr);
-    cv::putText(image,
-      text,
-      cv::Point(px - size.width / 2, y.PixelLow + 20),
-      Font,
-      FontScale,
-      Black,
-      1,
-      cv::LINE_AA);
+    cv::putText(image, text, cv::Point(px - size.width / 2, y.PixelLow + 20), Font, FontScale,
+      Black, 1, cv::LINE_AA);
   }
   for (double v : y.Ticks())
   {
@@ -224,14 +218,8 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
     cv::line(image, cv::Point(x.PixelLow, py), cv::Point(x.PixelHigh, py), Grid, 1);
     const std::string text = Format(v);
     const cv::Size size = cv::getTextSize(text, Font, FontScale, 1, nullptr);
-    cv::putText(image,
-      text,
-      cv::Point(x.PixelLow - size.width - 6, py + size.height / 2),
-      Font,
-      FontScale,
-      Black,
-      1,
-      cv::LINE_AA);
+    cv::putText(image, text, cv::Point(x.PixelLow - size.width - 6, py + size.height / 2), Font,
+      FontScale, Black, 1, cv::LINE_AA);
   }
   cv::rectangle(
     image, cv::Point(x.PixelLow, y.PixelHigh), cv::Point(x.PixelHigh, y.PixelLow), Black, 1);
@@ -244,14 +232,8 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
     }
     const int py = y.Pixel(guide.Y);
     DashedLine(image, cv::Point(x.PixelLow, py), cv::Point(x.PixelHigh, py), Guide);
-    cv::putText(image,
-      guide.Label,
-      cv::Point(x.PixelLow + 6, py - 5),
-      Font,
-      FontScale * 0.9,
-      Guide,
-      1,
-      cv::LINE_AA);
+    cv::putText(image, guide.Label, cv::Point(x.PixelLow + 6, py - 5), Font, FontScale * 0.9, Guide,
+      1, cv::LINE_AA);
   }
 
   // Series: connecting lines first, so the markers sit on top.
@@ -279,14 +261,8 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
         image, shown[k], series.Radius, color, series.Filled ? cv::FILLED : 1, cv::LINE_AA);
       if (index[k] < series.Labels.size() && !series.Labels[index[k]].empty())
       {
-        cv::putText(image,
-          series.Labels[index[k]],
-          shown[k] + cv::Point(8, -6),
-          Font,
-          FontScale * 0.85,
-          color,
-          1,
-          cv::LINE_AA);
+        cv::putText(image, series.Labels[index[k]], shown[k] + cv::Point(8, -6), Font,
+          FontScale * 0.85, color, 1, cv::LINE_AA);
       }
     }
   }
@@ -294,14 +270,9 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
   // Title, axis labels and the legend beside the plot.
   cv::putText(image, plot.Title, cv::Point(left, top - 18), Font, 0.6, Black, 1, cv::LINE_AA);
   const cv::Size xLabel = cv::getTextSize(plot.XLabel, Font, FontScale, 1, nullptr);
-  cv::putText(image,
-    plot.XLabel,
-    cv::Point((x.PixelLow + x.PixelHigh - xLabel.width) / 2, plot.Height - 22),
-    Font,
-    FontScale,
-    Black,
-    1,
-    cv::LINE_AA);
+  cv::putText(image, plot.XLabel,
+    cv::Point((x.PixelLow + x.PixelHigh - xLabel.width) / 2, plot.Height - 22), Font, FontScale,
+    Black, 1, cv::LINE_AA);
   VerticalText(image, plot.YLabel, cv::Point(22, (y.PixelLow + y.PixelHigh) / 2));
   int legendY = top + 10;
   for (const auto& series : plot.Series)
@@ -311,11 +282,7 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
       continue;
     }
     const cv::Point marker(x.PixelHigh + 24, legendY);
-    cv::line(image,
-      marker - cv::Point(12, 0),
-      marker + cv::Point(12, 0),
-      BGR(series.Color),
-      2,
+    cv::line(image, marker - cv::Point(12, 0), marker + cv::Point(12, 0), BGR(series.Color), 2,
       cv::LINE_AA);
     cv::circle(image, marker, 5, BGR(series.Color), cv::FILLED, cv::LINE_AA);
     cv::putText(
@@ -324,14 +291,8 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
   }
   for (const auto& note : plot.Notes)
   {
-    cv::putText(image,
-      note,
-      cv::Point(x.PixelHigh + 12, legendY + 5),
-      Font,
-      FontScale * 0.9,
-      Guide,
-      1,
-      cv::LINE_AA);
+    cv::putText(image, note, cv::Point(x.PixelHigh + 12, legendY + 5), Font, FontScale * 0.9, Guide,
+      1, cv::LINE_AA);
     legendY += 20;
   }
 

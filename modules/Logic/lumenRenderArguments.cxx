@@ -21,11 +21,8 @@ double ParseNumber(const std::string& option, const std::string& text)
   return value;
 }
 
-double ParseInRange(const std::string& option,
-  const std::string& text,
-  double lo,
-  double hi,
-  bool openLow = false)
+double ParseInRange(
+  const std::string& option, const std::string& text, double lo, double hi, bool openLow = false)
 {
   const double value = ParseNumber(option, text);
   if (value > hi || value < lo || (openLow && value == lo))

@@ -33,8 +33,8 @@ bool FromString(const std::string& text, GradientMode& mode);
  */
 struct RenderSettings
 {
-  std::string Input;                   // empty: the embedded phantom
-  std::string PresetName = "ct-angio"; // shipped preset name or a .json path
+  std::string Input;                    // empty: the embedded phantom
+  std::string PresetName = "ct-angio";  // shipped preset name or a .json path
   std::string Mapper = "lumen-raycast"; // a rendering-method registry name
   std::array<int, 2> Size{ { 512, 512 } };
   std::optional<BlendMode> Blend;
@@ -46,13 +46,13 @@ struct RenderSettings
   std::optional<GradientMode> Gradient;
   CameraSpec Camera;
   std::array<double, 3> Background{ { 0.0, 0.0, 0.0 } };
-  std::optional<int> ImageSampleDistance;    // pixels per ray along each axis, 1..16
-  bool Jitter = false;                       // per-pixel offset of the ray start
-  std::optional<double> EarlyTermination;    // front-to-back stops at this opacity, 0.5..1
-  bool BackToFront = false;                  // composite back to front (to verify)
-  int Frames = 0;           // > 0: a turntable of that many frames, timed
-  bool Interactive = false; // the mapper may coarsen sampling while the camera moves
-  std::string Output;       // PNG path
+  std::optional<int> ImageSampleDistance; // pixels per ray along each axis, 1..16
+  bool Jitter = false;                    // per-pixel offset of the ray start
+  std::optional<double> EarlyTermination; // front-to-back stops at this opacity, 0.5..1
+  bool BackToFront = false;               // composite back to front (to verify)
+  int Frames = 0;                         // > 0: a turntable of that many frames, timed
+  bool Interactive = false;               // the mapper may coarsen sampling while the camera moves
+  std::string Output;                     // PNG path
 };
 
 /**

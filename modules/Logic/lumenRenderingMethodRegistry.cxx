@@ -51,9 +51,8 @@ std::vector<std::string> lumen::RenderingMethodRegistry::Names() const
   return names;
 }
 
-void lumen::RenderingMethodRegistry::Validate(const RenderingMethod& method,
-  const Preset& effective,
-  const RenderSettings& settings)
+void lumen::RenderingMethodRegistry::Validate(
+  const RenderingMethod& method, const Preset& effective, const RenderSettings& settings)
 {
   const RenderingCapabilities& c = method.Capabilities;
   auto fail = [&](const std::string& what)
@@ -93,11 +92,11 @@ void lumen::RenderingMethodRegistry::Validate(const RenderingMethod& method,
     throw lumen::Error("--classification pre interpolates classified voxels trilinearly; it "
                        "needs --interpolation nearest or linear, not cubic");
   }
-  if (!effective.TransferFunction2D.empty() &&
-    settings.ClassificationMode == Classification::Pre)
+  if (!effective.TransferFunction2D.empty() && settings.ClassificationMode == Classification::Pre)
   {
     throw lumen::Error("--classification pre classifies voxels by value alone; the 2D transfer "
-                       "function of preset " + effective.Name + " needs post");
+                       "function of preset " +
+      effective.Name + " needs post");
   }
   if (effective.IsoContour && !c.IsoContourOpacity)
   {

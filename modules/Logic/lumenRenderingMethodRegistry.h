@@ -70,9 +70,8 @@ public:
    * Throws lumen::Error naming the first requested feature (from the settings and the effective
    * preset) that the method lacks, e.g. "mapper vtk-fixed does not support --blend isosurface".
    */
-  static void Validate(const RenderingMethod& method,
-    const Preset& effective,
-    const RenderSettings& settings);
+  static void Validate(
+    const RenderingMethod& method, const Preset& effective, const RenderSettings& settings);
 
 private:
   std::vector<RenderingMethod> Methods;

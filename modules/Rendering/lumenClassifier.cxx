@@ -5,8 +5,8 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
-#include <vtkPointData.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
@@ -103,7 +103,8 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
     {
       for (int c = 0; c < 3; ++c)
       {
-        this->RGB2D[3 * t + c] = std::clamp(table->GetPointData()->GetScalars()->GetComponent(t, c), 0.0, 1.0);
+        this->RGB2D[3 * t + c] =
+          std::clamp(table->GetPointData()->GetScalars()->GetComponent(t, c), 0.0, 1.0);
       }
       this->Alpha2D[t] = static_cast<float>(
         std::clamp(table->GetPointData()->GetScalars()->GetComponent(t, 3), 0.0, 1.0));

@@ -85,14 +85,16 @@ public:
   /** True when some value in [lo, hi] has non-zero opacity. */
   bool AnyVisible(float lo, float hi) const;
 
-  /** Whether the property's TF_2D table over (value, |∇f|) classifies instead of the 1D functions. */
+  /** Whether the property's TF_2D table over (value, |∇f|) classifies instead of the 1D functions.
+   */
   bool Uses2D() const { return this->Has2D; }
 
   /**
    * Colour and opacity per unit distance from the 2D table at (value, gradient magnitude),
    * bilinear; outside the table, transparent. `corrected` picks the table corrected for Δs.
    */
-  inline void Classify2D(float value, float magnitude, bool corrected, float rgb[3], float& alpha) const
+  inline void Classify2D(
+    float value, float magnitude, bool corrected, float rgb[3], float& alpha) const
   {
     const float x = (value - this->Origin2D[0]) * this->InverseSpacing2D[0];
     const float y = magnitude * this->InverseSpacing2D[1];

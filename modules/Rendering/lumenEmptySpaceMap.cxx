@@ -25,8 +25,7 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
   this->Visible.assign(count, 1);
   this->CoarseVisible.assign(
     static_cast<size_t>(this->Coarse[0]) * this->Coarse[1] * this->Coarse[2], 1);
-  vtkSMPTools::For(0,
-    this->Blocks[2],
+  vtkSMPTools::For(0, this->Blocks[2],
     [&](vtkIdType kb0, vtkIdType kb1)
     {
       for (vtkIdType kb = kb0; kb < kb1; ++kb)
@@ -35,23 +34,19 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
         {
           for (int ib = 0; ib < this->Blocks[0]; ++ib)
           {
-          const int lo[3] = { ib * BlockSize - apron,
-              jb * BlockSize - apron,
+            const int lo[3] = { ib * BlockSize - apron, jb * BlockSize - apron,
               static_cast<int>(kb) * BlockSize - apron };
             float mn = std::numeric_limits<float>::max();
             float mx = std::numeric_limits<float>::lowest();
             for (int k = std::max(lo[2], 0);
-                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1);
-                 ++k)
+                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1); ++k)
             {
               for (int j = std::max(lo[1], 0);
-                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1);
-                   ++j)
+                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1); ++j)
               {
                 const float* row = grid.Data + j * grid.Stride[1] + k * grid.Stride[2];
                 for (int i = std::max(lo[0], 0);
-                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1);
-                     ++i)
+                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1); ++i)
                 {
                   mn = std::min(mn, row[i]);
                   mx = std::max(mx, row[i]);

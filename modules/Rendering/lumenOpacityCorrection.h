@@ -13,7 +13,7 @@ namespace lumen
  * α' ≈ ratio · α) and for tiny ratios, and saturates cleanly to 1 for α near 1 or huge ratios.
  * α ≤ 0 gives 0, α ≥ 1 gives 1, and a NaN α gives 0, so no NaN leaves this function.
  */
-template<typename Real>
+template <typename Real>
 inline Real CorrectOpacity(Real alpha, Real ratio)
 {
   if (!(alpha > Real(0)))

@@ -121,10 +121,8 @@ lumenRayCastMapper::lumenRayCastMapper()
 
 lumenRayCastMapper::~lumenRayCastMapper() = default;
 
-void lumenRayCastMapper::SetIsoContourOpacity(bool enabled,
-  double value,
-  double opacity,
-  double radiusMm)
+void lumenRayCastMapper::SetIsoContourOpacity(
+  bool enabled, double value, double opacity, double radiusMm)
 {
   this->Impl->IsoContour.Enabled = enabled;
   this->Impl->IsoContour.Value = value;
@@ -173,7 +171,7 @@ struct lumenRayCastMapper::Frame
 
 namespace
 {
-template<typename Real>
+template <typename Real>
 void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
 {
   for (int i = 0; i < f.Width; ++i)
@@ -268,7 +266,7 @@ void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
 
 // Float voxels from any scalar type. NaN reads as the lowest finite value and ±Inf as the
 // extreme finite values, so no sample is ever NaN; the range is that of the finite values.
-template<typename T>
+template <typename T>
 void ConvertVoxels(const T* in, vtkIdType count, std::vector<float>& out, double range[2])
 {
   out.resize(count);
@@ -297,13 +295,8 @@ void ConvertVoxels(const T* in, vtkIdType count, std::vector<float>& out, double
 }
 }
 
-bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
-  vtkVolume* vol,
-  int width,
-  int height,
-  double aspect,
-  double sampleDistance,
-  Frame& frame)
+bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height,
+  double aspect, double sampleDistance, Frame& frame)
 {
   Internals& impl = *this->Impl;
   if (this->GetInputAlgorithm())
@@ -554,7 +547,8 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
   {
     if (impl.GradientTime != impl.VoxelTime || impl.GradientMode != this->GradientMode)
     {
-      lumen::ComputeLatticeGradients(impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
+      lumen::ComputeLatticeGradients(
+        impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
       impl.GradientTime = impl.VoxelTime;
       impl.GradientMode = this->GradientMode;
     }
@@ -570,8 +564,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren,
 
 void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
 {
-  vtkSMPTools::For(0,
-    frame.Height,
+  vtkSMPTools::For(0, frame.Height,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType j = begin; j < end; ++j)
@@ -612,10 +605,8 @@ double BoundedSampleDistance(vtkObject* self, vtkVolume* vol, double requested)
 }
 }
 
-vtkSmartPointer<vtkImageData> lumenRayCastMapper::RenderToImage(vtkRenderer* ren,
-  vtkVolume* vol,
-  int width,
-  int height)
+vtkSmartPointer<vtkImageData> lumenRayCastMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height)
 {
   Frame frame;
   const double sampleDistance = BoundedSampleDistance(this, vol, this->SampleDistance);
@@ -665,11 +656,8 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // image pixel's footprint.
   std::vector<float> windowDepth(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
   if (window &&
-    window->GetZbufferData(lowerLeft[0],
-      lowerLeft[1],
-      lowerLeft[0] + viewport[0] - 1,
-      lowerLeft[1] + viewport[1] - 1,
-      windowDepth.data()) != VTK_OK)
+    window->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + viewport[0] - 1,
+      lowerLeft[1] + viewport[1] - 1, windowDepth.data()) != VTK_OK)
   {
     std::fill(windowDepth.begin(), windowDepth.end(), 1.f);
   }

@@ -122,10 +122,8 @@ public:
    * the renderer, without OpenGL: what Render draws, for tests and the benchmark. The image is
    * premultiplied, with rows bottom to top. Needs no render window; no z-buffer is used.
    */
-  vtkSmartPointer<vtkImageData> RenderToImage(vtkRenderer* ren,
-    vtkVolume* vol,
-    int width,
-    int height);
+  vtkSmartPointer<vtkImageData> RenderToImage(
+    vtkRenderer* ren, vtkVolume* vol, int width, int height);
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
@@ -157,13 +155,8 @@ private:
 
   struct Internals;
   /** Prepares voxels, tables, the empty-space map and the frame; false after an error. */
-  bool PrepareFrame(vtkRenderer* ren,
-    vtkVolume* vol,
-    int width,
-    int height,
-    double aspect,
-    double sampleDistance,
-    Frame& frame);
+  bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
+    double sampleDistance, Frame& frame);
   /** Casts every ray of the frame into premultiplied float RGBA, rows bottom to top. */
   void CastRays(const Frame& frame, float* rgba);
   std::unique_ptr<Internals> Impl;

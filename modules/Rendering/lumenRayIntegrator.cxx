@@ -16,7 +16,7 @@ namespace
 {
 using lumen::BlendMode;
 
-template<typename Real>
+template <typename Real>
 struct RayWalker
 {
   const lumen::IntegrationSetup& S;
@@ -129,8 +129,7 @@ struct RayWalker
       for (const auto& light : this->S.Lights)
       {
         const Real l[3] = { static_cast<Real>(light.Direction[0]),
-          static_cast<Real>(light.Direction[1]),
-          static_cast<Real>(light.Direction[2]) };
+          static_cast<Real>(light.Direction[1]), static_cast<Real>(light.Direction[2]) };
         const Real ndl = std::max(Real(0), n[0] * l[0] + n[1] * l[1] + n[2] * l[2]);
         Real h[3] = { l[0] + v[0], l[1] + v[1], l[2] + v[2] };
         const Real hl = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
@@ -529,7 +528,7 @@ struct RayWalker
 };
 }
 
-template<typename Real>
+template <typename Real>
 void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = Real(0);
@@ -562,6 +561,5 @@ void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ra
 }
 
 template void lumen::IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
-template void lumen::IntegrateRay<double>(const IntegrationSetup&,
-  const IndexRay<double>&,
-  double[4]);
+template void lumen::IntegrateRay<double>(
+  const IntegrationSetup&, const IndexRay<double>&, double[4]);

@@ -48,7 +48,7 @@ struct IntegrationSetup
 };
 
 /** One ray: origin and direction in index space per world unit of t, and the [t0, t1] to cover. */
-template<typename Real>
+template <typename Real>
 struct IndexRay
 {
   Real Origin[3];
@@ -69,13 +69,12 @@ struct IndexRay
  * sample (additive), or stop at the first crossing of the iso-value, refined by bisection to
  * 1/100 voxel and shaded as a surface. Returns premultiplied RGBA in [0, 1].
  */
-template<typename Real>
+template <typename Real>
 void IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4]);
 
 extern template void IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
-extern template void IntegrateRay<double>(const IntegrationSetup&,
-  const IndexRay<double>&,
-  double[4]);
+extern template void IntegrateRay<double>(
+  const IntegrationSetup&, const IndexRay<double>&, double[4]);
 }
 
 #endif

@@ -39,7 +39,8 @@ enum class SampleInterpolation
 struct VolumeGrid
 {
   const float* Data = nullptr;
-  /** Lattice gradients, three floats per voxel (index-space), or nullptr to difference on the fly. */
+  /** Lattice gradients, three floats per voxel (index-space), or nullptr to difference on the fly.
+   */
   const float* Gradient = nullptr;
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Stride[3] = { 0, 0, 0 };
@@ -52,7 +53,7 @@ struct VolumeGrid
     return this->Data[i * this->Stride[0] + j * this->Stride[1] + k * this->Stride[2]];
   }
 
-  template<typename Real>
+  template <typename Real>
   LUMEN_ALWAYS_INLINE float Sample(const Real p[3], SampleInterpolation mode) const
   {
     switch (mode)
@@ -69,7 +70,7 @@ struct VolumeGrid
     return 0.f;
   }
 
-  template<typename Real>
+  template <typename Real>
   LUMEN_ALWAYS_INLINE float Trilinear(const Real p[3]) const
   {
     int base[3];
@@ -95,7 +96,7 @@ struct VolumeGrid
     return static_cast<float>(c0 + f[2] * (c1 - c0));
   }
 
-  template<typename Real>
+  template <typename Real>
   inline float Cubic(const Real p[3]) const
   {
     int base[3];
@@ -132,12 +133,9 @@ struct VolumeGrid
   }
 
   /** Gradient per index step at p; `center` is the already sampled f(p) (forward differences). */
-  template<typename Real>
-  inline void IndexGradient(const Real p[3],
-    SampleInterpolation mode,
-    bool central,
-    float center,
-    Real g[3]) const
+  template <typename Real>
+  inline void IndexGradient(
+    const Real p[3], SampleInterpolation mode, bool central, float center, Real g[3]) const
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -158,7 +156,8 @@ struct VolumeGrid
 
   /** The precomputed lattice gradients, interpolated like the values. */
   template <typename Real>
-  LUMEN_ALWAYS_INLINE void LatticeGradient(const Real p[3], SampleInterpolation mode, Real g[3]) const
+  LUMEN_ALWAYS_INLINE void LatticeGradient(
+    const Real p[3], SampleInterpolation mode, Real g[3]) const
   {
     if (mode == SampleInterpolation::Nearest)
     {
@@ -188,11 +187,12 @@ struct VolumeGrid
     for (int corner = 0; corner < 8; ++corner)
     {
       const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
-      const Real w = (di ? f[0] : Real(1) - f[0]) * (dj ? f[1] : Real(1) - f[1]) *
-        (dk ? f[2] : Real(1) - f[2]);
+      const Real w =
+        (di ? f[0] : Real(1) - f[0]) * (dj ? f[1] : Real(1) - f[1]) * (dk ? f[2] : Real(1) - f[2]);
       const float* v = this->Gradient +
-        3 * ((base[0] + di * step[0]) * this->Stride[0] + (base[1] + dj * step[1]) * this->Stride[1] +
-              (base[2] + dk * step[2]) * this->Stride[2]);
+        3 *
+          ((base[0] + di * step[0]) * this->Stride[0] + (base[1] + dj * step[1]) * this->Stride[1] +
+            (base[2] + dk * step[2]) * this->Stride[2]);
       g[0] += w * v[0];
       g[1] += w * v[1];
       g[2] += w * v[2];

@@ -32,10 +32,8 @@ vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(const RenderSettings& setti
   return ReadVolumeFile(settings.Input);
 }
 
-lumen::BatchResult lumen::RenderScene(vtkImageData* volume,
-  const Preset& preset,
-  const RenderSettings& settings,
-  const RenderingMethodRegistry& registry)
+lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset,
+  const RenderSettings& settings, const RenderingMethodRegistry& registry)
 {
   VolumeScene scene(registry);
   scene.SetImage(volume);

@@ -33,9 +33,7 @@ struct BatchResult
  * Needs an X display (see HeadlessDisplay). Throws lumen::Error on any failure, including
  * errors VTK reports while rendering.
  */
-BatchResult RenderScene(vtkImageData* volume,
-  const Preset& preset,
-  const RenderSettings& settings,
+BatchResult RenderScene(vtkImageData* volume, const Preset& preset, const RenderSettings& settings,
   const RenderingMethodRegistry& registry);
 
 /** Writes an image as PNG; throws lumen::Error naming the file when it cannot. */

@@ -33,10 +33,8 @@ int VTKBlend(lumen::BlendMode mode)
 }
 
 // Blend mode and iso-value, common to the three VTK mappers.
-void ConfigureBlend(vtkVolumeMapper* mapper,
-  vtkVolumeProperty* property,
-  const lumen::Preset& preset,
-  const lumen::RenderSettings& settings)
+void ConfigureBlend(vtkVolumeMapper* mapper, vtkVolumeProperty* property,
+  const lumen::Preset& preset, const lumen::RenderSettings& settings)
 {
   mapper->SetBlendMode(VTKBlend(preset.Blend.value_or(lumen::BlendMode::Composite)));
   property->GetIsoSurfaceValues()->SetNumberOfContours(0);
@@ -47,7 +45,7 @@ void ConfigureBlend(vtkVolumeMapper* mapper,
 }
 
 // The mapper Configure receives is the one its method's Create made.
-template<class T>
+template <class T>
 T* As(vtkVolumeMapper* mapper)
 {
   T* typed = T::SafeDownCast(mapper);
@@ -59,8 +57,7 @@ T* As(vtkVolumeMapper* mapper)
 }
 
 const std::set<lumen::BlendMode> FixedBlends = { lumen::BlendMode::Composite,
-  lumen::BlendMode::MaximumIntensity,
-  lumen::BlendMode::MinimumIntensity,
+  lumen::BlendMode::MaximumIntensity, lumen::BlendMode::MinimumIntensity,
   lumen::BlendMode::Additive };
 }
 
@@ -69,19 +66,14 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   RenderingMethod gpu;
   gpu.Name = "vtk-gpu";
   gpu.Description = "VTK's GPU ray caster (vtkGPUVolumeRayCastMapper)";
-  gpu.Capabilities.Blends = { BlendMode::Composite,
-    BlendMode::MaximumIntensity,
-    BlendMode::MinimumIntensity,
-    BlendMode::AverageIntensity,
-    BlendMode::Additive,
+  gpu.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
+    BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive,
     BlendMode::IsoSurface };
   gpu.Capabilities.ImageSampleDistance = true;
   gpu.Capabilities.Jitter = true;
   gpu.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); };
-  gpu.Configure = [](vtkVolumeMapper* m,
-                    vtkVolumeProperty* property,
-                    const Preset& preset,
+  gpu.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
                     const RenderSettings& settings)
   {
     auto* mapper = As<vtkGPUVolumeRayCastMapper>(m);
@@ -110,9 +102,7 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
     return vtkSmartPointer<vtkVolumeMapper>(
       vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New());
   };
-  fixed.Configure = [](vtkVolumeMapper* m,
-                      vtkVolumeProperty* property,
-                      const Preset& preset,
+  fixed.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
                       const RenderSettings& settings)
   {
     auto* mapper = As<vtkFixedPointVolumeRayCastMapper>(m);
@@ -134,9 +124,7 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
   smart.Capabilities.DirectionMatrix = false; // it may fall back to the fixed-point mapper
   smart.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); };
-  smart.Configure = [](vtkVolumeMapper* m,
-                      vtkVolumeProperty* property,
-                      const Preset& preset,
+  smart.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
                       const RenderSettings& settings)
   {
     auto* mapper = As<vtkSmartVolumeMapper>(m);
@@ -157,15 +145,11 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   RenderingMethod raycast;
   raycast.Name = "lumen-raycast";
   raycast.Description = "Lumen's CPU ray caster (lumenRayCastMapper)";
-  raycast.Capabilities.Blends = { BlendMode::Composite,
-    BlendMode::MaximumIntensity,
-    BlendMode::MinimumIntensity,
-    BlendMode::AverageIntensity,
-    BlendMode::Additive,
+  raycast.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
+    BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive,
     BlendMode::IsoSurface };
-  raycast.Capabilities.Interpolations = {
-    Interpolation::Nearest, Interpolation::Linear, Interpolation::Cubic
-  };
+  raycast.Capabilities.Interpolations = { Interpolation::Nearest, Interpolation::Linear,
+    Interpolation::Cubic };
   raycast.Capabilities.Classifications = { Classification::Pre, Classification::Post };
   raycast.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
   raycast.Capabilities.IsoContourOpacity = true;
@@ -176,9 +160,7 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   raycast.Capabilities.BackToFront = true;
   raycast.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenRayCastMapper>::New()); };
-  raycast.Configure = [](vtkVolumeMapper* m,
-                        vtkVolumeProperty* property,
-                        const Preset& preset,
+  raycast.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
                         const RenderSettings& settings)
   {
     auto* mapper = As<lumenRayCastMapper>(m);

@@ -59,16 +59,8 @@ lumen::HeadlessDisplay::HeadlessDisplay()
     throw lumen::Error(std::string("cannot start Xvfb: pipe: ") + std::strerror(errno));
   }
   const std::string fd = std::to_string(fds[1]);
-  const char* argv[] = { "Xvfb",
-    "-displayfd",
-    fd.c_str(),
-    "-screen",
-    "0",
-    "1920x1200x24",
-    "-nolisten",
-    "tcp",
-    "-noreset",
-    nullptr };
+  const char* argv[] = { "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1200x24",
+    "-nolisten", "tcp", "-noreset", nullptr };
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addclose(&actions, fds[0]);

@@ -94,9 +94,8 @@ void lumen::SliceScene::SetImage(vtkImageData* image)
   this->SetWindowLevel(wl[0], wl[1]);
   double bounds[6];
   image->GetBounds(bounds);
-  this->Impl->Cursor = {
-    { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) }
-  };
+  this->Impl->Cursor = { { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) } };
   this->UpdateCamera(true);
 }
 
@@ -140,8 +139,7 @@ void lumen::SliceScene::UpdateCamera(bool reset)
   }
   const double distance = reset ? 1000.0 : camera->GetDistance();
   camera->SetFocalPoint(focal);
-  camera->SetPosition(focal[0] - distance * direction[0],
-    focal[1] - distance * direction[1],
+  camera->SetPosition(focal[0] - distance * direction[0], focal[1] - distance * direction[1],
     focal[2] - distance * direction[2]);
   camera->SetViewUp(up);
   if (reset && this->Impl->Image)
@@ -149,8 +147,7 @@ void lumen::SliceScene::UpdateCamera(bool reset)
     this->Impl->Renderer->ResetCamera();
     // ResetCamera moves the focal point to the bounds' centre; put it back on the cursor plane.
     camera->SetFocalPoint(focal);
-    camera->SetPosition(focal[0] - distance * direction[0],
-      focal[1] - distance * direction[1],
+    camera->SetPosition(focal[0] - distance * direction[0], focal[1] - distance * direction[1],
       focal[2] - distance * direction[2]);
   }
   this->Impl->Renderer->ResetCameraClippingRange();

@@ -27,21 +27,17 @@ constexpr int PresetDefault = -1;
 // The early-termination opacity offered when the user first leaves the mapper's default.
 constexpr double SuggestedEarlyTermination = 0.95;
 
-const lumen::BlendMode Blends[] = { lumen::BlendMode::Composite,
-  lumen::BlendMode::MaximumIntensity,
-  lumen::BlendMode::MinimumIntensity,
-  lumen::BlendMode::AverageIntensity,
-  lumen::BlendMode::Additive,
-  lumen::BlendMode::IsoSurface };
+const lumen::BlendMode Blends[] = { lumen::BlendMode::Composite, lumen::BlendMode::MaximumIntensity,
+  lumen::BlendMode::MinimumIntensity, lumen::BlendMode::AverageIntensity,
+  lumen::BlendMode::Additive, lumen::BlendMode::IsoSurface };
 const lumen::Interpolation Interpolations[] = { lumen::Interpolation::Nearest,
-  lumen::Interpolation::Linear,
-  lumen::Interpolation::Cubic };
+  lumen::Interpolation::Linear, lumen::Interpolation::Cubic };
 const lumen::Classification Classifications[] = { lumen::Classification::Pre,
   lumen::Classification::Post };
 const lumen::GradientMode Gradients[] = { lumen::GradientMode::Central,
   lumen::GradientMode::Forward };
 
-template<class Enum>
+template <class Enum>
 int Data(Enum value)
 {
   return static_cast<int>(value);
@@ -56,10 +52,8 @@ void Select(QComboBox* combo, int data)
  * Enables the entries of a list that `supported` accepts (by their data) and disables the others
  * with a tooltip naming the mapper. Returns the texts of the disabled entries.
  */
-QStringList MarkEntries(QComboBox* combo,
-  const std::function<bool(int)>& supported,
-  const QString& mapper,
-  int& enabledCount)
+QStringList MarkEntries(QComboBox* combo, const std::function<bool(int)>& supported,
+  const QString& mapper, int& enabledCount)
 {
   auto* model = qobject_cast<QStandardItemModel*>(combo->model());
   QStringList lacking;
@@ -118,8 +112,7 @@ void lumenRenderSettingsPanel::CreateControls()
     const QString text = QString::fromStdString(name);
     this->Mapper->addItem(text, text);
     this->Mapper->setItemData(this->Mapper->count() - 1,
-      QString::fromStdString(registry.Get(name).Description),
-      Qt::ToolTipRole);
+      QString::fromStdString(registry.Get(name).Description), Qt::ToolTipRole);
   }
   methodForm->addRow(tr("Mapper:"), this->Mapper);
   this->MapperDescription = NewLabel(QString(), methodBox);
@@ -276,13 +269,11 @@ void lumenRenderSettingsPanel::CreateControls()
   layout->addStretch(1);
 
   for (QWidget* label : { static_cast<QWidget*>(this->BlendLabel),
-         static_cast<QWidget*>(this->IsoLabel),
-         static_cast<QWidget*>(this->EarlyTerminationLabel),
+         static_cast<QWidget*>(this->IsoLabel), static_cast<QWidget*>(this->EarlyTerminationLabel),
          static_cast<QWidget*>(this->SampleDistanceLabel),
          static_cast<QWidget*>(this->ImageSampleDistanceLabel),
          static_cast<QWidget*>(this->InterpolationLabel),
-         static_cast<QWidget*>(this->ClassificationLabel),
-         static_cast<QWidget*>(this->ShadeLabel),
+         static_cast<QWidget*>(this->ClassificationLabel), static_cast<QWidget*>(this->ShadeLabel),
          static_cast<QWidget*>(this->GradientLabel) })
   {
     this->ToolTips[label] = QString();
@@ -291,9 +282,7 @@ void lumenRenderSettingsPanel::CreateControls()
   // User changes only: combo boxes report `activated` and check boxes `clicked`; a spin box's
   // valueChanged also follows UpdateControls, which the Updating flag filters out.
 
-  connect(this->Mapper,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->Mapper, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       const std::string name = this->Mapper->itemData(index).toString().toStdString();
@@ -303,9 +292,7 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
-  connect(this->Blend,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->Blend, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       const int data = this->Blend->itemData(index).toInt();
@@ -317,9 +304,7 @@ void lumenRenderSettingsPanel::CreateControls()
       this->SyncIsoValue();
       this->Commit();
     });
-  connect(this->IsoValue,
-    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
-    this,
+  connect(this->IsoValue, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double value)
     {
       if (!this->Updating && this->EffectiveBlend() == lumen::BlendMode::IsoSurface)
@@ -328,9 +313,7 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
-  connect(this->EarlyTerminationDefault,
-    &QCheckBox::clicked,
-    this,
+  connect(this->EarlyTerminationDefault, &QCheckBox::clicked, this,
     [this](bool useDefault)
     {
       this->Settings.EarlyTermination.reset();
@@ -340,9 +323,7 @@ void lumenRenderSettingsPanel::CreateControls()
       }
       this->Commit();
     });
-  connect(this->EarlyTermination,
-    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
-    this,
+  connect(this->EarlyTermination, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double value)
     {
       if (!this->Updating && this->Settings.EarlyTermination)
@@ -351,17 +332,13 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
-  connect(this->BackToFront,
-    &QCheckBox::clicked,
-    this,
+  connect(this->BackToFront, &QCheckBox::clicked, this,
     [this](bool on)
     {
       this->Settings.BackToFront = on;
       this->Commit();
     });
-  connect(this->SampleDistanceDefault,
-    &QCheckBox::clicked,
-    this,
+  connect(this->SampleDistanceDefault, &QCheckBox::clicked, this,
     [this](bool useDefault)
     {
       this->Settings.SampleDistance.reset();
@@ -371,9 +348,7 @@ void lumenRenderSettingsPanel::CreateControls()
       }
       this->Commit();
     });
-  connect(this->SampleDistance,
-    QOverload<double>::of(&QDoubleSpinBox::valueChanged),
-    this,
+  connect(this->SampleDistance, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double value)
     {
       if (!this->Updating && this->Settings.SampleDistance)
@@ -382,9 +357,7 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
-  connect(this->ImageSampleDistance,
-    QOverload<int>::of(&QSpinBox::valueChanged),
-    this,
+  connect(this->ImageSampleDistance, QOverload<int>::of(&QSpinBox::valueChanged), this,
     [this](int value)
     {
       if (this->Updating)
@@ -399,9 +372,7 @@ void lumenRenderSettingsPanel::CreateControls()
       }
       this->Commit();
     });
-  connect(this->InterpolationMode,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->InterpolationMode, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       const int data = this->InterpolationMode->itemData(index).toInt();
@@ -412,26 +383,20 @@ void lumenRenderSettingsPanel::CreateControls()
       }
       this->Commit();
     });
-  connect(this->Jitter,
-    &QCheckBox::clicked,
-    this,
+  connect(this->Jitter, &QCheckBox::clicked, this,
     [this](bool on)
     {
       this->Settings.Jitter = on;
       this->Commit();
     });
-  connect(this->ClassificationMode,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->ClassificationMode, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       this->Settings.ClassificationMode =
         static_cast<lumen::Classification>(this->ClassificationMode->itemData(index).toInt());
       this->Commit();
     });
-  connect(this->Shade,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->Shade, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       const int data = this->Shade->itemData(index).toInt();
@@ -442,9 +407,7 @@ void lumenRenderSettingsPanel::CreateControls()
       }
       this->Commit();
     });
-  connect(this->Gradient,
-    QOverload<int>::of(&QComboBox::activated),
-    this,
+  connect(this->Gradient, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       this->Settings.Gradient =
@@ -520,9 +483,8 @@ void lumenRenderSettingsPanel::Commit()
   emit this->settingsChanged(this->Settings);
 }
 
-void lumenRenderSettingsPanel::SetSupported(std::initializer_list<QWidget*> widgets,
-  bool supported,
-  const QString& why)
+void lumenRenderSettingsPanel::SetSupported(
+  std::initializer_list<QWidget*> widgets, bool supported, const QString& why)
 {
   for (QWidget* widget : widgets)
   {
@@ -549,17 +511,14 @@ void lumenRenderSettingsPanel::UpdateControls()
 
   // A list whose entries the mapper partly lacks names them in its tooltip; one that leaves a
   // single choice is disabled as a whole.
-  const auto updateList = [&](QLabel* label,
-                            QComboBox* combo,
-                            const std::function<bool(int)>& supported,
-                            const QString& option)
+  const auto updateList = [&](QLabel* label, QComboBox* combo,
+                            const std::function<bool(int)>& supported, const QString& option)
   {
     int enabled = 0;
     const QStringList lacking = MarkEntries(combo, supported, mapper, enabled);
     if (enabled <= 1)
     {
-      this->SetSupported({ label, combo },
-        false,
+      this->SetSupported({ label, combo }, false,
         tr("Mapper %1 supports %2 %3 only.").arg(mapper, combo->currentText(), option));
       return;
     }
@@ -577,8 +536,7 @@ void lumenRenderSettingsPanel::UpdateControls()
     0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetBlend))));
   Select(this->Blend, s.Blend ? Data(*s.Blend) : PresetDefault);
   updateList(
-    this->BlendLabel,
-    this->Blend,
+    this->BlendLabel, this->Blend,
     [&](int data)
     {
       return c.Blends.count(
@@ -602,8 +560,7 @@ void lumenRenderSettingsPanel::UpdateControls()
   {
     this->IsoValue->setValue(*s.IsoValue);
   }
-  this->SetSupported({ this->IsoLabel, this->IsoValue },
-    blend == lumen::BlendMode::IsoSurface,
+  this->SetSupported({ this->IsoLabel, this->IsoValue }, blend == lumen::BlendMode::IsoSurface,
     tr("The iso-value applies to the isosurface blend only."));
 
   // Early termination and back-to-front
@@ -614,8 +571,7 @@ void lumenRenderSettingsPanel::UpdateControls()
   }
   this->SetSupported(
     { this->EarlyTerminationLabel, this->EarlyTerminationDefault, this->EarlyTermination },
-    c.EarlyTermination,
-    lacks("--early-termination"));
+    c.EarlyTermination, lacks("--early-termination"));
   if (c.EarlyTermination)
   {
     this->EarlyTermination->setEnabled(s.EarlyTermination.has_value());
@@ -628,8 +584,7 @@ void lumenRenderSettingsPanel::UpdateControls()
   else
   {
     // Left enabled while checked, so that a request the blend refuses can be taken back.
-    this->SetSupported({ this->BackToFront },
-      blend == lumen::BlendMode::Composite || s.BackToFront,
+    this->SetSupported({ this->BackToFront }, blend == lumen::BlendMode::Composite || s.BackToFront,
       tr("Back-to-front compositing applies to the composite blend only."));
   }
 
@@ -638,24 +593,21 @@ void lumenRenderSettingsPanel::UpdateControls()
   this->SampleDistance->setValue(s.SampleDistance.value_or(this->DefaultSampleDistance));
   this->SetSupported(
     { this->SampleDistanceLabel, this->SampleDistanceDefault, this->SampleDistance },
-    c.SampleDistance,
-    lacks("--sample-distance"));
+    c.SampleDistance, lacks("--sample-distance"));
   if (c.SampleDistance)
   {
     this->SampleDistance->setEnabled(s.SampleDistance.has_value());
   }
   this->ImageSampleDistance->setValue(s.ImageSampleDistance.value_or(1));
   this->SetSupported({ this->ImageSampleDistanceLabel, this->ImageSampleDistance },
-    c.ImageSampleDistance,
-    lacks("--image-sample-distance"));
+    c.ImageSampleDistance, lacks("--image-sample-distance"));
   const lumen::Interpolation presetInterpolation =
     preset.InterpolationMode.value_or(lumen::Interpolation::Nearest);
   this->InterpolationMode->setItemText(
     0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetInterpolation))));
   Select(this->InterpolationMode, s.InterpolationMode ? Data(*s.InterpolationMode) : PresetDefault);
   updateList(
-    this->InterpolationLabel,
-    this->InterpolationMode,
+    this->InterpolationLabel, this->InterpolationMode,
     [&](int data)
     {
       return c.Interpolations.count(data == PresetDefault
@@ -671,15 +623,13 @@ void lumenRenderSettingsPanel::UpdateControls()
   Select(
     this->ClassificationMode, Data(s.ClassificationMode.value_or(lumen::Classification::Post)));
   updateList(
-    this->ClassificationLabel,
-    this->ClassificationMode,
+    this->ClassificationLabel, this->ClassificationMode,
     [&](int data) { return c.Classifications.count(static_cast<lumen::Classification>(data)) > 0; },
     tr("classification"));
   this->Shade->setItemText(0, tr("preset default (%1)").arg(preset.Shade ? tr("on") : tr("off")));
   Select(this->Shade, s.Shade ? (*s.Shade ? 1 : 0) : PresetDefault);
   updateList(
-    this->ShadeLabel,
-    this->Shade,
+    this->ShadeLabel, this->Shade,
     [&](int data)
     {
       const bool on = data == PresetDefault ? preset.Shade : data == 1;
@@ -688,8 +638,7 @@ void lumenRenderSettingsPanel::UpdateControls()
     tr("shading"));
   Select(this->Gradient, Data(s.Gradient.value_or(lumen::GradientMode::Central)));
   updateList(
-    this->GradientLabel,
-    this->Gradient,
+    this->GradientLabel, this->Gradient,
     [&](int data) { return c.Gradients.count(static_cast<lumen::GradientMode>(data)) > 0; },
     tr("gradient"));
 

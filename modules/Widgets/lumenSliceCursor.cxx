@@ -28,9 +28,7 @@ lumenSliceCursor::lumenSliceCursor()
 lumenSliceCursor::~lumenSliceCursor() = default;
 
 void lumenSliceCursor::Update(const std::array<double, 3>& cursor,
-  const std::array<double, 3>& normal,
-  const double bounds[6],
-  vtkCamera* camera)
+  const std::array<double, 3>& normal, const double bounds[6], vtkCamera* camera)
 {
   double projection[3];
   camera->GetDirectionOfProjection(projection);

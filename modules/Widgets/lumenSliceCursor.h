@@ -24,10 +24,8 @@ public:
   lumenSliceCursor& operator=(const lumenSliceCursor&) = delete;
 
   /** Places the lines through `cursor` in the plane of `normal`, within `bounds`. */
-  void Update(const std::array<double, 3>& cursor,
-    const std::array<double, 3>& normal,
-    const double bounds[6],
-    vtkCamera* camera);
+  void Update(const std::array<double, 3>& cursor, const std::array<double, 3>& normal,
+    const double bounds[6], vtkCamera* camera);
 
   vtkActor* GetActor() const;
 

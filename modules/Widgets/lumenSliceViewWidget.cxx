@@ -92,9 +92,7 @@ void lumenSliceViewWidget::SetCursor(const std::array<double, 3>& world)
   {
     double bounds[6];
     this->Image->GetBounds(bounds);
-    this->Cursor->Update(this->Scene.GetCursor(),
-      this->Scene.GetNormal(),
-      bounds,
+    this->Cursor->Update(this->Scene.GetCursor(), this->Scene.GetNormal(), bounds,
       this->Scene.GetRenderer()->GetActiveCamera());
     this->Scene.GetRenderer()->ResetCameraClippingRange();
   }

@@ -65,8 +65,7 @@ void lumenVolumeViewWidget::ApplyPreset(const lumen::Preset& preset)
     // configure the mapper with the first volume.
     const lumen::RenderingMethodRegistry& registry = lumen::BuiltinRenderingMethods();
     lumen::RenderingMethodRegistry::Validate(registry.Get(this->Settings.Mapper),
-      lumen::EffectivePreset(preset, this->Settings),
-      this->Settings);
+      lumen::EffectivePreset(preset, this->Settings), this->Settings);
     this->renderWindow()->Render();
   }
   this->CurrentPreset = preset;
@@ -86,8 +85,7 @@ void lumenVolumeViewWidget::SetRenderSettings(const lumen::RenderSettings& setti
     // As in ApplyPreset: without a volume (or a preset), only check; the first volume with a
     // preset configures the mapper.
     lumen::RenderingMethodRegistry::Validate(lumen::BuiltinRenderingMethods().Get(next.Mapper),
-      lumen::EffectivePreset(preset, next),
-      next);
+      lumen::EffectivePreset(preset, next), next);
     this->renderWindow()->Render();
   }
   this->Settings = next;
@@ -98,8 +96,8 @@ const lumen::RenderSettings& lumenVolumeViewWidget::GetRenderSettings() const
   return this->Settings;
 }
 
-void lumenVolumeViewWidget::ApplyAndRender(const lumen::Preset& preset,
-  const lumen::RenderSettings& settings)
+void lumenVolumeViewWidget::ApplyAndRender(
+  const lumen::Preset& preset, const lumen::RenderSettings& settings)
 {
   this->Scene->Apply(preset, settings);
   std::string error;

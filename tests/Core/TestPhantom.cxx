@@ -67,8 +67,7 @@ std::array<double, 3> ToWorld(const lumen::Phantom& p, const std::array<double, 
 {
   double bounds[6];
   p.Image->GetBounds(bounds);
-  return { { 0.5 * (bounds[0] + bounds[1]) + local[0],
-    0.5 * (bounds[2] + bounds[3]) + local[1],
+  return { { 0.5 * (bounds[0] + bounds[1]) + local[0], 0.5 * (bounds[2] + bounds[3]) + local[1],
     0.5 * (bounds[4] + bounds[5]) + local[2] } };
 }
 
@@ -125,10 +124,7 @@ TEST(Phantom, DefaultGridIsAnisotropicInt16WithOffsetOrigin)
 TEST(Phantom, EveryLabelIsPresent)
 {
   const auto values = ValuesByLabel(DefaultPhantom());
-  for (int label : { lumen::LabelAir,
-         lumen::LabelSoftTissue,
-         lumen::LabelBone,
-         lumen::LabelVessel,
+  for (int label : { lumen::LabelAir, lumen::LabelSoftTissue, lumen::LabelBone, lumen::LabelVessel,
          lumen::LabelAneurysm })
   {
     ASSERT_TRUE(values.count(label)) << "label " << label;

@@ -262,10 +262,15 @@ TEST(Preset, IsoContourOpacity)
   ASSERT_TRUE(q.IsoContour.has_value());
   EXPECT_DOUBLE_EQ(q.IsoContour->Radius, 2);
   EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
-    "iso_contour": {"value": 40, "opacity": 0.8}})").find("radius"), std::string::npos);
+    "iso_contour": {"value": 40, "opacity": 0.8}})")
+              .find("radius"),
+    std::string::npos);
   EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
-    "iso_contour": {"value": 40, "opacity": 2, "radius": 1}})").find("opacity"), std::string::npos);
+    "iso_contour": {"value": 40, "opacity": 2, "radius": 1}})")
+              .find("opacity"),
+    std::string::npos);
   EXPECT_NE(ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
-    "iso_contour": {"value": 40, "opacity": 1, "radius": 1, "width": 3}})").find("width"),
+    "iso_contour": {"value": 40, "opacity": 1, "radius": 1, "width": 3}})")
+              .find("width"),
     std::string::npos);
 }

@@ -22,40 +22,11 @@ std::string ErrorOf(const std::vector<std::string>& args)
 
 TEST(RenderArguments, EveryOptionOfTheContract)
 {
-  const auto parsed = lumen::ParseRenderArguments({ "--input",
-    "a.vti",
-    "--out",
-    "x.png",
-    "--size",
-    "301x300",
-    "--mapper",
-    "vtk-fixed",
-    "--preset",
-    "mip",
-    "--blend",
-    "isosurface",
-    "--iso",
-    "-12.5",
-    "--sample-distance",
-    "0.25",
-    "--interpolation",
-    "nearest",
-    "--classification",
-    "post",
-    "--no-shade",
-    "--gradient",
-    "central",
-    "--azimuth",
-    "30",
-    "--elevation",
-    "-90",
-    "--zoom",
-    "1.5",
-    "--parallel",
-    "--background",
-    "0.1,0.2,1",
-    "--frames",
-    "12" });
+  const auto parsed = lumen::ParseRenderArguments({ "--input", "a.vti", "--out", "x.png", "--size",
+    "301x300", "--mapper", "vtk-fixed", "--preset", "mip", "--blend", "isosurface", "--iso",
+    "-12.5", "--sample-distance", "0.25", "--interpolation", "nearest", "--classification", "post",
+    "--no-shade", "--gradient", "central", "--azimuth", "30", "--elevation", "-90", "--zoom", "1.5",
+    "--parallel", "--background", "0.1,0.2,1", "--frames", "12" });
   const auto& s = parsed.Settings;
   EXPECT_EQ(s.Input, "a.vti");
   EXPECT_EQ(s.Output, "x.png");
@@ -150,10 +121,10 @@ TEST(RenderArguments, BadInputIsAnErrorNamingTheOptionAndValue)
 
 TEST(RenderArguments, LumenExtensions)
 {
-  const auto s = lumen::ParseRenderArguments({ "--out", "x.png", "--image-sample-distance", "2",
-                                               "--jitter", "--early-termination", "0.9",
-                                               "--back-to-front" })
-                   .Settings;
+  const auto s =
+    lumen::ParseRenderArguments({ "--out", "x.png", "--image-sample-distance", "2", "--jitter",
+                                  "--early-termination", "0.9", "--back-to-front" })
+      .Settings;
   EXPECT_EQ(s.ImageSampleDistance, 2);
   EXPECT_TRUE(s.Jitter);
   EXPECT_DOUBLE_EQ(*s.EarlyTermination, 0.9);

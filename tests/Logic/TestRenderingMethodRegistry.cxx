@@ -20,9 +20,8 @@ lumen::Preset Composite()
   return p;
 }
 
-std::string ErrorOf(const std::string& mapper,
-  const lumen::Preset& preset,
-  const lumen::RenderSettings& settings)
+std::string ErrorOf(
+  const std::string& mapper, const lumen::Preset& preset, const lumen::RenderSettings& settings)
 {
   try
   {
@@ -77,10 +76,8 @@ TEST(RenderingMethodRegistry, RegisteringANameTwiceIsAnError)
 
 TEST(RenderingMethodRegistry, EveryBlendOfTheGPUMapperValidates)
 {
-  for (auto blend : { lumen::BlendMode::Composite,
-         lumen::BlendMode::MaximumIntensity,
-         lumen::BlendMode::MinimumIntensity,
-         lumen::BlendMode::AverageIntensity,
+  for (auto blend : { lumen::BlendMode::Composite, lumen::BlendMode::MaximumIntensity,
+         lumen::BlendMode::MinimumIntensity, lumen::BlendMode::AverageIntensity,
          lumen::BlendMode::Additive })
   {
     lumen::RenderSettings s;
@@ -146,7 +143,8 @@ TEST(RenderingMethodRegistry, LumenExtensionsAreRefusedByMethodsWithoutThem)
   EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
   s = {};
   s.ImageSampleDistance = 2;
-  EXPECT_NE(ErrorOf("vtk-smart", Composite(), s).find("--image-sample-distance"), std::string::npos);
+  EXPECT_NE(
+    ErrorOf("vtk-smart", Composite(), s).find("--image-sample-distance"), std::string::npos);
   s = {};
   s.EarlyTermination = 0.9;
   EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--early-termination"), std::string::npos);

@@ -140,8 +140,7 @@ TEST(OpacityCorrection, SegmentsCompose)
         const double a2 = lumen::CorrectOpacity(alpha, r2);
         const double a12 = lumen::CorrectOpacity(alpha, r1 + r2);
         EXPECT_NEAR((1.0 - a1) * (1.0 - a2), 1.0 - a12, 8 * Eps);
-        EXPECT_NEAR(lumen::CorrectOpacity(a1, r2),
-          lumen::CorrectOpacity(alpha, r1 * r2),
+        EXPECT_NEAR(lumen::CorrectOpacity(a1, r2), lumen::CorrectOpacity(alpha, r1 * r2),
           64 * Eps * lumen::CorrectOpacity(alpha, r1 * r2) + 8 * Eps);
       }
     }

@@ -93,11 +93,8 @@ ChannelDifference Difference(vtkImageData* a, vtkImageData* b)
 }
 
 // lumen-raycast against vtk-gpu at the same sample distance (half the smallest spacing).
-void ExpectAgreesWithGPU(const std::string& preset,
-  lumen::RenderSettings settings,
-  double meanTolerance,
-  double maxTolerance,
-  double fractionTolerance)
+void ExpectAgreesWithGPU(const std::string& preset, lumen::RenderSettings settings,
+  double meanTolerance, double maxTolerance, double fractionTolerance)
 {
   settings.Mapper = "lumen-raycast";
   const auto lumenImage = Render(preset, settings);

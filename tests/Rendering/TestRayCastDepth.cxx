@@ -22,8 +22,8 @@ namespace
 std::array<double, 3> CentrePixel(double planeZ)
 {
   lumen::test::EnsureDisplay();
-  auto box = lumen::test::MakeVolume(
-    { { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT, [](int, int, int) { return 1.0; });
+  auto box = lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    VTK_FLOAT, [](int, int, int) { return 1.0; });
   lumen::test::RayCastScene scene(box);
   scene.Color->AddRGBPoint(0, 1, 0, 0);
   scene.Color->AddRGBPoint(2, 1, 0, 0);
@@ -63,7 +63,8 @@ std::array<double, 3> CentrePixel(double planeZ)
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  const auto* rgb = static_cast<const unsigned char*>(grab->GetOutput()->GetScalarPointer(32, 32, 0));
+  const auto* rgb =
+    static_cast<const unsigned char*>(grab->GetOutput()->GetScalarPointer(32, 32, 0));
   return { { rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0 } };
 }
 }

@@ -19,12 +19,9 @@ using lumen::test::CheckPremultiplied;
 using lumen::test::RayCastScene;
 using lumen::test::Vec3;
 
-const int Blends[] = { vtkVolumeMapper::COMPOSITE_BLEND,
-  vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
-  vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
-  vtkVolumeMapper::AVERAGE_INTENSITY_BLEND,
-  vtkVolumeMapper::ADDITIVE_BLEND,
-  vtkVolumeMapper::ISOSURFACE_BLEND };
+const int Blends[] = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+  vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND,
+  vtkVolumeMapper::ADDITIVE_BLEND, vtkVolumeMapper::ISOSURFACE_BLEND };
 
 // A smooth, non-constant field in [−1, 1].
 double Wave(int i, int j, int k)
@@ -32,9 +29,8 @@ double Wave(int i, int j, int k)
   return std::sin(0.7 * i + 0.3) * std::cos(0.45 * j - 0.2) + 0.3 * std::sin(0.9 * k);
 }
 
-vtkSmartPointer<vtkImageData> WaveVolume(const std::array<int, 3>& dims,
-  const Vec3& spacing,
-  const Vec3& origin = { { 0, 0, 0 } })
+vtkSmartPointer<vtkImageData> WaveVolume(
+  const std::array<int, 3>& dims, const Vec3& spacing, const Vec3& origin = { { 0, 0, 0 } })
 {
   return lumen::test::MakeVolume(
     dims, spacing, origin, VTK_FLOAT, [](int i, int j, int k) { return 1000.0 * Wave(i, j, k); });
@@ -102,14 +98,8 @@ void ExpectSaneForEveryBlend(RayCastScene& scene, int width, int height, const s
 }
 
 // The alpha of pixel (i, j) against the homogeneous closed form for a ray crossing `length`.
-void ExpectClosedForm(const lumen::test::RGBAImage& image,
-  int i,
-  int j,
-  double alpha,
-  double length,
-  double unit,
-  double tolerance,
-  const std::string& what)
+void ExpectClosedForm(const lumen::test::RGBAImage& image, int i, int j, double alpha,
+  double length, double unit, double tolerance, const std::string& what)
 {
   const double expected = 1.0 - std::pow(1.0 - alpha, length / unit);
   EXPECT_NEAR(image.At(i, j)[3], expected, tolerance) << what << " (L " << length << ")";
@@ -332,12 +322,10 @@ TEST(RayCastExtremes, FarOrigin)
 TEST(RayCastExtremes, FullRangeInt16)
 {
   // Values from −32768 to 32767 (65536 table entries); the MIP of a column is its largest voxel.
-  auto volume = lumen::test::MakeVolume({ { 8, 8, 8 } },
-    { { 1, 1, 1 } },
-    { { 0, 0, 0 } },
-    VTK_SHORT,
-    [](int i, int j, int k)
-    { return std::round(-32768.0 + (i + 8 * j + 64 * k) * (65535.0 / 511.0)); });
+  auto volume =
+    lumen::test::MakeVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT,
+      [](int i, int j, int k)
+      { return std::round(-32768.0 + (i + 8 * j + 64 * k) * (65535.0 / 511.0)); });
   double range[2];
   volume->GetScalarRange(range);
   ASSERT_EQ(range[0], -32768.0);
@@ -374,9 +362,7 @@ TEST(RayCastExtremes, NonFiniteFloatVoxels)
   // NaN reads as the lowest finite value, ±Inf as the extreme finite values.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  auto volume = lumen::test::MakeVolume({ { 12, 12, 12 } },
-    { { 1, 1, 1 } },
-    { { 0, 0, 0 } },
+  auto volume = lumen::test::MakeVolume({ { 12, 12, 12 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [=](int i, int j, int k)
     {
@@ -497,9 +483,8 @@ TEST(RayCastExtremes, CameraInsideVolume)
   scene.Property->ShadeOn();
   vtkCamera* camera = scene.Renderer->GetActiveCamera();
   const double near = 0.05;
-  const Vec3 directions[] = {
-    { { 0, 0, 1 } }, { { 0, 0, -1 } }, { { 1, 0, 0 } }, { { 0, -1, 0 } }
-  };
+  const Vec3 directions[] = { { { 0, 0, 1 } }, { { 0, 0, -1 } }, { { 1, 0, 0 } },
+    { { 0, -1, 0 } } };
   for (const Vec3& d : directions)
   {
     camera->ParallelProjectionOff();

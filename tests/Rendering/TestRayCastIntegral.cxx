@@ -76,16 +76,12 @@ double WorstError(const lumen::test::RGBAImage& image, const double color[3], do
 
 vtkSmartPointer<vtkImageData> HomogeneousBox()
 {
-  return lumen::test::MakeVolume({ { 7, 9, 23 } },
-    { { 0.8, 1.1, 0.45 } },
-    { { -3.1, 2.7, 10.0 } },
-    VTK_FLOAT,
-    [](int, int, int) { return 100.0; });
+  return lumen::test::MakeVolume({ { 7, 9, 23 } }, { { 0.8, 1.1, 0.45 } }, { { -3.1, 2.7, 10.0 } },
+    VTK_FLOAT, [](int, int, int) { return 100.0; });
 }
 
-void SetConstantTransferFunction(lumen::test::RayCastScene& scene,
-  double alpha,
-  const double color[3])
+void SetConstantTransferFunction(
+  lumen::test::RayCastScene& scene, double alpha, const double color[3])
 {
   scene.Opacity->RemoveAllPoints();
   scene.Opacity->AddPoint(-1000.0, alpha);
@@ -255,11 +251,8 @@ TEST(RayCastIntegral, LinearRampMatchesClosedForm)
   // v = 10·k on 41 slices 0.5 mm apart: v runs 0..400 over L = 20 mm, linear under trilinear
   // interpolation, and the transfer function tables (16384 entries for float data) are exact
   // for linear functions.
-  auto volume = lumen::test::MakeVolume({ { 5, 5, 41 } },
-    { { 1.0, 1.0, 0.5 } },
-    { { 0, 0, 0 } },
-    VTK_FLOAT,
-    [](int, int, int k) { return 10.0 * k; });
+  auto volume = lumen::test::MakeVolume({ { 5, 5, 41 } }, { { 1.0, 1.0, 0.5 } }, { { 0, 0, 0 } },
+    VTK_FLOAT, [](int, int, int k) { return 10.0 * k; });
   lumen::test::RayCastScene scene(volume);
   scene.Mapper->SetEarlyRayTerminationOpacity(1.0);
   const double alphaMax = 0.2;

@@ -69,10 +69,7 @@ namespace
 // step, so what remains of the difference between sample distances is the quadrature error.
 vtkSmartPointer<vtkImageData> SmoothBlobs()
 {
-  return lumen::test::MakeVolume({ { 32, 32, 32 } },
-    { { 1, 1, 1 } },
-    { { 0, 0, 0 } },
-    VTK_FLOAT,
+  return lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
     [](int i, int j, int k)
     {
       const double a = (i - 13.0) * (i - 13.0) + (j - 15.0) * (j - 15.0) + (k - 16.0) * (k - 16.0);
@@ -83,13 +80,9 @@ vtkSmartPointer<vtkImageData> SmoothBlobs()
 
 // Deviation of the images at 0.1 to 4 voxels from the image at 0.05 voxel, each checked against
 // a tolerance given as a function of the step in voxels; returns the largest.
-template<typename MaxTolerance, typename MeanTolerance>
-lumen::test::ImageDifference SampleDistanceDeviation(RayCastScene& scene,
-  double voxel,
-  int size,
-  const std::string& what,
-  MaxTolerance maxTolerance,
-  MeanTolerance meanTolerance)
+template <typename MaxTolerance, typename MeanTolerance>
+lumen::test::ImageDifference SampleDistanceDeviation(RayCastScene& scene, double voxel, int size,
+  const std::string& what, MaxTolerance maxTolerance, MeanTolerance meanTolerance)
 {
   scene.Mapper->SetSampleDistance(0.05 * voxel);
   const auto reference = scene.Render(size, size);
@@ -135,11 +128,7 @@ TEST(RayCastInvariance, SampleDistanceWithOpacityCorrectionSmoothVolume)
   // Tolerance 0.003·n² + 1e-4 on the max and 1e-4·n² + 1e-5 on the mean for n voxels: 0.048
   // and 0.0016 at 4 voxels.
   const auto worst = SampleDistanceDeviation(
-    scene,
-    1.0,
-    32,
-    "smooth blobs",
-    [](double n) { return 0.003 * n * n + 1e-4; },
+    scene, 1.0, 32, "smooth blobs", [](double n) { return 0.003 * n * n + 1e-4; },
     [](double n) { return 1e-4 * n * n + 1e-5; });
   EXPECT_LT(worst.Max, 0.05);
 
@@ -164,11 +153,7 @@ TEST(RayCastInvariance, SampleDistanceWithOpacityCorrectionPhantom)
   scene.Mapper->SetEarlyRayTerminationOpacity(1.0);
   // Mean within 0.005·n + 0.001; max within 0.1 up to half a voxel, 0.3 at a voxel.
   SampleDistanceDeviation(
-    scene,
-    2.8,
-    48,
-    "phantom",
-    [](double n) { return n <= 0.5 ? 0.1 : (n <= 1.0 ? 0.3 : 1.0); },
+    scene, 2.8, 48, "phantom", [](double n) { return n <= 0.5 ? 0.1 : (n <= 1.0 ? 0.3 : 1.0); },
     [](double n) { return 0.005 * n + 0.001; });
 }
 
@@ -189,10 +174,8 @@ TEST(RayCastInvariance, EmptySpaceSkippingLeavesImageUnchanged)
     { "composite cubic", vtkVolumeMapper::COMPOSITE_BLEND, Variants[2], false },
     { "composite pre-classified", vtkVolumeMapper::COMPOSITE_BLEND, Variants[3], false },
     { "composite linear jittered", vtkVolumeMapper::COMPOSITE_BLEND, Variants[0], true },
-    { "composite cubic double jittered",
-      vtkVolumeMapper::COMPOSITE_BLEND,
-      { "", VTK_LINEAR_INTERPOLATION, true, false, true },
-      true },
+    { "composite cubic double jittered", vtkVolumeMapper::COMPOSITE_BLEND,
+      { "", VTK_LINEAR_INTERPOLATION, true, false, true }, true },
     { "additive", vtkVolumeMapper::ADDITIVE_BLEND, Variants[0], false },
     { "isosurface linear", vtkVolumeMapper::ISOSURFACE_BLEND, Variants[0], false },
     { "isosurface cubic jittered", vtkVolumeMapper::ISOSURFACE_BLEND, Variants[2], true },
@@ -221,11 +204,8 @@ TEST(RayCastInvariance, EmptySpaceSkippingLeavesImageUnchanged)
 // makes that undershoot the only visible thing near the step, and skipping must keep it.
 TEST(RayCastInvariance, EmptySpaceSkippingKeepsCubicOvershoot)
 {
-  auto volume = lumen::test::MakeVolume({ { 32, 32, 32 } },
-    { { 1, 1, 1 } },
-    { { 0, 0, 0 } },
-    VTK_FLOAT,
-    [](int i, int, int) { return i < 4 ? 0.0 : (i < 16 ? 500.0 : 1000.0); });
+  auto volume = lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    VTK_FLOAT, [](int i, int, int) { return i < 4 ? 0.0 : (i < 16 ? 500.0 : 1000.0); });
   RayCastScene scene(volume);
   scene.Opacity->AddPoint(290.0, 0.0);
   scene.Opacity->AddPoint(300.0, 0.6);
@@ -257,9 +237,7 @@ TEST(RayCastInvariance, EmptySpaceSkippingKeepsCubicOvershoot)
 // block. A sphere of radius 9.3 mm in a 48³ distance field of 1 mm voxels, shaded.
 TEST(RayCastInvariance, EmptySpaceSkippingKeepsFirstHit)
 {
-  auto volume = lumen::test::MakeVolume({ { 48, 48, 48 } },
-    { { 1, 1, 1 } },
-    { { 0, 0, 0 } },
+  auto volume = lumen::test::MakeVolume({ { 48, 48, 48 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [](int i, int j, int k) {
       return std::sqrt((i - 23.2) * (i - 23.2) + (j - 24.6) * (j - 24.6) + (k - 22.9) * (k - 22.9));
@@ -304,11 +282,8 @@ TEST(RayCastInvariance, EmptySpaceSkippingKeepsFirstHitNextToSkippedBlocks)
 {
   for (int step : { 9, 21 })
   {
-    auto volume = lumen::test::MakeVolume({ { 32, 8, 8 } },
-      { { 1, 1, 1 } },
-      { { 0, 0, 0 } },
-      VTK_FLOAT,
-      [step](int i, int, int) { return (i <= step) == (step == 9) ? 100.0 : 0.0; });
+    auto volume = lumen::test::MakeVolume({ { 32, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+      VTK_FLOAT, [step](int i, int, int) { return (i <= step) == (step == 9) ? 100.0 : 0.0; });
     RayCastScene scene(volume);
     scene.Opacity->AddPoint(0.0, 1.0);
     scene.Opacity->AddPoint(100.0, 1.0);

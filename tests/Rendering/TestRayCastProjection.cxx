@@ -106,11 +106,8 @@ vtkSmartPointer<vtkImageData> RandomVolume()
   {
     v = -500.0 + 2000.0 * next();
   }
-  return lumen::test::MakeVolume({ { 7, 9, 12 } },
-    { { 0.7, 0.7, 0.7 } },
-    { { 5.0, -3.0, 1.0 } },
-    VTK_FLOAT,
-    [&values](int i, int j, int k) { return values[(k * 9 + j) * 7 + i]; });
+  return lumen::test::MakeVolume({ { 7, 9, 12 } }, { { 0.7, 0.7, 0.7 } }, { { 5.0, -3.0, 1.0 } },
+    VTK_FLOAT, [&values](int i, int j, int k) { return values[(k * 9 + j) * 7 + i]; });
 }
 
 double Voxel(vtkImageData* image, const std::array<int, 3>& index)
@@ -122,12 +119,8 @@ double Voxel(vtkImageData* image, const std::array<int, 3>& index)
 // interior voxel one voxel of length and the two end voxels half a voxel (the domain ends at
 // the end voxels' centres), i.e. the trapezoidal weights, which are also the exact mean of the
 // trilinear field along a lattice line.
-void ColumnProjections(vtkImageData* image,
-  std::array<int, 3> index,
-  int axis,
-  double& max,
-  double& min,
-  double& mean)
+void ColumnProjections(
+  vtkImageData* image, std::array<int, 3> index, int axis, double& max, double& min, double& mean)
 {
   const int n = image->GetDimensions()[axis];
   max = -1e300;
@@ -173,8 +166,7 @@ TEST(RayCastProjection, NearestProjectionsAreExact)
   {
     const auto size = FrameColumns(scene, view);
     for (int blend : { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
-           vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
-           vtkVolumeMapper::AVERAGE_INTENSITY_BLEND })
+           vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND })
     {
       scene.Mapper->SetBlendMode(blend);
       const auto image = scene.Render(size[0], size[1]);
@@ -206,31 +198,10 @@ TEST(RayCastProjection, NearestProjectionsAreExact)
 // trapezoidal mean. int16 data, so the integer classification tables are used.
 TEST(RayCastProjection, LinearProjectionsAlongLatticeLinesAreExact)
 {
-  const int line[20] = { 300,
-    250,
-    410,
-    520,
-    900,
-    900,
-    900,
-    900,
-    640,
-    80,
-    -300,
-    -300,
-    -300,
-    -300,
-    -120,
-    15,
-    230,
-    199,
-    77,
-    150 };
-  auto volume = lumen::test::MakeVolume({ { 6, 5, 20 } },
-    { { 0.5, 0.5, 1.2 } },
-    { { 0, 0, 0 } },
-    VTK_SHORT,
-    [&line](int i, int j, int k) { return (i == 2 && j == 3) ? line[k] : 100.0; });
+  const int line[20] = { 300, 250, 410, 520, 900, 900, 900, 900, 640, 80, -300, -300, -300, -300,
+    -120, 15, 230, 199, 77, 150 };
+  auto volume = lumen::test::MakeVolume({ { 6, 5, 20 } }, { { 0.5, 0.5, 1.2 } }, { { 0, 0, 0 } },
+    VTK_SHORT, [&line](int i, int j, int k) { return (i == 2 && j == 3) ? line[k] : 100.0; });
   RayCastScene scene(volume);
   const LinearClassification tf{ -300.0, 900.0 };
   tf.Apply(scene);
@@ -245,8 +216,7 @@ TEST(RayCastProjection, LinearProjectionsAlongLatticeLinesAreExact)
     scene.Mapper->SetSampleDistance(steps * 1.2);
     const bool dividesVoxel = steps == 1.0 || steps == 0.5;
     for (int blend : { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
-           vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
-           vtkVolumeMapper::AVERAGE_INTENSITY_BLEND })
+           vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND })
     {
       if (blend == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && !dividesVoxel)
       {
@@ -291,9 +261,7 @@ namespace
 // The distance |x − c| in mm on a 41³ grid of 0.5 mm voxels, c at the centre voxel.
 vtkSmartPointer<vtkImageData> DistanceField()
 {
-  return lumen::test::MakeVolume({ { 41, 41, 41 } },
-    { { 0.5, 0.5, 0.5 } },
-    { { 0, 0, 0 } },
+  return lumen::test::MakeVolume({ { 41, 41, 41 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [](int i, int j, int k)
     {

@@ -28,9 +28,7 @@ lumen::test::RGBAImage lumen::test::ToRGBA(vtkImageData* image)
 }
 
 vtkSmartPointer<vtkImageData> lumen::test::MakeVolume(const std::array<int, 3>& dims,
-  const Vec3& spacing,
-  const Vec3& origin,
-  int scalarType,
+  const Vec3& spacing, const Vec3& origin, int scalarType,
   const std::function<double(int, int, int)>& value)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -68,10 +66,8 @@ lumen::test::RayCastScene::RayCastScene(vtkImageData* volume)
   this->Renderer->AddVolume(this->Volume);
 }
 
-void lumen::test::RayCastScene::LookParallel(const Vec3& focal,
-  const Vec3& direction,
-  const Vec3& viewUp,
-  double scale)
+void lumen::test::RayCastScene::LookParallel(
+  const Vec3& focal, const Vec3& direction, const Vec3& viewUp, double scale)
 {
   double bounds[6];
   this->Image->GetBounds(bounds);
@@ -107,8 +103,7 @@ lumen::test::Vec3 lumen::test::RayCastScene::PixelCentre(int i, int j, int width
   const double aspect = static_cast<double>(width) / height;
   const double x = (2.0 * (i + 0.5) / width - 1.0) * scale * aspect;
   const double y = (2.0 * (j + 0.5) / height - 1.0) * scale;
-  return { { focal[0] + x * right[0] + y * up[0],
-    focal[1] + x * right[1] + y * up[1],
+  return { { focal[0] + x * right[0] + y * up[0], focal[1] + x * right[1] + y * up[1],
     focal[2] + x * right[2] + y * up[2] } };
 }
 

@@ -39,11 +39,8 @@ struct RGBAImage
 RGBAImage ToRGBA(vtkImageData* image);
 
 /** A one-component volume of the given VTK scalar type with voxel (i, j, k) = value(i, j, k). */
-vtkSmartPointer<vtkImageData> MakeVolume(const std::array<int, 3>& dims,
-  const Vec3& spacing,
-  const Vec3& origin,
-  int scalarType,
-  const std::function<double(int, int, int)>& value);
+vtkSmartPointer<vtkImageData> MakeVolume(const std::array<int, 3>& dims, const Vec3& spacing,
+  const Vec3& origin, int scalarType, const std::function<double(int, int, int)>& value);
 
 /**
  * One lumenRayCastMapper on a volume, without a render window: a renderer, a vtkVolume and a

@@ -18,8 +18,7 @@ std::string Out(const std::string& name)
 }
 
 // An error run: non-zero exit (not a signal) and exactly one line on stderr mentioning `what`.
-void ExpectOneLineError(const std::vector<std::string>& args,
-  const std::string& what,
+void ExpectOneLineError(const std::vector<std::string>& args, const std::string& what,
   const std::vector<std::string>& env = {})
 {
   const auto r = lumen::test::RunProgram("lumen-render", args, env);
