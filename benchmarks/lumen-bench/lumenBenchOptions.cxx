@@ -3,6 +3,7 @@
 #include "lumenBenchScenes.h"
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
+#include "lumenOptionParsing.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -13,23 +14,6 @@
 
 namespace
 {
-int ParseInteger(const std::string& option, const std::string& text, int lo, int hi)
-{
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE)
-  {
-    throw lumen::Error(option + ": '" + text + "' is not an integer");
-  }
-  if (value < lo || value > hi)
-  {
-    throw lumen::Error(option + ": " + text + " is outside [" + std::to_string(lo) + ", " +
-      std::to_string(hi) + "]");
-  }
-  return static_cast<int>(value);
-}
-
 // A comma-separated list without empty or repeated entries.
 std::vector<std::string> ParseList(const std::string& option, const std::string& text)
 {
@@ -54,19 +38,6 @@ std::vector<std::string> ParseList(const std::string& option, const std::string&
   return items;
 }
 
-std::array<int, 2> ParseSize(const std::string& text)
-{
-  const auto x = text.find('x');
-  const std::string w = x == std::string::npos ? "" : text.substr(0, x);
-  const std::string h = x == std::string::npos ? "" : text.substr(x + 1);
-  const auto digits = [](const std::string& s)
-  { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; };
-  if (!digits(w) || !digits(h))
-  {
-    throw lumen::Error("--size: '" + text + "' is not WxH");
-  }
-  return { { ParseInteger("--size", w, 16, 4096), ParseInteger("--size", h, 16, 4096) } };
-}
 }
 
 lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& args)
@@ -129,7 +100,7 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     }
     else if (option == "--size")
     {
-      o.Size = ParseSize(value());
+      o.Size = ParseSize(option, value(), 16, 4096);
     }
     else if (option == "--frames")
     {

@@ -1,5 +1,6 @@
 lumen_add_module(Logic
   SOURCES
+    lumenOptionParsing.cxx
     lumenPresetLibrary.cxx
     lumenRenderArguments.cxx
     lumenRenderSettings.cxx

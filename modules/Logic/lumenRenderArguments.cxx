@@ -1,6 +1,7 @@
 #include "lumenRenderArguments.h"
 
 #include "lumenError.h"
+#include "lumenOptionParsing.h"
 
 #include <cerrno>
 #include <cmath>
@@ -9,49 +10,6 @@
 
 namespace
 {
-double ParseNumber(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-  {
-    throw lumen::Error(option + ": '" + text + "' is not a finite number");
-  }
-  return value;
-}
-
-double ParseInRange(
-  const std::string& option, const std::string& text, double lo, double hi, bool openLow = false)
-{
-  const double value = ParseNumber(option, text);
-  if (value > hi || value < lo || (openLow && value == lo))
-  {
-    std::ostringstream os;
-    os << option << ": " << text << " is outside " << (openLow ? "(" : "[") << lo << ", " << hi
-       << "]";
-    throw lumen::Error(os.str());
-  }
-  return value;
-}
-
-int ParseInteger(const std::string& option, const std::string& text, int lo, int hi)
-{
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE)
-  {
-    throw lumen::Error(option + ": '" + text + "' is not an integer");
-  }
-  if (value < lo || value > hi)
-  {
-    throw lumen::Error(option + ": " + text + " is outside [" + std::to_string(lo) + ", " +
-      std::to_string(hi) + "]");
-  }
-  return static_cast<int>(value);
-}
-
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
   return s.size() >= suffix.size() &&
@@ -153,22 +111,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     }
     else if (option == "--size")
     {
-      const std::string& text = value();
-      const auto x = text.find('x');
-      if (x == std::string::npos)
-      {
-        throw lumen::Error("--size: '" + text + "' is not WxH");
-      }
-      const std::string w = text.substr(0, x), h = text.substr(x + 1);
-      const bool digits = !w.empty() && !h.empty() &&
-        w.find_first_not_of("0123456789") == std::string::npos &&
-        h.find_first_not_of("0123456789") == std::string::npos;
-      if (!digits)
-      {
-        throw lumen::Error("--size: '" + text + "' is not WxH");
-      }
-      s.Size[0] = ParseInteger("--size", w, 16, 8192);
-      s.Size[1] = ParseInteger("--size", h, 16, 8192);
+      s.Size = ParseSize("--size", value(), 16, 8192);
     }
     else if (option == "--mapper")
     {
@@ -195,7 +138,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     }
     else if (option == "--sample-distance")
     {
-      s.SampleDistance = ParseInRange("--sample-distance", value(), 0.0, 1e6, true);
+      s.SampleDistance = ParseNumber("--sample-distance", value(), 0.0, 1e6, true);
     }
     else if (option == "--interpolation")
     {
@@ -238,15 +181,15 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     }
     else if (option == "--azimuth")
     {
-      s.Camera.Azimuth = ParseInRange("--azimuth", value(), -36000.0, 36000.0);
+      s.Camera.Azimuth = ParseNumber("--azimuth", value(), -36000.0, 36000.0);
     }
     else if (option == "--elevation")
     {
-      s.Camera.Elevation = ParseInRange("--elevation", value(), -36000.0, 36000.0);
+      s.Camera.Elevation = ParseNumber("--elevation", value(), -36000.0, 36000.0);
     }
     else if (option == "--zoom")
     {
-      s.Camera.Zoom = ParseInRange("--zoom", value(), 0.0, 1e4, true);
+      s.Camera.Zoom = ParseNumber("--zoom", value(), 0.0, 1e4, true);
     }
     else if (option == "--parallel")
     {
@@ -268,7 +211,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
       }
       for (int c = 0; c < 3; ++c)
       {
-        s.Background[c] = ParseInRange("--background", parts[c], 0.0, 1.0);
+        s.Background[c] = ParseNumber("--background", parts[c], 0.0, 1.0);
       }
     }
     else if (option == "--image-sample-distance")
@@ -281,7 +224,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     }
     else if (option == "--early-termination")
     {
-      s.EarlyTermination = ParseInRange("--early-termination", value(), 0.5, 1.0);
+      s.EarlyTermination = ParseNumber("--early-termination", value(), 0.5, 1.0);
     }
     else if (option == "--back-to-front")
     {

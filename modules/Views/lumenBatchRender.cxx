@@ -50,13 +50,7 @@ lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset
   capture.ThrowIfError("rendering with " + settings.Mapper);
 
   BatchResult result;
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  result.Image = vtkSmartPointer<vtkImageData>::New();
-  result.Image->DeepCopy(grab->GetOutput());
+  result.Image = CaptureWindow(window);
 
   if (settings.Frames > 0)
   {
@@ -80,6 +74,18 @@ lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset
       n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   }
   return result;
+}
+
+vtkSmartPointer<vtkImageData> lumen::CaptureWindow(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
 }
 
 void lumen::WritePNG(vtkImageData* image, const std::string& path)

@@ -10,6 +10,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkRenderWindow;
 
 namespace lumen
 {
@@ -35,6 +36,9 @@ struct BatchResult
  */
 BatchResult RenderScene(vtkImageData* volume, const Preset& preset, const RenderSettings& settings,
   const RenderingMethodRegistry& registry);
+
+/** The window's back buffer as RGB unsigned char (a deep copy). */
+vtkSmartPointer<vtkImageData> CaptureWindow(vtkRenderWindow* window);
 
 /** Writes an image as PNG; throws lumen::Error naming the file when it cannot. */
 void WritePNG(vtkImageData* image, const std::string& path);

@@ -1,4 +1,5 @@
 // Rays stop at opaque geometry already in the z-buffer, in an ordinary render window.
+#include "lumenBatchRender.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenTestSupport.h"
 
@@ -58,13 +59,8 @@ std::array<double, 3> CentrePixel(double planeZ)
   window->SetSize(64, 64);
   window->AddRenderer(scene.Renderer);
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  const auto* rgb =
-    static_cast<const unsigned char*>(grab->GetOutput()->GetScalarPointer(32, 32, 0));
+  const auto grab = lumen::CaptureWindow(window);
+  const auto* rgb = static_cast<const unsigned char*>(grab->GetScalarPointer(32, 32, 0));
   return { { rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0 } };
 }
 }

@@ -87,14 +87,7 @@ vtkSmartPointer<vtkImageData> RenderSlice(lumen::SliceOrientation orientation)
   window->SetSize(301, 300);
   window->AddRenderer(scene.GetRenderer());
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
+  return lumen::CaptureWindow(window);
 }
 }
 
