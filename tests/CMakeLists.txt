@@ -61,6 +61,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestTransferFunction2D.cxx
   Rendering/TestRayCastDepth.cxx
   Rendering/TestRayCastDirection.cxx
+  Rendering/TestIsoContourOpacity.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

@@ -105,8 +105,11 @@ struct lumenRayCastMapper::Internals
   float EmptySpaceIso = 0.f;
 
   vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
+  // Per-frame buffers, kept so that a frame of the same size allocates nothing.
   std::vector<unsigned char> Texture;
   std::vector<float> Depth;
+  std::vector<float> WindowDepth;
+  std::vector<float> Pixels;
 
   // Index (relative to the extent's first voxel) to world, as a 4x4 row-major matrix.
   double IndexToWorld[16];
@@ -654,7 +657,8 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Opaque geometry rendered before the volume bounds the rays: the nearest depth over each
   // image pixel's footprint.
-  std::vector<float> windowDepth(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
+  std::vector<float>& windowDepth = impl.WindowDepth;
+  windowDepth.assign(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
   if (window &&
     window->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + viewport[0] - 1,
       lowerLeft[1] + viewport[1] - 1, windowDepth.data()) != VTK_OK)
@@ -675,7 +679,8 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
 
-  std::vector<float> rgba(4 * static_cast<size_t>(width) * height);
+  std::vector<float>& rgba = impl.Pixels;
+  rgba.resize(4 * static_cast<size_t>(width) * height);
   this->CastRays(frame, rgba.data());
 
   // Premultiplied RGBA8 in a power-of-two texture, drawn over the viewport in front of the
