@@ -37,7 +37,10 @@ struct BenchSetting
   double Divisor;      // sample distance = smallest spacing / Divisor
 };
 
-/** spacing/1, spacing/2 (VolumeScene's default) and spacing/4, coarse to fine. */
+/**
+ * spacing*2, spacing/1, spacing/2 (VolumeScene's default) and spacing/4, coarse to fine: the
+ * coarsest shows what each mapper gives when speed matters most.
+ */
 const std::vector<BenchSetting>& BenchSettings();
 
 /** The reference's sample distance is the smallest spacing over this; its check uses twice it. */
