@@ -36,9 +36,9 @@ public:
   static constexpr int CoarseFactor = 4;
 
   /**
-   * For a sample at index position p: 0 when its block is visible; else the edge length in
-   * voxels of the largest empty block holding it (coarse first, then fine), with that block's
-   * coordinates in units of its edge length.
+   * For a sample at index position p: 0 when its block is visible, with the fine block's
+   * coordinates in `block`; else the edge length in voxels of the largest empty block holding it
+   * (coarse first, then fine), with that block's coordinates in units of its edge length.
    */
   template <typename Real>
   inline int EmptyBlock(const Real p[3], int block[3]) const
@@ -58,15 +58,12 @@ public:
       block[2] = c[2];
       return coarse;
     }
-    const int f[3] = { n[0] / BlockSize, n[1] / BlockSize, n[2] / BlockSize };
-    if (!this->Visible[(f[2] * this->Blocks[1] + f[1]) * this->Blocks[0] + f[0]])
-    {
-      block[0] = f[0];
-      block[1] = f[1];
-      block[2] = f[2];
-      return BlockSize;
-    }
-    return 0;
+    block[0] = n[0] / BlockSize;
+    block[1] = n[1] / BlockSize;
+    block[2] = n[2] / BlockSize;
+    return this->Visible[(block[2] * this->Blocks[1] + block[1]) * this->Blocks[0] + block[0]]
+      ? 0
+      : BlockSize;
   }
 
 private:

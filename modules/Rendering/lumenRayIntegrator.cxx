@@ -73,7 +73,9 @@ struct RayWalker
   // The first segment whose midpoint lies beyond the empty block (edge `size` voxels, at
   // `block` in units of size) that holds the current sample. Blocks hold the samples whose nearest
   // voxel they contain: index positions [b·size − ½, (b + 1)·size − ½).
-  long long SkipBlock(int size, const int block[3], long long k) const
+  // The t at which the ray leaves the block (edge `size` voxels, at `block` in units of size)
+  // that holds the current sample.
+  Real BlockExit(int size, const int block[3]) const
   {
     Real exit = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a)
@@ -85,9 +87,31 @@ struct RayWalker
         exit = std::min(exit, (boundary - this->R.Origin[a]) * this->InverseDirection[a]);
       }
     }
-    const Real next =
-      std::ceil((exit - this->R.Enter) * this->InverseStep + this->R.Jitter - Real(0.5));
+    return exit;
+  }
+
+  long long SkipBlock(int size, const int block[3], long long k) const
+  {
+    const Real next = std::ceil((this->BlockExit(size, block) - this->R.Enter) * this->InverseStep +
+      this->R.Jitter - Real(0.5));
     return next > static_cast<Real>(k + 1) ? static_cast<long long>(next) : k + 1;
+  }
+
+  // Empty-space test for the sample at t: 0 to go on, else the segment to continue from. Inside
+  // a block found visible the test is skipped until the ray leaves it (`visibleUntil`).
+  long long SkipFrom(Real t, const Real p[3], long long k, Real& visibleUntil) const
+  {
+    if (!this->S.EmptySpace || t < visibleUntil)
+    {
+      return 0;
+    }
+    int block[3];
+    if (const int size = this->S.EmptySpace->EmptyBlock(p, block))
+    {
+      return this->SkipBlock(size, block, k);
+    }
+    visibleUntil = this->BlockExit(lumen::EmptySpaceMap::BlockSize, block);
+    return 0;
   }
 
   // World gradient and its magnitude at p.
@@ -334,16 +358,16 @@ struct RayWalker
       }
       return;
     }
+    Real visibleUntil = std::numeric_limits<Real>::lowest();
     for (long long k = 0; k < n;)
     {
       Real s, e, p[3], rgb[3], a;
       this->Segment(k, s, e);
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
-      int block[3];
-      if (const int size = this->EmptyBlock(p, block))
+      if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
       {
-        k = this->SkipBlock(size, block, k);
+        k = next;
         continue;
       }
       if (e > s && this->Classify(p, e - s, rgb, a))
@@ -365,16 +389,16 @@ struct RayWalker
   void Additive(Real rgba[4]) const
   {
     const long long n = this->Segments();
+    Real visibleUntil = std::numeric_limits<Real>::lowest();
     for (long long k = 0; k < n;)
     {
       Real s, e, p[3], rgb[3], a;
       this->Segment(k, s, e);
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
-      int block[3];
-      if (const int size = this->EmptyBlock(p, block))
+      if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
       {
-        k = this->SkipBlock(size, block, k);
+        k = next;
         continue;
       }
       if (e > s && this->Classify(p, e - s, rgb, a))
