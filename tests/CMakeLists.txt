@@ -62,6 +62,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestRayCastDepth.cxx
   Rendering/TestRayCastDirection.cxx
   Rendering/TestIsoContourOpacity.cxx
+  Rendering/TestRayCastInteraction.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
