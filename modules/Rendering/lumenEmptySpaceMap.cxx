@@ -114,3 +114,38 @@ void lumen::EmptySpaceMap::MarkAllVisible()
   std::fill(this->Visible.begin(), this->Visible.end(), 1);
   std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 1);
 }
+
+bool lumen::EmptySpaceMap::VisibleBounds(double lo[3], double hi[3]) const
+{
+  int first[3] = { this->Blocks[0], this->Blocks[1], this->Blocks[2] };
+  int last[3] = { -1, -1, -1 };
+  for (int k = 0; k < this->Blocks[2]; ++k)
+  {
+    for (int j = 0; j < this->Blocks[1]; ++j)
+    {
+      for (int i = 0; i < this->Blocks[0]; ++i)
+      {
+        if (this->Visible[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i])
+        {
+          const int b[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            first[a] = std::min(first[a], b[a]);
+            last[a] = std::max(last[a], b[a]);
+          }
+        }
+      }
+    }
+  }
+  if (last[0] < 0)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    // Blocks hold the samples whose nearest voxel they contain: [b·size − ½, (b + 1)·size − ½).
+    lo[a] = first[a] * BlockSize - 0.5;
+    hi[a] = (last[a] + 1) * BlockSize - 0.5;
+  }
+  return true;
+}

@@ -66,6 +66,12 @@ public:
       : BlockSize;
   }
 
+  /**
+   * The box, in index positions, outside which every sample lies in an empty block; false when
+   * no block is visible.
+   */
+  bool VisibleBounds(double lo[3], double hi[3]) const;
+
 private:
   void UpdateCoarse();
 

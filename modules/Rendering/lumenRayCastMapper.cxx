@@ -170,6 +170,9 @@ struct lumenRayCastMapper::Frame
   bool Jitter = false;
   bool Double = false;
   const float* Depth = nullptr; // per image pixel, window depth in [0, 1]; nullptr: none
+  bool HaveVisibleBox = false;  // rays visit only [VisibleBox] (empty-space skipping on)
+  bool NothingVisible = false;
+  double VisibleBox[3][2];
 };
 
 namespace
@@ -257,6 +260,38 @@ void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
     }
     ray.Enter = static_cast<Real>(t0);
     ray.Exit = static_cast<Real>(t1);
+    ray.VisibleEnter = ray.Enter;
+    ray.VisibleExit = ray.Exit;
+    if (f.NothingVisible)
+    {
+      ray.VisibleEnter = ray.Exit;
+      ray.VisibleExit = ray.Enter - Real(1);
+    }
+    else if (f.HaveVisibleBox)
+    {
+      double v0 = t0, v1 = t1;
+      for (int a = 0; a < 3; ++a)
+      {
+        if (std::abs(di[a]) < 1e-300)
+        {
+          if (oi[a] < f.VisibleBox[a][0] || oi[a] > f.VisibleBox[a][1])
+          {
+            v1 = v0 - 1.0;
+          }
+          continue;
+        }
+        double ta = (f.VisibleBox[a][0] - oi[a]) / di[a];
+        double tb = (f.VisibleBox[a][1] - oi[a]) / di[a];
+        if (ta > tb)
+        {
+          std::swap(ta, tb);
+        }
+        v0 = std::max(v0, ta);
+        v1 = std::min(v1, tb);
+      }
+      ray.VisibleEnter = static_cast<Real>(v0);
+      ray.VisibleExit = static_cast<Real>(v1);
+    }
     ray.Jitter = f.Jitter ? static_cast<Real>(PixelHash(i, j)) : Real(0);
     Real rgba[4];
     lumen::IntegrateRay(f.Setup, ray, rgba);
@@ -425,6 +460,19 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
       impl.EmptySpaceIso = iso;
     }
     setup.EmptySpace = &impl.EmptySpace;
+    // Composite and additive rays visit only the box of the visible blocks (the isosurface search
+    // keeps its whole range: it compares each sample with the one before).
+    if (mode == 0)
+    {
+      double lo[3], hi[3];
+      frame.HaveVisibleBox = impl.EmptySpace.VisibleBounds(lo, hi);
+      frame.NothingVisible = !frame.HaveVisibleBox;
+      for (int a = 0; a < 3; ++a)
+      {
+        frame.VisibleBox[a][0] = lo[a];
+        frame.VisibleBox[a][1] = hi[a];
+      }
+    }
   }
 
   // Geometry: index (relative to the first voxel of the extent) to world.

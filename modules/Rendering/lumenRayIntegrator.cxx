@@ -54,6 +54,15 @@ struct RayWalker
     return 1 + static_cast<long long>(std::ceil((length - first) / this->Step));
   }
 
+  // A segment at or before the first whose midpoint is not before t (segment k ≥ 1 has its
+  // midpoint at Enter + (k + ½ − jitter)·Δs).
+  long long FirstSegmentAfter(Real t) const
+  {
+    // One segment earlier than the formula: the first segment's midpoint is not on it.
+    const Real k = std::ceil((t - this->R.Enter) * this->InverseStep + this->R.Jitter - Real(0.5));
+    return k > Real(1) ? static_cast<long long>(k) - 1 : 0;
+  }
+
   void Segment(long long k, Real& start, Real& end) const
   {
     start =
@@ -359,10 +368,14 @@ struct RayWalker
       return;
     }
     Real visibleUntil = std::numeric_limits<Real>::lowest();
-    for (long long k = 0; k < n;)
+    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n;)
     {
       Real s, e, p[3], rgb[3], a;
       this->Segment(k, s, e);
+      if (s > this->R.VisibleExit)
+      {
+        break;
+      }
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
@@ -390,10 +403,14 @@ struct RayWalker
   {
     const long long n = this->Segments();
     Real visibleUntil = std::numeric_limits<Real>::lowest();
-    for (long long k = 0; k < n;)
+    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n;)
     {
       Real s, e, p[3], rgb[3], a;
       this->Segment(k, s, e);
+      if (s > this->R.VisibleExit)
+      {
+        break;
+      }
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
       if (const long long next = this->SkipFrom(t, p, k, visibleUntil))

@@ -55,7 +55,14 @@ struct IndexRay
   Real Direction[3];
   Real Enter;
   Real Exit;
-  Real Jitter;     // in [0, 1): offset of the sample lattice, in sample distances
+  Real Jitter; // in [0, 1): offset of the sample lattice, in sample distances
+  /**
+   * Where the ray may meet visible blocks (from the empty-space map's visible bounds): samples
+   * outside [VisibleEnter, VisibleExit] lie in empty blocks and are not visited. The lattice
+   * stays anchored at Enter, so the image is the same. Enter and Exit when unknown.
+   */
+  Real VisibleEnter;
+  Real VisibleExit;
   Real ViewDir[3]; // world direction from the eye along the ray (unit length)
 };
 
