@@ -177,6 +177,32 @@ struct lumenRayCastMapper::Frame
 
 namespace
 {
+// Slab test in index space: narrows [t0, t1] to the part of the ray o + t·d inside the box;
+// false when the ray misses it. An axis the ray runs parallel to either holds it or misses.
+bool ClipToBox(const double o[4], const double d[4], const double box[3][2], double& t0, double& t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::abs(d[a]) < 1e-300)
+    {
+      if (o[a] < box[a][0] || o[a] > box[a][1])
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (box[a][0] - o[a]) / d[a];
+    double tb = (box[a][1] - o[a]) / d[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t1 > t0;
+}
+
 template <typename Real>
 void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
 {
@@ -228,26 +254,8 @@ void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
     double oi[4], di[4];
     Transform(f.WorldToIndex, o4, oi);
     Transform(f.WorldToIndex, d4, di);
-    // Slab test in index space; an axis the ray runs parallel to either holds it or misses.
     double t0 = 0.0, t1 = limit;
-    bool miss = false;
-    for (int a = 0; a < 3 && !miss; ++a)
-    {
-      if (std::abs(di[a]) < 1e-300)
-      {
-        miss = oi[a] < f.Box[a][0] || oi[a] > f.Box[a][1];
-        continue;
-      }
-      double ta = (f.Box[a][0] - oi[a]) / di[a];
-      double tb = (f.Box[a][1] - oi[a]) / di[a];
-      if (ta > tb)
-      {
-        std::swap(ta, tb);
-      }
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-    if (miss || !(t1 > t0))
+    if (!ClipToBox(oi, di, f.Box, t0, t1))
     {
       continue;
     }
@@ -270,24 +278,9 @@ void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
     else if (f.HaveVisibleBox)
     {
       double v0 = t0, v1 = t1;
-      for (int a = 0; a < 3; ++a)
+      if (!ClipToBox(oi, di, f.VisibleBox, v0, v1))
       {
-        if (std::abs(di[a]) < 1e-300)
-        {
-          if (oi[a] < f.VisibleBox[a][0] || oi[a] > f.VisibleBox[a][1])
-          {
-            v1 = v0 - 1.0;
-          }
-          continue;
-        }
-        double ta = (f.VisibleBox[a][0] - oi[a]) / di[a];
-        double tb = (f.VisibleBox[a][1] - oi[a]) / di[a];
-        if (ta > tb)
-        {
-          std::swap(ta, tb);
-        }
-        v0 = std::max(v0, ta);
-        v1 = std::min(v1, tb);
+        v1 = v0 - 1.0;
       }
       ray.VisibleEnter = static_cast<Real>(v0);
       ray.VisibleExit = static_cast<Real>(v1);
