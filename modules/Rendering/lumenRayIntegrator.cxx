@@ -367,43 +367,45 @@ struct RayWalker
       }
       return;
     }
-    Real visibleUntil = std::numeric_limits<Real>::lowest();
-    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n;)
-    {
-      Real s, e, p[3], rgb[3], a;
-      this->Segment(k, s, e);
-      if (s > this->R.VisibleExit)
-      {
-        break;
-      }
-      const Real t = Real(0.5) * (s + e);
-      this->At(t, p);
-      if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
-      {
-        k = next;
-        continue;
-      }
-      if (e > s && this->Classify(p, e - s, rgb, a))
+    this->VisitFrontToBack(
+      [&](const Real rgb[3], Real a)
       {
         const Real transparency = Real(1) - rgba[3];
         rgba[0] += transparency * rgb[0];
         rgba[1] += transparency * rgb[1];
         rgba[2] += transparency * rgb[2];
         rgba[3] += transparency * a;
-        if (rgba[3] >= stop)
-        {
-          break;
-        }
-      }
-      ++k;
-    }
+        return rgba[3] < stop;
+      });
   }
 
   void Additive(Real rgba[4]) const
   {
+    this->VisitFrontToBack(
+      [&](const Real rgb[3], Real a)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          rgba[c] += rgb[c];
+        }
+        rgba[3] += a;
+        return true;
+      });
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[c] = std::min(rgba[c], Real(1));
+    }
+  }
+
+  // Walks the segments front to back over [VisibleEnter, VisibleExit], skipping empty blocks,
+  // and hands each visible classified sample (premultiplied colour, opacity) to `visit`, which
+  // returns false to stop the ray.
+  template <typename Visit>
+  void VisitFrontToBack(Visit&& visit) const
+  {
     const long long n = this->Segments();
     Real visibleUntil = std::numeric_limits<Real>::lowest();
-    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n;)
+    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n; ++k)
     {
       Real s, e, p[3], rgb[3], a;
       this->Segment(k, s, e);
@@ -415,22 +417,13 @@ struct RayWalker
       this->At(t, p);
       if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
       {
-        k = next;
+        k = next - 1;
         continue;
       }
-      if (e > s && this->Classify(p, e - s, rgb, a))
+      if (e > s && this->Classify(p, e - s, rgb, a) && !visit(rgb, a))
       {
-        for (int c = 0; c < 3; ++c)
-        {
-          rgba[c] += rgb[c];
-        }
-        rgba[3] += a;
+        break;
       }
-      ++k;
-    }
-    for (int c = 0; c < 4; ++c)
-    {
-      rgba[c] = std::min(rgba[c], Real(1));
     }
   }
 
