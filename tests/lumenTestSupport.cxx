@@ -1,6 +1,9 @@
 #include "lumenTestSupport.h"
 
 #include "lumenHeadlessDisplay.h"
+#include "lumenPhantom.h"
+
+#include <gtest/gtest.h>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -8,6 +11,8 @@
 #include <vtkTesting.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
@@ -35,6 +40,57 @@ std::string lumen::test::OutputDirectory()
 {
   vtksys::SystemTools::MakeDirectory(LUMEN_TEST_OUTPUT_DIR);
   return LUMEN_TEST_OUTPUT_DIR;
+}
+
+vtkImageData* lumen::test::DefaultPhantomVolume()
+{
+  static const lumen::Phantom phantom = lumen::MakePhantom();
+  return phantom.Image;
+}
+
+std::string lumen::test::CurrentTestName()
+{
+  return ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
+lumen::CameraSpec lumen::test::AnteriorCamera()
+{
+  CameraSpec anterior;
+  anterior.Elevation = -90;
+  anterior.Zoom = 1.3;
+  return anterior;
+}
+
+lumen::RenderSettings lumen::test::BaselineSettings(const std::string& mapper)
+{
+  RenderSettings s;
+  s.Mapper = mapper;
+  s.Size = { { 301, 300 } };
+  s.Camera = AnteriorCamera();
+  return s;
+}
+
+double lumen::test::MeanAbsoluteDifference(vtkImageData* a, vtkImageData* b, double* maximum)
+{
+  const auto* pa = static_cast<const unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
+  const int components = a->GetNumberOfScalarComponents();
+  const vtkIdType n = a->GetNumberOfPoints();
+  double sum = 0, most = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = std::abs(pa[components * i + c] - pb[components * i + c]) / 255.0;
+      sum += d;
+      most = std::max(most, d);
+    }
+  }
+  if (maximum)
+  {
+    *maximum = most;
+  }
+  return sum / (3.0 * n);
 }
 
 void lumen::test::EnsureDisplay()

@@ -1,6 +1,9 @@
 #ifndef lumenTestSupport_h
 #define lumenTestSupport_h
 
+#include "lumenCamera.h"
+#include "lumenRenderSettings.h"
+
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -18,6 +21,24 @@ std::string DataDirectory();
 std::string DataFile(const std::string& name);
 /** Where tests write what they produce (images, differences): build/Testing/Temporary. */
 std::string OutputDirectory();
+
+/** The default phantom's HU volume (lumen::MakePhantom()), generated once per test process. */
+vtkImageData* DefaultPhantomVolume();
+
+/** The running GoogleTest case's name: a baseline test is named after its baseline. */
+std::string CurrentTestName();
+
+/** The baselines' view: the anterior camera, head up (Elevation −90, Zoom 1.3). */
+CameraSpec AnteriorCamera();
+
+/** Settings for a baseline render: the mapper at 301 × 300 with AnteriorCamera(). */
+RenderSettings BaselineSettings(const std::string& mapper);
+
+/**
+ * Mean absolute difference over the RGB channels of two unsigned char images of one size, in
+ * [0, 1]; the largest difference goes to `maximum` when given.
+ */
+double MeanAbsoluteDifference(vtkImageData* a, vtkImageData* b, double* maximum = nullptr);
 
 /** Makes sure an X display exists for the whole test process (a private Xvfb if needed). */
 void EnsureDisplay();

@@ -4,7 +4,6 @@
 // baseline in Testing/Data/Baseline.
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
-#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenTestSupport.h"
@@ -20,31 +19,12 @@
 
 namespace
 {
-vtkImageData* PhantomVolume()
-{
-  static const lumen::Phantom phantom = lumen::MakePhantom();
-  return phantom.Image;
-}
-
-std::string TestName()
-{
-  return ::testing::UnitTest::GetInstance()->current_test_info()->name();
-}
-
-lumen::RenderSettings Anterior(const std::string& mapper)
-{
-  lumen::RenderSettings s;
-  s.Mapper = mapper;
-  s.Size = { { 301, 300 } };
-  s.Camera.Elevation = -90;
-  s.Camera.Zoom = 1.3;
-  return s;
-}
-
 vtkSmartPointer<vtkImageData> Render(const lumen::Preset& preset, const lumen::RenderSettings& s)
 {
   lumen::test::EnsureDisplay();
-  return lumen::RenderScene(PhantomVolume(), preset, s, lumen::BuiltinRenderingMethods()).Image;
+  return lumen::RenderScene(
+    lumen::test::DefaultPhantomVolume(), preset, s, lumen::BuiltinRenderingMethods())
+    .Image;
 }
 
 vtkSmartPointer<vtkImageData> Render(const std::string& preset, const lumen::RenderSettings& s)
@@ -54,7 +34,7 @@ vtkSmartPointer<vtkImageData> Render(const std::string& preset, const lumen::Ren
 
 std::string CompareWithBaseline(vtkImageData* image)
 {
-  return lumen::test::CompareWithBaseline(image, TestName());
+  return lumen::test::CompareWithBaseline(image, lumen::test::CurrentTestName());
 }
 
 // Mean and maximum absolute difference per RGB channel, in [0, 1].
@@ -100,19 +80,22 @@ void ExpectAgreesWithGPU(const std::string& preset, lumen::RenderSettings settin
   const auto lumenImage = Render(preset, settings);
   settings.Mapper = "vtk-gpu";
   const auto gpuImage = Render(preset, settings);
-  const std::string stem = lumen::test::OutputDirectory() + "/" + TestName();
+  const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName();
   lumen::WritePNG(lumenImage, stem + "-lumen-raycast.png");
   lumen::WritePNG(gpuImage, stem + "-vtk-gpu.png");
   const auto d = Difference(lumenImage, gpuImage);
   const char* channel[3] = { "R", "G", "B" };
   for (int c = 0; c < 3; ++c)
   {
-    lumen::test::ReportMeasured(TestName() + " mean |diff| " + channel[c], d.Mean[c]);
-    lumen::test::ReportMeasured(TestName() + " max |diff| " + channel[c], d.Max[c]);
+    lumen::test::ReportMeasured(
+      lumen::test::CurrentTestName() + " mean |diff| " + channel[c], d.Mean[c]);
+    lumen::test::ReportMeasured(
+      lumen::test::CurrentTestName() + " max |diff| " + channel[c], d.Max[c]);
     EXPECT_LT(d.Mean[c], meanTolerance) << channel[c];
     EXPECT_LE(d.Max[c], maxTolerance) << channel[c];
   }
-  lumen::test::ReportMeasured(TestName() + " fraction of pixels > 0.1", d.FractionAbove);
+  lumen::test::ReportMeasured(
+    lumen::test::CurrentTestName() + " fraction of pixels > 0.1", d.FractionAbove);
   EXPECT_LT(d.FractionAbove, fractionTolerance);
 }
 }
@@ -125,19 +108,19 @@ void ExpectAgreesWithGPU(const std::string& preset, lumen::RenderSettings settin
 // most.
 TEST(RayCastAgreement, PhantomCompositeAnteriorMatchesGPU)
 {
-  ExpectAgreesWithGPU("ct-angio", Anterior(""), 0.005, 0.35, 0.01);
+  ExpectAgreesWithGPU("ct-angio", lumen::test::BaselineSettings(""), 0.005, 0.35, 0.01);
 }
 
 TEST(RayCastAgreement, PhantomBoneLateralMatchesGPU)
 {
-  auto settings = Anterior("");
+  auto settings = lumen::test::BaselineSettings("");
   settings.Camera.Azimuth = 90;
   ExpectAgreesWithGPU("ct-bone", settings, 0.005, 0.35, 0.01);
 }
 
 TEST(RayCastAgreement, PhantomSoftTissueMatchesGPU)
 {
-  ExpectAgreesWithGPU("ct-soft-tissue", Anterior(""), 0.005, 0.35, 0.01);
+  ExpectAgreesWithGPU("ct-soft-tissue", lumen::test::BaselineSettings(""), 0.005, 0.35, 0.01);
 }
 
 namespace
@@ -159,19 +142,20 @@ const char* AdditivePreset = R"({ "name": "additive-test",
 
 TEST(RayCastBaseline, TestRayCastPhantomComposite)
 {
-  EXPECT_EQ(CompareWithBaseline(Render("ct-angio", Anterior("lumen-raycast"))), "");
+  EXPECT_EQ(
+    CompareWithBaseline(Render("ct-angio", lumen::test::BaselineSettings("lumen-raycast"))), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomMIP)
 {
-  EXPECT_EQ(CompareWithBaseline(Render("mip", Anterior("lumen-raycast"))), "");
+  EXPECT_EQ(CompareWithBaseline(Render("mip", lumen::test::BaselineSettings("lumen-raycast"))), "");
 }
 
 // Every anterior ray leaves the body through air, so the minimum is viewed axially (Elevation 0),
 // where the rays inside the body stay in it.
 TEST(RayCastBaseline, TestRayCastPhantomMinIP)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.Camera.Elevation = 0;
   EXPECT_EQ(
     CompareWithBaseline(Render(lumen::ParsePreset(MinIPPreset, "minip-test"), settings)), "");
@@ -179,21 +163,21 @@ TEST(RayCastBaseline, TestRayCastPhantomMinIP)
 
 TEST(RayCastBaseline, TestRayCastPhantomAverage)
 {
-  EXPECT_EQ(CompareWithBaseline(
-              Render(lumen::ParsePreset(AveragePreset, "average-test"), Anterior("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::ParsePreset(AveragePreset, "average-test"),
+              lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomAdditive)
 {
-  EXPECT_EQ(CompareWithBaseline(Render(
-              lumen::ParsePreset(AdditivePreset, "additive-test"), Anterior("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::ParsePreset(AdditivePreset, "additive-test"),
+              lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomIsoSurface)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.Blend = lumen::BlendMode::IsoSurface;
   settings.IsoValue = 250.0;
   EXPECT_EQ(CompareWithBaseline(Render("ct-angio", settings)), "");
@@ -201,28 +185,28 @@ TEST(RayCastBaseline, TestRayCastPhantomIsoSurface)
 
 TEST(RayCastBaseline, TestRayCastPhantomNearest)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.InterpolationMode = lumen::Interpolation::Nearest;
   EXPECT_EQ(CompareWithBaseline(Render("ct-angio", settings)), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomCubic)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.InterpolationMode = lumen::Interpolation::Cubic;
   EXPECT_EQ(CompareWithBaseline(Render("ct-angio", settings)), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomPreClassification)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.ClassificationMode = lumen::Classification::Pre;
   EXPECT_EQ(CompareWithBaseline(Render("ct-angio", settings)), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomForwardGradient)
 {
-  auto settings = Anterior("lumen-raycast");
+  auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.Gradient = lumen::GradientMode::Forward;
   EXPECT_EQ(CompareWithBaseline(Render("ct-angio", settings)), "");
 }

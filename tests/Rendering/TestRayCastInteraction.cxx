@@ -31,25 +31,6 @@ struct Window
 
   vtkNew<vtkRenderWindow> RenderWindow;
 };
-
-double MeanDifference(vtkImageData* a, vtkImageData* b, double* maximum = nullptr)
-{
-  const auto* pa = static_cast<const unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
-  const vtkIdType n = 3 * a->GetNumberOfPoints();
-  double sum = 0, most = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double d = std::abs(pa[i] - pb[i]) / 255.0;
-    sum += d;
-    most = std::max(most, d);
-  }
-  if (maximum)
-  {
-    *maximum = most;
-  }
-  return sum / n;
-}
 }
 
 TEST(RayCastInteraction, AnImageSampleDistanceOfTwoIsCloseToTheFullImage)
@@ -61,7 +42,7 @@ TEST(RayCastInteraction, AnImageSampleDistanceOfTwoIsCloseToTheFullImage)
   scene.Mapper->SetImageSampleDistance(2);
   const auto coarse = window.Render(0.0001);
   double maximum = 0;
-  const double mean = MeanDifference(full, coarse, &maximum);
+  const double mean = lumen::test::MeanAbsoluteDifference(full, coarse, &maximum);
   lumen::test::ReportMeasured("image sample distance 2 vs 1, mean abs difference", mean);
   EXPECT_GT(mean, 0.0) << "a coarser image was drawn";
   EXPECT_LT(mean, 0.02) << "and upsampled over the whole viewport";
@@ -79,7 +60,7 @@ TEST(RayCastInteraction, AMovingCameraRendersTheCoarserPass)
   scene.Mapper->SetImageSampleDistance(2);
   scene.Mapper->SetSampleDistance(2 * step);
   const auto coarse = window.Render(0.0001);
-  EXPECT_EQ(MeanDifference(moving, coarse), 0.0);
+  EXPECT_EQ(lumen::test::MeanAbsoluteDifference(moving, coarse), 0.0);
   // The still render afterwards is the full one.
   scene.Mapper->SetAutoAdjustSampleDistances(true);
   scene.Mapper->SetImageSampleDistance(1);
@@ -87,6 +68,7 @@ TEST(RayCastInteraction, AMovingCameraRendersTheCoarserPass)
   const auto still = window.Render(0.0001);
   scene.Mapper->SetAutoAdjustSampleDistances(false);
   const auto reference = window.Render(15.0);
-  EXPECT_EQ(MeanDifference(still, reference), 0.0) << "without auto-adjust, no coarser pass";
-  EXPECT_GT(MeanDifference(still, moving), 0.0);
+  EXPECT_EQ(lumen::test::MeanAbsoluteDifference(still, reference), 0.0)
+    << "without auto-adjust, no coarser pass";
+  EXPECT_GT(lumen::test::MeanAbsoluteDifference(still, moving), 0.0);
 }

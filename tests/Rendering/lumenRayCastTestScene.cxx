@@ -1,5 +1,7 @@
 #include "lumenRayCastTestScene.h"
 
+#include "lumenTestSupport.h"
+
 #include "lumenCamera.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
@@ -189,10 +191,7 @@ lumen::test::PhantomScene::PhantomScene(const std::string& preset)
   : RayCastScene(SmallPhantom())
 {
   lumen::ApplyPreset(lumen::PresetLibrary().Load(preset), this->Property);
-  lumen::CameraSpec anterior;
-  anterior.Elevation = -90;
-  anterior.Zoom = 1.3;
-  lumen::ApplyCamera(anterior, this->Renderer);
+  lumen::ApplyCamera(AnteriorCamera(), this->Renderer);
   // Half the smallest spacing, as every method gets in lumen::VolumeScene.
   this->Mapper->SetSampleDistance(1.4);
 }

@@ -2,7 +2,6 @@
 // without multisampling, and compares it with Testing/Data/Baseline/<TestName>.png.
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
-#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenSliceScene.h"
 #include "lumenTestSupport.h"
@@ -20,25 +19,10 @@
 
 namespace
 {
-vtkImageData* PhantomVolume()
-{
-  static const lumen::Phantom phantom = lumen::MakePhantom();
-  return phantom.Image;
-}
-
-std::string TestName()
-{
-  return ::testing::UnitTest::GetInstance()->current_test_info()->name();
-}
-
 lumen::RenderSettings Anterior(const std::string& mapper, const std::string& preset)
 {
-  lumen::RenderSettings s;
-  s.Mapper = mapper;
+  lumen::RenderSettings s = lumen::test::BaselineSettings(mapper);
   s.PresetName = preset;
-  s.Size = { { 301, 300 } };
-  s.Camera.Elevation = -90; // anterior view, head up
-  s.Camera.Zoom = 1.3;
   return s;
 }
 
@@ -47,20 +31,6 @@ vtkSmartPointer<vtkImageData> Render(vtkImageData* volume, const lumen::RenderSe
   lumen::test::EnsureDisplay();
   const auto preset = lumen::PresetLibrary().Load(s.PresetName);
   return lumen::RenderScene(volume, preset, s, lumen::BuiltinRenderingMethods()).Image;
-}
-
-// Mean absolute difference per RGB channel, in [0, 1].
-double MeanAbsoluteDifference(vtkImageData* a, vtkImageData* b)
-{
-  const auto* pa = static_cast<const unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
-  const vtkIdType n = a->GetNumberOfPoints() * a->GetNumberOfScalarComponents();
-  double sum = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    sum += std::abs(pa[i] - pb[i]);
-  }
-  return sum / (255.0 * n);
 }
 
 // Fraction of pixels brighter than `threshold` in their red channel.
@@ -80,7 +50,7 @@ vtkSmartPointer<vtkImageData> RenderSlice(lumen::SliceOrientation orientation)
 {
   lumen::test::EnsureDisplay();
   lumen::SliceScene scene(orientation);
-  scene.SetImage(PhantomVolume());
+  scene.SetImage(lumen::test::DefaultPhantomVolume());
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -94,48 +64,53 @@ vtkSmartPointer<vtkImageData> RenderSlice(lumen::SliceOrientation orientation)
 TEST(Baseline, TestPhantomGPUComposite)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(PhantomVolume(), Anterior("vtk-gpu", "ct-angio")), TestName()),
+              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-gpu", "ct-angio")),
+              lumen::test::CurrentTestName()),
     "");
 }
 
 TEST(Baseline, TestPhantomGPUMIP)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(PhantomVolume(), Anterior("vtk-gpu", "mip")), TestName()),
+              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-gpu", "mip")),
+              lumen::test::CurrentTestName()),
     "");
 }
 
 TEST(Baseline, TestPhantomFixedComposite)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(PhantomVolume(), Anterior("vtk-fixed", "ct-angio")), TestName()),
+              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-fixed", "ct-angio")),
+              lumen::test::CurrentTestName()),
     "");
 }
 
 TEST(Baseline, TestPhantomFixedMIP)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(PhantomVolume(), Anterior("vtk-fixed", "mip")), TestName()),
+              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-fixed", "mip")),
+              lumen::test::CurrentTestName()),
     "");
 }
 
 TEST(Baseline, TestPhantomMPRAxial)
 {
-  EXPECT_EQ(
-    lumen::test::CompareWithBaseline(RenderSlice(lumen::SliceOrientation::Axial), TestName()), "");
+  EXPECT_EQ(lumen::test::CompareWithBaseline(
+              RenderSlice(lumen::SliceOrientation::Axial), lumen::test::CurrentTestName()),
+    "");
 }
 
 TEST(Baseline, TestPhantomMPRCoronal)
 {
-  EXPECT_EQ(
-    lumen::test::CompareWithBaseline(RenderSlice(lumen::SliceOrientation::Coronal), TestName()),
+  EXPECT_EQ(lumen::test::CompareWithBaseline(
+              RenderSlice(lumen::SliceOrientation::Coronal), lumen::test::CurrentTestName()),
     "");
 }
 
 TEST(Baseline, TestPhantomMPRSagittal)
 {
-  EXPECT_EQ(
-    lumen::test::CompareWithBaseline(RenderSlice(lumen::SliceOrientation::Sagittal), TestName()),
+  EXPECT_EQ(lumen::test::CompareWithBaseline(
+              RenderSlice(lumen::SliceOrientation::Sagittal), lumen::test::CurrentTestName()),
     "");
 }
 
@@ -164,5 +139,5 @@ TEST(Baseline, TestAneurismVesselPreset)
   EXPECT_GT(vessels, 0.05) << "the vessel tree is visible";
   EXPECT_LT(vessels, 0.40) << "the background stays transparent";
   EXPECT_NEAR(Coverage(fixed, 40), vessels, 0.02);
-  EXPECT_LT(MeanAbsoluteDifference(gpu, fixed), 0.02);
+  EXPECT_LT(lumen::test::MeanAbsoluteDifference(gpu, fixed), 0.02);
 }
