@@ -137,7 +137,7 @@ void lumen::Classifier::CorrectFor(double ratio)
 
 bool lumen::Classifier::AnyVisible(float lo, float hi) const
 {
-  if (this->IsoContour.Enabled)
+  if (this->IsoContour)
   {
     return true; // Levoy's opacity depends on the gradient, not on the value alone
   }

@@ -1,23 +1,17 @@
 #ifndef lumenClassifier_h
 #define lumenClassifier_h
 
+#include "lumenPreset.h"
 #include <algorithm>
+
 #include <array>
+#include <optional>
 #include <vector>
 
 class vtkVolumeProperty;
 
 namespace lumen
 {
-/** Levoy's iso-value contour opacity (the seed's formula): α_v at f_v, falling off over r·|∇f|. */
-struct IsoContourOpacity
-{
-  bool Enabled = false;
-  double Value = 0.0;   // f_v
-  double Opacity = 1.0; // α_v
-  double Radius = 1.0;  // r, in voxels of value change per unit gradient
-};
-
 /**
  * The classification of the shared integration core: a vtkVolumeProperty's transfer functions
  * sampled into tables over the data's scalar range, looked up with linear interpolation.
@@ -136,7 +130,8 @@ public:
   double GetUnitDistance() const { return this->UnitDistance; }
   const std::array<double, 2>& GetRange() const { return this->Range; }
 
-  IsoContourOpacity IsoContour;
+  /** Levoy's iso-contour opacity (lumenPreset.h), replacing the scalar opacity when set. */
+  std::optional<IsoContourSettings> IsoContour;
 
 private:
   inline float Lookup(const std::vector<float>& table, float value) const

@@ -91,8 +91,7 @@ struct lumenRayCastMapper::Internals
   vtkMTimeType TableTime = 0;
   vtkVolumeProperty* TableProperty = nullptr;
   double TableRange[2] = { 0, 0 };
-  lumen::IsoContourOpacity IsoContour;
-  vtkTimeStamp IsoContourTime;
+  std::optional<lumen::IsoContourSettings> IsoContour;
 
   std::vector<float> Gradients;
   vtkMTimeType GradientTime = 0;
@@ -127,11 +126,12 @@ lumenRayCastMapper::~lumenRayCastMapper() = default;
 void lumenRayCastMapper::SetIsoContourOpacity(
   bool enabled, double value, double opacity, double radiusMm)
 {
-  this->Impl->IsoContour.Enabled = enabled;
-  this->Impl->IsoContour.Value = value;
-  this->Impl->IsoContour.Opacity = std::clamp(opacity, 0.0, 1.0);
-  this->Impl->IsoContour.Radius = std::max(radiusMm, 1e-9);
-  this->Impl->IsoContourTime.Modified();
+  this->Impl->IsoContour.reset();
+  if (enabled)
+  {
+    this->Impl->IsoContour =
+      lumen::IsoContourSettings{ value, std::clamp(opacity, 0.0, 1.0), std::max(radiusMm, 1e-9) };
+  }
   this->Modified();
 }
 
@@ -155,8 +155,15 @@ void lumenRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DoublePrecision: " << this->DoublePrecision << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   const auto& iso = this->Impl->IsoContour;
-  os << indent << "IsoContourOpacity: " << (iso.Enabled ? "on" : "off") << " f_v " << iso.Value
-     << " alpha_v " << iso.Opacity << " r " << iso.Radius << "\n";
+  os << indent << "IsoContourOpacity: ";
+  if (iso)
+  {
+    os << "f_v " << iso->Value << " alpha_v " << iso->Opacity << " r " << iso->Radius << "\n";
+  }
+  else
+  {
+    os << "off\n";
+  }
 }
 
 // Everything one frame needs, prepared once and read by all threads.
@@ -424,7 +431,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   setup.EmptySpace = nullptr;
   const bool skippable = blend == lumen::BlendMode::Composite ||
     blend == lumen::BlendMode::Additive || blend == lumen::BlendMode::IsoSurface;
-  if (this->EmptySpaceSkipping && skippable && !impl.IsoContour.Enabled)
+  if (this->EmptySpaceSkipping && skippable && !impl.IsoContour)
   {
     const int apron = this->CubicInterpolation ? 3 : 1;
     if (impl.EmptySpaceDataTime != impl.VoxelTime || impl.EmptySpace.GetApron() != apron)

@@ -8,8 +8,8 @@
 
 bool lumen::IntegrationSetup::NeedsGradient() const
 {
-  return this->Shade || this->Tables->UsesGradientOpacity() || this->Tables->IsoContour.Enabled ||
-    this->Tables->Uses2D();
+  return this->Shade || this->Tables->UsesGradientOpacity() ||
+    this->Tables->IsoContour.has_value() || this->Tables->Uses2D();
 }
 
 namespace
@@ -188,7 +188,7 @@ struct RayWalker
   // Levoy's iso-contour opacity (the seed's formula), with |∇f| in value per mm and r in mm.
   Real IsoContourOpacity(float value, Real magnitude) const
   {
-    const auto& iso = this->S.Tables->IsoContour;
+    const auto& iso = *this->S.Tables->IsoContour;
     const Real difference = std::abs(static_cast<Real>(iso.Value) - static_cast<Real>(value));
     const Real r = static_cast<Real>(iso.Radius);
     if (magnitude <= Real(0))
@@ -250,7 +250,7 @@ struct RayWalker
     else
     {
       Real a0;
-      if (tables.IsoContour.Enabled)
+      if (tables.IsoContour)
       {
         this->WorldGradient(p, value, g, magnitude);
         haveGradient = true;
@@ -264,9 +264,8 @@ struct RayWalker
       {
         return false;
       }
-      alpha = (full && !tables.IsoContour.Enabled)
-        ? static_cast<Real>(tables.CorrectedOpacity(value))
-        : lumen::CorrectOpacity(a0, ratio);
+      alpha = (full && !tables.IsoContour) ? static_cast<Real>(tables.CorrectedOpacity(value))
+                                           : lumen::CorrectOpacity(a0, ratio);
       float c[3];
       tables.Color(value, c);
       rgb[0] = c[0];
