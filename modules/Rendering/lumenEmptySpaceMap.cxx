@@ -68,6 +68,7 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
         }
       }
     });
+  this->UpdateSummaries();
 }
 
 void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
@@ -76,12 +77,19 @@ void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
   {
     this->Visible[i] = classifier.AnyVisible(this->Min[i], this->Max[i]) ? 1 : 0;
   }
-  this->UpdateCoarse();
+  this->UpdateSummaries();
 }
 
-void lumen::EmptySpaceMap::UpdateCoarse()
+// The coarse flags and the box of the visible blocks, from the fine flags: once per
+// classification, not per frame.
+void lumen::EmptySpaceMap::UpdateSummaries()
 {
   std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 0);
+  for (int a = 0; a < 3; ++a)
+  {
+    this->FirstVisible[a] = this->Blocks[a];
+    this->LastVisible[a] = -1;
+  }
   for (int k = 0; k < this->Blocks[2]; ++k)
   {
     for (int j = 0; j < this->Blocks[1]; ++j)
@@ -94,6 +102,12 @@ void lumen::EmptySpaceMap::UpdateCoarse()
                                 j / CoarseFactor) *
               this->Coarse[0] +
             i / CoarseFactor] = 1;
+          const int b[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            this->FirstVisible[a] = std::min(this->FirstVisible[a], b[a]);
+            this->LastVisible[a] = std::max(this->LastVisible[a], b[a]);
+          }
         }
       }
     }
@@ -106,46 +120,26 @@ void lumen::EmptySpaceMap::ClassifyContaining(float value)
   {
     this->Visible[i] = (this->Min[i] <= value && value <= this->Max[i]) ? 1 : 0;
   }
-  this->UpdateCoarse();
+  this->UpdateSummaries();
 }
 
 void lumen::EmptySpaceMap::MarkAllVisible()
 {
   std::fill(this->Visible.begin(), this->Visible.end(), 1);
-  std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 1);
+  this->UpdateSummaries();
 }
 
 bool lumen::EmptySpaceMap::VisibleBounds(double lo[3], double hi[3]) const
 {
-  int first[3] = { this->Blocks[0], this->Blocks[1], this->Blocks[2] };
-  int last[3] = { -1, -1, -1 };
-  for (int k = 0; k < this->Blocks[2]; ++k)
-  {
-    for (int j = 0; j < this->Blocks[1]; ++j)
-    {
-      for (int i = 0; i < this->Blocks[0]; ++i)
-      {
-        if (this->Visible[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i])
-        {
-          const int b[3] = { i, j, k };
-          for (int a = 0; a < 3; ++a)
-          {
-            first[a] = std::min(first[a], b[a]);
-            last[a] = std::max(last[a], b[a]);
-          }
-        }
-      }
-    }
-  }
-  if (last[0] < 0)
+  if (this->LastVisible[0] < 0)
   {
     return false;
   }
   for (int a = 0; a < 3; ++a)
   {
     // Blocks hold the samples whose nearest voxel they contain: [b·size − ½, (b + 1)·size − ½).
-    lo[a] = first[a] * BlockSize - 0.5;
-    hi[a] = (last[a] + 1) * BlockSize - 0.5;
+    lo[a] = this->FirstVisible[a] * BlockSize - 0.5;
+    hi[a] = (this->LastVisible[a] + 1) * BlockSize - 0.5;
   }
   return true;
 }

@@ -73,13 +73,15 @@ public:
   bool VisibleBounds(double lo[3], double hi[3]) const;
 
 private:
-  void UpdateCoarse();
+  void UpdateSummaries();
 
   int Apron = -1;
   int Dims[3] = { 0, 0, 0 };
   int Blocks[3] = { 0, 0, 0 };
   int Coarse[3] = { 0, 0, 0 };
   std::vector<unsigned char> CoarseVisible;
+  int FirstVisible[3] = { 0, 0, 0 }; // the range of visible fine blocks; Last < 0: none
+  int LastVisible[3] = { -1, -1, -1 };
   std::vector<float> Min;
   std::vector<float> Max;
   std::vector<unsigned char> Visible;
