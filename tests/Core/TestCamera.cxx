@@ -12,6 +12,19 @@
 
 namespace
 {
+// A renderer holding a unit cube, for the camera to be reset on.
+vtkSmartPointer<vtkRenderer> CubeScene()
+{
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->AddActor(actor);
+  return renderer;
+}
+
 void DirectionOfProjection(vtkRenderer* renderer, double d[3])
 {
   renderer->GetActiveCamera()->GetDirectionOfProjection(d);
@@ -20,13 +33,7 @@ void DirectionOfProjection(vtkRenderer* renderer, double d[3])
 
 TEST(Camera, ElevationMinus90LooksFromTheFront)
 {
-  vtkNew<vtkCubeSource> cube;
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
+  auto renderer = CubeScene();
   lumen::CameraSpec spec;
   spec.Elevation = -90;
   lumen::ApplyCamera(spec, renderer);
@@ -41,13 +48,7 @@ TEST(Camera, ElevationMinus90LooksFromTheFront)
 
 TEST(Camera, ApplyingTwiceGivesTheSameView)
 {
-  vtkNew<vtkCubeSource> cube;
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
+  auto renderer = CubeScene();
   lumen::CameraSpec spec;
   spec.Azimuth = 30;
   spec.Elevation = -60;
