@@ -9,3 +9,6 @@ lumen_add_module(Rendering
     lumen::Core VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK
     VTK::CommonMath VTK::CommonSystem VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+include(LumenCpu)
+lumen_cpu_flags(lumen_rendering_cpu_flags)
+target_compile_options(lumenRendering PRIVATE ${lumen_rendering_cpu_flags})

@@ -13,18 +13,12 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
   for (int a = 0; a < 3; ++a)
   {
     this->Dims[a] = grid.Dims[a];
-    this->Coarse[a] = (grid.Dims[a] + BlockSize * CoarseFactor - 1) / (BlockSize * CoarseFactor);
-  }
-  for (int a = 0; a < 3; ++a)
-  {
     this->Blocks[a] = (grid.Dims[a] + BlockSize - 1) / BlockSize;
   }
   const size_t count = static_cast<size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
   this->Min.assign(count, std::numeric_limits<float>::max());
   this->Max.assign(count, std::numeric_limits<float>::lowest());
   this->Visible.assign(count, 1);
-  this->CoarseVisible.assign(
-    static_cast<size_t>(this->Coarse[0]) * this->Coarse[1] * this->Coarse[2], 1);
   vtkSMPTools::For(0, this->Blocks[2],
     [&](vtkIdType kb0, vtkIdType kb1)
     {
@@ -80,11 +74,66 @@ void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
   this->UpdateSummaries();
 }
 
-// The coarse flags and the box of the visible blocks, from the fine flags: once per
-// classification, not per frame.
+namespace
+{
+// One pass of the separable Chebyshev distance transform along the lines through `count`
+// blocks `stride` apart, from `first`: d'(x) = min over x' of max(|x − x'|, d(x')), searched
+// outwards from x and stopped once the offset alone is no better than the best found.
+void ChebyshevPass(unsigned char* first, vtkIdType stride, int count, std::vector<int>& line)
+{
+  line.resize(static_cast<size_t>(count));
+  for (int x = 0; x < count; ++x)
+  {
+    line[x] = first[x * stride];
+  }
+  for (int x = 0; x < count; ++x)
+  {
+    int best = line[x];
+    for (int r = 1; r < best; ++r)
+    {
+      if (x - r >= 0)
+      {
+        best = std::min(best, std::max(r, line[x - r]));
+      }
+      if (x + r < count)
+      {
+        best = std::min(best, std::max(r, line[x + r]));
+      }
+    }
+    first[x * stride] = static_cast<unsigned char>(best);
+  }
+}
+}
+
+// The distances and the box of the visible blocks, from the flags: once per classification, not
+// per frame.
 void lumen::EmptySpaceMap::UpdateSummaries()
 {
-  std::fill(this->CoarseVisible.begin(), this->CoarseVisible.end(), 0);
+  constexpr int far = 255;
+  this->Distance.resize(this->Visible.size());
+  for (size_t i = 0; i < this->Visible.size(); ++i)
+  {
+    this->Distance[i] = this->Visible[i] ? 0 : far;
+  }
+  const vtkIdType stride[3] = { 1, this->Blocks[0],
+    static_cast<vtkIdType>(this->Blocks[0]) * this->Blocks[1] };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    vtkSMPTools::For(0, this->Blocks[v],
+      [&](vtkIdType v0, vtkIdType v1)
+      {
+        std::vector<int> line;
+        for (vtkIdType iv = v0; iv < v1; ++iv)
+        {
+          for (int iu = 0; iu < this->Blocks[u]; ++iu)
+          {
+            ChebyshevPass(this->Distance.data() + iu * stride[u] + iv * stride[v], stride[axis],
+              this->Blocks[axis], line);
+          }
+        }
+      });
+  }
   for (int a = 0; a < 3; ++a)
   {
     this->FirstVisible[a] = this->Blocks[a];
@@ -98,10 +147,6 @@ void lumen::EmptySpaceMap::UpdateSummaries()
       {
         if (this->Visible[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i])
         {
-          this->CoarseVisible[(static_cast<size_t>(k / CoarseFactor) * this->Coarse[1] +
-                                j / CoarseFactor) *
-              this->Coarse[0] +
-            i / CoarseFactor] = 1;
           const int b[3] = { i, j, k };
           for (int a = 0; a < 3; ++a)
           {

@@ -18,6 +18,12 @@ class Classifier;
  * when the transfer function gives any value in its range non-zero opacity, so skipping a block
  * leaves the image exactly as it is. Ranges are rebuilt when the data or the apron change
  * (Build), the flags when the transfer function does.
+ *
+ * With the flags, every block gets its Chebyshev (L∞) distance, in blocks, to the nearest
+ * visible one (0 for a visible block, capped at 255): the cube of blocks within distance − 1 of
+ * an empty block is empty, so a ray leaps out of that whole cube in one step, however far it is
+ * from visible blocks, and takes single-block steps only next to them. The distances come from
+ * three separable passes over the block grid, once per classification.
  */
 class EmptySpaceMap
 {
@@ -32,39 +38,38 @@ public:
   /** Marks every block visible (no skipping). */
   void MarkAllVisible();
 
-  /** Blocks of CoarseFactor³ fine blocks: one test skips a whole empty region. */
-  static constexpr int CoarseFactor = 4;
-
   /**
-   * For a sample at index position p: 0 when its block is visible, with the fine block's
-   * coordinates in `block`; else the edge length in voxels of the largest empty block holding it
-   * (coarse first, then fine), with that block's coordinates in units of its edge length.
+   * For a sample at index position p: whether its block is empty. The blocks [lo, hi) (block
+   * coordinates, per axis) are the largest cube around it known to be empty, or the visible block
+   * itself when it is not. Their samples' index positions are [lo·BlockSize − ½,
+   * hi·BlockSize − ½).
    */
   template <typename Real>
-  inline int EmptyBlock(const Real p[3], int block[3]) const
+  inline bool EmptyRegion(const Real p[3], int lo[3], int hi[3]) const
   {
-    int n[3];
+    int b[3];
     for (int a = 0; a < 3; ++a)
     {
       const int v = static_cast<int>(std::floor(p[a] + Real(0.5)));
-      n[a] = v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v);
+      b[a] = (v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v)) / BlockSize;
     }
-    constexpr int coarse = BlockSize * CoarseFactor;
-    const int c[3] = { n[0] / coarse, n[1] / coarse, n[2] / coarse };
-    if (!this->CoarseVisible[(c[2] * this->Coarse[1] + c[1]) * this->Coarse[0] + c[0]])
+    const int d =
+      this->Distance[(static_cast<size_t>(b[2]) * this->Blocks[1] + b[1]) * this->Blocks[0] + b[0]];
+    const int reach = d > 0 ? d - 1 : 0;
+    for (int a = 0; a < 3; ++a)
     {
-      block[0] = c[0];
-      block[1] = c[1];
-      block[2] = c[2];
-      return coarse;
+      lo[a] = b[a] - reach;
+      hi[a] = b[a] + reach + 1;
     }
-    block[0] = n[0] / BlockSize;
-    block[1] = n[1] / BlockSize;
-    block[2] = n[2] / BlockSize;
-    return this->Visible[(block[2] * this->Blocks[1] + block[1]) * this->Blocks[0] + block[0]]
-      ? 0
-      : BlockSize;
+    return d > 0;
   }
+
+  /** The Chebyshev distance of block (i, j, k) to the nearest visible block (0: visible). */
+  int BlockDistance(int i, int j, int k) const
+  {
+    return this->Distance[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i];
+  }
+  const int* GetBlocks() const { return this->Blocks; }
 
   /**
    * The box, in index positions, outside which every sample lies in an empty block; false when
@@ -78,13 +83,12 @@ private:
   int Apron = -1;
   int Dims[3] = { 0, 0, 0 };
   int Blocks[3] = { 0, 0, 0 };
-  int Coarse[3] = { 0, 0, 0 };
-  std::vector<unsigned char> CoarseVisible;
-  int FirstVisible[3] = { 0, 0, 0 }; // the range of visible fine blocks; Last < 0: none
+  int FirstVisible[3] = { 0, 0, 0 }; // the range of visible blocks; Last < 0: none
   int LastVisible[3] = { -1, -1, -1 };
   std::vector<float> Min;
   std::vector<float> Max;
   std::vector<unsigned char> Visible;
+  std::vector<unsigned char> Distance;
 };
 }
 

@@ -24,9 +24,17 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
+static double NowMs()
+{
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
 
 vtkStandardNewMacro(lumenRayCastMapper)
 
@@ -180,6 +188,8 @@ struct lumenRayCastMapper::Frame
   bool HaveVisibleBox = false;  // rays visit only [VisibleBox] (empty-space skipping on)
   bool NothingVisible = false;
   double VisibleBox[3][2];
+  // The pixels whose rays can meet the box the rays visit, inclusive: [I0, I1] × [J0, J1].
+  int I0 = 0, I1 = -1, J0 = 0, J1 = -1;
 };
 
 namespace
@@ -213,7 +223,12 @@ bool ClipToBox(const double o[4], const double d[4], const double box[3][2], dou
 template <typename Real>
 void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
 {
-  for (int i = 0; i < f.Width; ++i)
+  std::fill(out, out + 4 * static_cast<size_t>(f.Width), 0.f);
+  if (j < f.J0 || j > f.J1)
+  {
+    return;
+  }
+  for (int i = std::max(f.I0, 0); i <= std::min(f.I1, f.Width - 1); ++i)
   {
     const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
     const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
@@ -300,6 +315,50 @@ void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
       pixel[c] = static_cast<float>(rgba[c]);
     }
   }
+}
+
+// The pixels whose rays can meet the index-space box: the bounding rectangle of its projected
+// corners, one pixel wider on each side against rounding. A corner at or behind the eye plane
+// projects nowhere useful, so then every pixel is cast.
+void CoveredPixels(const double indexToClip[16], const double box[3][2], int width, int height,
+  lumenRayCastMapper::Frame& f)
+{
+  f.I0 = f.J0 = 0;
+  f.I1 = width - 1;
+  f.J1 = height - 1;
+  double lo[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
+  double hi[2] = { std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest() };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[4] = { box[0][corner & 1], box[1][(corner >> 1) & 1], box[2][(corner >> 2) & 1],
+      1.0 };
+    double clip[4];
+    Transform(indexToClip, p, clip);
+    if (!(clip[3] > 1e-9 * (std::abs(clip[0]) + std::abs(clip[1]) + std::abs(clip[2]))) ||
+      !std::isfinite(clip[3]))
+    {
+      return;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::min(lo[a], clip[a] / clip[3]);
+      hi[a] = std::max(hi[a], clip[a] / clip[3]);
+    }
+  }
+  const int size[2] = { width, height };
+  int first[2], last[2];
+  for (int a = 0; a < 2; ++a)
+  {
+    // Pixel i's ray passes through x = 2(i + ½)/size − 1.
+    const double l = std::floor((lo[a] + 1.0) * 0.5 * size[a] - 0.5) - 1.0;
+    const double h = std::ceil((hi[a] + 1.0) * 0.5 * size[a] - 0.5) + 1.0;
+    first[a] = static_cast<int>(std::clamp(l, -1.0, static_cast<double>(size[a])));
+    last[a] = static_cast<int>(std::clamp(h, -1.0, static_cast<double>(size[a])));
+  }
+  f.I0 = first[0];
+  f.I1 = last[0];
+  f.J0 = first[1];
+  f.J1 = last[1];
 }
 
 // Float voxels from any scalar type. NaN reads as the lowest finite value and ±Inf as the
@@ -523,11 +582,19 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
 
   // Camera.
   vtkCamera* camera = ren->GetActiveCamera();
+  vtkMatrix4x4* projection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   vtkNew<vtkMatrix4x4> inverseProjection;
-  vtkMatrix4x4::Invert(
-    camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1), inverseProjection);
+  vtkMatrix4x4::Invert(projection, inverseProjection);
   std::copy(
     inverseProjection->GetData(), inverseProjection->GetData() + 16, frame.InverseProjection);
+  vtkNew<vtkMatrix4x4> indexToClip;
+  vtkMatrix4x4::Multiply4x4(projection, indexToWorld, indexToClip);
+  CoveredPixels(indexToClip->GetData(), frame.HaveVisibleBox ? frame.VisibleBox : frame.Box, width,
+    height, frame);
+  if (frame.NothingVisible)
+  {
+    frame.I1 = frame.J1 = -1;
+  }
 
   // Lights: the renderer's, else a headlight.
   setup.Lights.clear();
@@ -553,6 +620,12 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
     {
       setup.Lights.push_back(l);
     }
+  }
+  if (setup.Lights.size() > lumen::IntegrationSetup::MaximumLights)
+  {
+    vtkWarningMacro("the renderer has " << setup.Lights.size() << " lights on; only the first "
+                                        << lumen::IntegrationSetup::MaximumLights << " shade");
+    setup.Lights.resize(lumen::IntegrationSetup::MaximumLights);
   }
   if (setup.Lights.empty() && lights->GetNumberOfItems() == 0)
   {
@@ -593,17 +666,16 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
 
   // Lattice gradients, kept while the data and the difference scheme stay, when a gradient is
   // needed and the interpolation is one they reproduce exactly (nearest, trilinear).
-  impl.Grid.Gradient = nullptr;
+  impl.Grid.Lattice = nullptr;
   if (setup.NeedsGradient() && !this->CubicInterpolation)
   {
     if (impl.GradientTime != impl.VoxelTime || impl.GradientMode != this->GradientMode)
     {
-      lumen::ComputeLatticeGradients(
-        impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
+      lumen::ComputeLattice(impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
       impl.GradientTime = impl.VoxelTime;
       impl.GradientMode = this->GradientMode;
     }
-    impl.Grid.Gradient = impl.Gradients.data();
+    impl.Grid.Lattice = impl.Gradients.data();
   }
 
   frame.Width = width;
@@ -697,6 +769,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int height = (viewport[1] + isd - 1) / isd;
 
   Frame frame;
+  double T0 = NowMs();
   if (!this->PrepareFrame(
         ren, vol, width, height, ren->GetTiledAspectRatio(), sampleDistance, frame))
   {
@@ -729,7 +802,9 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   std::vector<float>& rgba = impl.Pixels;
   rgba.resize(4 * static_cast<size_t>(width) * height);
+  double T1 = NowMs();
   this->CastRays(frame, rgba.data());
+  double T2 = NowMs();
 
   // Premultiplied RGBA8 in a power-of-two texture, drawn over the viewport in front of the
   // geometry (the rays already stopped at it).
@@ -768,7 +843,11 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   int inUse[2] = { width, height };
   int origin[2] = { 0, 0 };
+  double T3 = NowMs();
   impl.Display->RenderTexture(vol, ren, memory, inUse, inUse, origin, 1e-4f, impl.Texture.data());
+  double T4 = NowMs();
+  std::fprintf(stderr, "TIMES prep+z %.1f cast %.1f tex %.1f display %.1f\n", T1 - T0, T2 - T1,
+    T3 - T2, T4 - T3);
 }
 
 void lumenRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)

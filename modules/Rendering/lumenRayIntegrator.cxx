@@ -26,6 +26,17 @@ struct RayWalker
   const Real UnitDistance;
   const bool Gradient;
   Real InverseDirection[3];
+  // Per ray and light (directional lights and a fixed view direction along the ray): the
+  // direction to the light and the unit half vector of Blinn-Phong, with whether it exists.
+  struct RayLight
+  {
+    Real L[3];
+    Real H[3];
+    bool HasHalf;
+  };
+  RayLight Lights[lumen::IntegrationSetup::MaximumLights];
+  int LightCount = 0;
+  int IntegerPower; // the specular power when it is a whole number up to 1024, else −1
 
   RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
     : S(setup)
@@ -40,6 +51,51 @@ struct RayWalker
       this->InverseDirection[a] =
         ray.Direction[a] != Real(0) ? Real(1) / ray.Direction[a] : Real(0);
     }
+    const double power = setup.SpecularPower;
+    this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
+      ? static_cast<int>(power)
+      : -1;
+    if (setup.Shade)
+    {
+      this->LightCount = static_cast<int>(
+        std::min<size_t>(setup.Lights.size(), lumen::IntegrationSetup::MaximumLights));
+      for (int i = 0; i < this->LightCount; ++i)
+      {
+        RayLight& light = this->Lights[i];
+        Real hl = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          light.L[a] = static_cast<Real>(setup.Lights[i].Direction[a]);
+          light.H[a] = light.L[a] - ray.ViewDir[a];
+          hl += light.H[a] * light.H[a];
+        }
+        hl = std::sqrt(hl);
+        light.HasHalf = hl > Real(1e-30);
+        for (Real& h : light.H)
+        {
+          h = light.HasHalf ? h / hl : Real(0);
+        }
+      }
+    }
+  }
+
+  // x^SpecularPower for x in [0, 1]: by squaring for whole powers, else std::pow.
+  Real SpecularPower(Real x) const
+  {
+    if (this->IntegerPower < 0)
+    {
+      return std::pow(x, static_cast<Real>(this->S.SpecularPower));
+    }
+    Real result = 1;
+    for (int n = this->IntegerPower; n > 0; n >>= 1)
+    {
+      if (n & 1)
+      {
+        result *= x;
+      }
+      x *= x;
+    }
+    return result;
   }
 
   // The segment lattice: boundaries at Enter + (k − jitter)·Δs for k ≥ 1, clipped to the ray.
@@ -79,30 +135,29 @@ struct RayWalker
     }
   }
 
-  // The first segment whose midpoint lies beyond the empty block (edge `size` voxels, at
-  // `block` in units of size) that holds the current sample. Blocks hold the samples whose nearest
-  // voxel they contain: index positions [b·size − ½, (b + 1)·size − ½).
-  // The t at which the ray leaves the block (edge `size` voxels, at `block` in units of size)
-  // that holds the current sample.
-  Real BlockExit(int size, const int block[3]) const
+  // The t at which the ray leaves the blocks [lo, hi) (block coordinates) that hold the current
+  // sample. Blocks hold the samples whose nearest voxel they contain: index positions
+  // [b·BlockSize − ½, (b + 1)·BlockSize − ½).
+  Real RegionExit(const int lo[3], const int hi[3]) const
   {
     Real exit = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a)
     {
       if (this->InverseDirection[a] != Real(0))
       {
-        const int edge = this->R.Direction[a] > Real(0) ? block[a] + 1 : block[a];
-        const Real boundary = static_cast<Real>(edge * size) - Real(0.5);
+        const int edge = this->R.Direction[a] > Real(0) ? hi[a] : lo[a];
+        const Real boundary = static_cast<Real>(edge * lumen::EmptySpaceMap::BlockSize) - Real(0.5);
         exit = std::min(exit, (boundary - this->R.Origin[a]) * this->InverseDirection[a]);
       }
     }
     return exit;
   }
 
-  long long SkipBlock(int size, const int block[3], long long k) const
+  // The first segment after k whose midpoint lies beyond the empty region [lo, hi).
+  long long SkipRegion(const int lo[3], const int hi[3], long long k) const
   {
-    const Real next = std::ceil((this->BlockExit(size, block) - this->R.Enter) * this->InverseStep +
-      this->R.Jitter - Real(0.5));
+    const Real next = std::ceil(
+      (this->RegionExit(lo, hi) - this->R.Enter) * this->InverseStep + this->R.Jitter - Real(0.5));
     return next > static_cast<Real>(k + 1) ? static_cast<long long>(next) : k + 1;
   }
 
@@ -114,20 +169,18 @@ struct RayWalker
     {
       return 0;
     }
-    int block[3];
-    if (const int size = this->S.EmptySpace->EmptyBlock(p, block))
+    int lo[3], hi[3];
+    if (this->S.EmptySpace->EmptyRegion(p, lo, hi))
     {
-      return this->SkipBlock(size, block, k);
+      return this->SkipRegion(lo, hi, k);
     }
-    visibleUntil = this->BlockExit(lumen::EmptySpaceMap::BlockSize, block);
+    visibleUntil = this->RegionExit(lo, hi);
     return 0;
   }
 
-  // World gradient and its magnitude at p.
-  void WorldGradient(const Real p[3], float value, Real g[3], Real& magnitude) const
+  // World gradient and its magnitude from an index-space gradient.
+  void ToWorld(const Real gi[3], Real g[3], Real& magnitude) const
   {
-    Real gi[3];
-    this->S.Grid->IndexGradient(p, this->S.Interpolation, this->S.CentralDifferences, value, gi);
     for (int r = 0; r < 3; ++r)
     {
       g[r] = static_cast<Real>(this->S.GradientToWorld[r][0]) * gi[0] +
@@ -139,6 +192,21 @@ struct RayWalker
     {
       g[0] = g[1] = g[2] = magnitude = Real(0);
     }
+  }
+
+  // World gradient and its magnitude at p, where the field's value is `value`.
+  void WorldGradient(const Real p[3], float value, Real g[3], Real& magnitude) const
+  {
+    Real gi[3];
+    if (this->S.Grid->Lattice)
+    {
+      this->S.Grid->LatticeSample(p, this->S.Interpolation, gi);
+    }
+    else
+    {
+      this->S.Grid->IndexGradient(p, this->S.Interpolation, this->S.CentralDifferences, value, gi);
+    }
+    this->ToWorld(gi, g, magnitude);
   }
 
   // Blinn-Phong with the normal −∇f/|∇f|, facing the viewer when lighting is two-sided. Where
@@ -159,23 +227,23 @@ struct RayWalker
       }
       const Real kd = static_cast<Real>(this->S.Diffuse);
       const Real ks = static_cast<Real>(this->S.Specular);
-      for (const auto& light : this->S.Lights)
+      for (int i = 0; i < this->LightCount; ++i)
       {
-        const Real l[3] = { static_cast<Real>(light.Direction[0]),
-          static_cast<Real>(light.Direction[1]), static_cast<Real>(light.Direction[2]) };
-        const Real ndl = std::max(Real(0), n[0] * l[0] + n[1] * l[1] + n[2] * l[2]);
-        Real h[3] = { l[0] + v[0], l[1] + v[1], l[2] + v[2] };
-        const Real hl = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        const RayLight& light = this->Lights[i];
+        const auto& colours = this->S.Lights[i];
+        const Real ndl =
+          std::max(Real(0), n[0] * light.L[0] + n[1] * light.L[1] + n[2] * light.L[2]);
         Real spec = 0;
-        if (hl > Real(1e-30) && ks > Real(0))
+        if (light.HasHalf && ks > Real(0))
         {
-          const Real ndh = std::max(Real(0), (n[0] * h[0] + n[1] * h[1] + n[2] * h[2]) / hl);
-          spec = ks * std::pow(ndh, static_cast<Real>(this->S.SpecularPower));
+          const Real ndh =
+            std::max(Real(0), n[0] * light.H[0] + n[1] * light.H[1] + n[2] * light.H[2]);
+          spec = ks * this->SpecularPower(std::min(ndh, Real(1)));
         }
         for (int c = 0; c < 3; ++c)
         {
-          out[c] += kd * ndl * rgb[c] * static_cast<Real>(light.Diffuse[c]) +
-            spec * static_cast<Real>(light.Specular[c]);
+          out[c] += kd * ndl * rgb[c] * static_cast<Real>(colours.Diffuse[c]) +
+            spec * static_cast<Real>(colours.Specular[c]);
         }
       }
     }
@@ -210,10 +278,26 @@ struct RayWalker
     // Segments of the lattice are Δs long up to rounding; those use the table corrected for Δs.
     const bool full = std::abs(length - this->Step) <= Real(1e-4) * this->Step;
     const Real ratio = length / this->UnitDistance;
-    const float value = this->S.Grid->Sample(p, this->S.Interpolation);
+    // With the interleaved lattice the value and the gradient come from the same cache lines.
+    Real gi[3] = { 0, 0, 0 };
+    const bool lattice = this->Gradient && this->S.Grid->Lattice;
+    const float value = lattice ? this->S.Grid->LatticeSample(p, this->S.Interpolation, gi)
+                                : this->S.Grid->Sample(p, this->S.Interpolation);
     Real g[3] = { 0, 0, 0 };
     Real magnitude = 0;
     bool haveGradient = false;
+    const auto gradient = [&]
+    {
+      if (lattice)
+      {
+        this->ToWorld(gi, g, magnitude);
+      }
+      else
+      {
+        this->WorldGradient(p, value, g, magnitude);
+      }
+      haveGradient = true;
+    };
 
     if (this->S.PreClassification && this->S.Interpolation == lumen::SampleInterpolation::Linear)
     {
@@ -225,8 +309,7 @@ struct RayWalker
     else if (tables.Uses2D())
     {
       // The 2D table replaces the 1D functions: classify by (value, |∇f|).
-      this->WorldGradient(p, value, g, magnitude);
-      haveGradient = true;
+      gradient();
       float c[3], a2;
       tables.Classify2D(value, static_cast<float>(magnitude), false, c, a2);
       if (!(a2 > 0.f))
@@ -252,8 +335,7 @@ struct RayWalker
       Real a0;
       if (tables.IsoContour)
       {
-        this->WorldGradient(p, value, g, magnitude);
-        haveGradient = true;
+        gradient();
         a0 = this->IsoContourOpacity(value, magnitude);
       }
       else
@@ -276,7 +358,7 @@ struct RayWalker
     {
       if (!haveGradient)
       {
-        this->WorldGradient(p, value, g, magnitude);
+        gradient();
       }
       alpha *= static_cast<Real>(tables.GradientFactor(static_cast<float>(magnitude)));
       if (this->S.Shade)
@@ -338,10 +420,10 @@ struct RayWalker
     return true;
   }
 
-  // 0 when the sample at p may be visible, else the edge of the empty block holding it.
-  int EmptyBlock(const Real p[3], int block[3]) const
+  // Whether the sample at p lies in an empty region, and that region's blocks [lo, hi).
+  bool EmptyRegion(const Real p[3], int lo[3], int hi[3]) const
   {
-    return this->S.EmptySpace ? this->S.EmptySpace->EmptyBlock(p, block) : 0;
+    return this->S.EmptySpace && this->S.EmptySpace->EmptyRegion(p, lo, hi);
   }
 
   void Composite(Real rgba[4]) const
@@ -487,8 +569,8 @@ struct RayWalker
       this->Segment(k, s, e);
       const Real t = Real(0.5) * (s + e);
       this->At(t, p);
-      int block[3];
-      const int size = this->EmptyBlock(p, block);
+      int lo[3], hi[3];
+      const bool empty = this->EmptyRegion(p, lo, hi);
       const Real v = this->S.Grid->Sample(p, this->S.Interpolation);
       if (havePrevious && (previous - iso) * (v - iso) <= Real(0) && previous != v)
       {
@@ -498,12 +580,12 @@ struct RayWalker
       previousT = t;
       previous = v;
       havePrevious = true;
-      if (size)
+      if (empty)
       {
         // An empty block's samples all lie on one side of the iso-value: no crossing between
         // its first (just tested against the sample before it) and its last, which is the
         // previous sample of the one after the block, as without skipping.
-        const long long next = this->SkipBlock(size, block, k);
+        const long long next = this->SkipRegion(lo, hi, k);
         if (next - 1 > k && next - 1 < n)
         {
           this->Segment(next - 1, s, e);

@@ -38,6 +38,8 @@ struct IntegrationSetup
   float IsoValue = 0.f;
   double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
   bool TwoSidedLighting = true;
+  /** The lights that shade, at most MaximumLights (the mappers warn when a scene has more). */
+  static constexpr size_t MaximumLights = 16;
   std::vector<ShadingLight> Lights;
   /** World gradient = GradientToWorld · (index-space gradient); the inverse transpose of the
    * index-to-world Jacobian. */

@@ -2,9 +2,9 @@
 
 #include <vtkSMPTools.h>
 
-void lumen::ComputeLatticeGradients(const VolumeGrid& grid, bool central, std::vector<float>& out)
+void lumen::ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out)
 {
-  out.resize(3 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);
+  out.resize(4 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);
   vtkSMPTools::For(0, grid.Dims[2],
     [&](vtkIdType k0, vtkIdType k1)
     {
@@ -14,8 +14,10 @@ void lumen::ComputeLatticeGradients(const VolumeGrid& grid, bool central, std::v
         {
           for (int i = 0; i < grid.Dims[0]; ++i)
           {
-            float* g = &out[3 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2])];
+            float* v = &out[4 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2])];
             const float here = grid.At(i, j, k);
+            v[0] = here;
+            float* g = v + 1;
             if (central)
             {
               g[0] = 0.5f * (grid.At(i + 1, j, k) - grid.At(i - 1, j, k));

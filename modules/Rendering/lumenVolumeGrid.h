@@ -32,16 +32,20 @@ enum class SampleInterpolation
  * Gradients are finite differences of the interpolated field one voxel apart: central,
  * (f(p+e) − f(p−e))/2, or forward, f(p+e) − f(p), per index step. Trilinear interpolation is
  * linear in the voxels and a shift by one voxel keeps its weights, so for nearest and trilinear
- * sampling that equals interpolating the differences taken on the lattice; when Gradient holds
- * them (ComputeLatticeGradients), one interpolation of the precomputed vectors replaces six
- * samples.
+ * sampling that equals interpolating the differences taken on the lattice (up to the clamping at
+ * the grid's faces). When Lattice holds them (ComputeLattice), each voxel's value and
+ * differences sit together in 16 bytes, and one trilinear interpolation of those 4-vectors gives
+ * the value and the gradient of a sample: one cache line per pair of x-neighbours instead of
+ * separate reads of the values and six further samples.
  */
 struct VolumeGrid
 {
   const float* Data = nullptr;
-  /** Lattice gradients, three floats per voxel (index-space), or nullptr to difference on the fly.
+  /**
+   * Value and index-space lattice differences, (f, ∂x, ∂y, ∂z) per voxel with the same strides
+   * times 4, or nullptr to difference on the fly.
    */
-  const float* Gradient = nullptr;
+  const float* Lattice = nullptr;
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Stride[3] = { 0, 0, 0 };
 
@@ -154,9 +158,12 @@ struct VolumeGrid
     }
   }
 
-  /** The precomputed lattice gradients, interpolated like the values. */
+  /**
+   * Value and index-space gradient at p from the interleaved lattice (nearest or trilinear; the
+   * value equals Sample's up to rounding).
+   */
   template <typename Real>
-  LUMEN_ALWAYS_INLINE void LatticeGradient(
+  LUMEN_ALWAYS_INLINE float LatticeSample(
     const Real p[3], SampleInterpolation mode, Real g[3]) const
   {
     if (mode == SampleInterpolation::Nearest)
@@ -166,45 +173,51 @@ struct VolumeGrid
       {
         n[a] = std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, this->Dims[a] - 1);
       }
-      const float* v = this->Gradient +
-        3 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
-      g[0] = v[0];
-      g[1] = v[1];
-      g[2] = v[2];
-      return;
+      const float* v = this->Lattice +
+        4 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
+      g[0] = v[1];
+      g[1] = v[2];
+      g[2] = v[3];
+      return v[0];
     }
     int base[3];
-    Real f[3];
-    int step[3];
+    float f[3];
     for (int a = 0; a < 3; ++a)
     {
       const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
       base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
-      f[a] = x - static_cast<Real>(base[a]);
-      step[a] = (base[a] + 1 < this->Dims[a]) ? 1 : 0;
+      f[a] = static_cast<float>(x - static_cast<Real>(base[a]));
     }
-    g[0] = g[1] = g[2] = Real(0);
-    for (int corner = 0; corner < 8; ++corner)
+    const vtkIdType di = 4 * ((base[0] + 1 < this->Dims[0]) ? this->Stride[0] : 0);
+    const vtkIdType dj = 4 * ((base[1] + 1 < this->Dims[1]) ? this->Stride[1] : 0);
+    const vtkIdType dk = 4 * ((base[2] + 1 < this->Dims[2]) ? this->Stride[2] : 0);
+    const float* c = this->Lattice +
+      4 * (base[0] * this->Stride[0] + base[1] * this->Stride[1] + base[2] * this->Stride[2]);
+    // The same nested linear interpolations as Trilinear, four lanes at once.
+    float r[4];
+    for (int l = 0; l < 4; ++l)
     {
-      const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
-      const Real w =
-        (di ? f[0] : Real(1) - f[0]) * (dj ? f[1] : Real(1) - f[1]) * (dk ? f[2] : Real(1) - f[2]);
-      const float* v = this->Gradient +
-        3 *
-          ((base[0] + di * step[0]) * this->Stride[0] + (base[1] + dj * step[1]) * this->Stride[1] +
-            (base[2] + dk * step[2]) * this->Stride[2]);
-      g[0] += w * v[0];
-      g[1] += w * v[1];
-      g[2] += w * v[2];
+      const float c00 = c[l] + f[0] * (c[di + l] - c[l]);
+      const float c10 = c[dj + l] + f[0] * (c[dj + di + l] - c[dj + l]);
+      const float c01 = c[dk + l] + f[0] * (c[dk + di + l] - c[dk + l]);
+      const float c11 = c[dk + dj + l] + f[0] * (c[dk + dj + di + l] - c[dk + dj + l]);
+      const float c0 = c00 + f[1] * (c10 - c00);
+      const float c1 = c01 + f[1] * (c11 - c01);
+      r[l] = c0 + f[2] * (c1 - c0);
     }
+    g[0] = r[1];
+    g[1] = r[2];
+    g[2] = r[3];
+    return r[0];
   }
 };
 
 /**
- * Differences on the lattice, three floats per voxel: central (f[i+1] − f[i−1])/2 or forward
- * f[i+1] − f[i], each with the neighbour clamped to the grid as on-the-fly sampling does.
+ * The interleaved lattice, four floats per voxel: the value, then its differences along x, y and
+ * z, central (f[i+1] − f[i−1])/2 or forward f[i+1] − f[i], each with the neighbour clamped to the
+ * grid as on-the-fly sampling does.
  */
-void ComputeLatticeGradients(const VolumeGrid& grid, bool central, std::vector<float>& out);
+void ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out);
 }
 
 #endif
