@@ -24,17 +24,9 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
-static double NowMs()
-{
-  return std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now().time_since_epoch())
-    .count();
-}
 
 vtkStandardNewMacro(lumenRayCastMapper)
 
@@ -769,7 +761,6 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int height = (viewport[1] + isd - 1) / isd;
 
   Frame frame;
-  double T0 = NowMs();
   if (!this->PrepareFrame(
         ren, vol, width, height, ren->GetTiledAspectRatio(), sampleDistance, frame))
   {
@@ -802,9 +793,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   std::vector<float>& rgba = impl.Pixels;
   rgba.resize(4 * static_cast<size_t>(width) * height);
-  double T1 = NowMs();
   this->CastRays(frame, rgba.data());
-  double T2 = NowMs();
 
   // Premultiplied RGBA8 in a power-of-two texture, drawn over the viewport in front of the
   // geometry (the rays already stopped at it).
@@ -843,11 +832,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   int inUse[2] = { width, height };
   int origin[2] = { 0, 0 };
-  double T3 = NowMs();
   impl.Display->RenderTexture(vol, ren, memory, inUse, inUse, origin, 1e-4f, impl.Texture.data());
-  double T4 = NowMs();
-  std::fprintf(stderr, "TIMES prep+z %.1f cast %.1f tex %.1f display %.1f\n", T1 - T0, T2 - T1,
-    T3 - T2, T4 - T3);
 }
 
 void lumenRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
