@@ -1,7 +1,20 @@
+# GDCM is private: nothing outside this module includes a GDCM header.
+find_package(GDCM REQUIRED)
+find_package(Threads REQUIRED)
+
 lumen_add_module(IO
   SOURCES
+    lumenDICOMGeometry.cxx
+    lumenDICOMPixelDecoder.cxx
+    lumenDICOMScanner.cxx
+    lumenDICOMSeriesLoader.cxx
+    lumenDICOMTags.cxx
+    lumenParallelFor.cxx
     lumenVolumeFileReader.cxx
+    lumenVolumeFileWriter.cxx
+    lumenVolumeLoader.cxx
   PUBLIC_LINK
     lumen::Core
   PRIVATE_LINK
+    gdcmMSFF gdcmDSED gdcmCommon Threads::Threads
     VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::CommonMath VTK::CommonSystem)
