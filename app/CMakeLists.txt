@@ -1,4 +1,6 @@
 add_subdirectory(lumen-render)
+add_subdirectory(lumen-info)
+add_subdirectory(lumen-convert)
 if(LUMEN_BUILD_GUI)
   add_subdirectory(lumen)
 endif()

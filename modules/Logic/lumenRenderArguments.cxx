@@ -23,7 +23,9 @@ std::string lumen::RenderUsage()
 Renders one volume scene to a PNG without a window (a private Xvfb is started when DISPLAY is unset).
 
 Scene
-  --input PATH            volume file (.vti, .mha/.mhd, .nrrd/.nhdr, .nii/.nii.gz)
+  --input PATH            DICOM folder, DICOMDIR or file, or a volume file (.vti, .mha/.mhd,
+                          .nrrd/.nhdr, .nii/.nii.gz)
+  --series UID|INDEX      which DICOM series, when the input holds several (see lumen-info)
   --phantom               the embedded CT-angiography phantom (the default without --input)
   --out FILE.png          where the image goes (required unless --frames is given)
   --size WxH              image size, 16..8192 each; default 512x512
@@ -96,6 +98,10 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
         throw lumen::Error("--input: empty path");
       }
       input = true;
+    }
+    else if (option == "--series")
+    {
+      s.Series = value();
     }
     else if (option == "--phantom")
     {
@@ -242,6 +248,10 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   if (phantom && input)
   {
     throw lumen::Error("--phantom and --input exclude each other");
+  }
+  if (!s.Series.empty() && !input)
+  {
+    throw lumen::Error("--series: needs --input (a DICOM folder or file)");
   }
   if (!parsed.Help && !parsed.ListMappers && !parsed.ListPresets && s.Output.empty() &&
     s.Frames == 0)

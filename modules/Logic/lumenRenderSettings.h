@@ -34,6 +34,7 @@ bool FromString(const std::string& text, GradientMode& mode);
 struct RenderSettings
 {
   std::string Input;                    // empty: the embedded phantom
+  std::string Series;                   // DICOM series UID or index; empty: the only one
   std::string PresetName = "ct-angio";  // shipped preset name or a .json path
   std::string Mapper = "lumen-raycast"; // a rendering-method registry name
   std::array<int, 2> Size{ { 512, 512 } };

@@ -3,7 +3,7 @@
 #include "lumenError.h"
 #include "lumenPhantom.h"
 #include "lumenVTKMessageCapture.h"
-#include "lumenVolumeFileReader.h"
+#include "lumenVolumeLoader.h"
 #include "lumenVolumeScene.h"
 
 #include <vtkCamera.h>
@@ -24,12 +24,7 @@ vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(const RenderSettings& setti
   {
     return MakePhantom().Image;
   }
-  if (vtksys::SystemTools::FileIsDirectory(settings.Input))
-  {
-    throw lumen::Error(
-      settings.Input + ": is a directory; DICOM series loading is not available in this build yet");
-  }
-  return ReadVolumeFile(settings.Input);
+  return LoadVolume(settings.Input, settings.Series).Image;
 }
 
 lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset,
