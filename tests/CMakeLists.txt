@@ -71,3 +71,18 @@ lumen_add_test_executable(lumenImagingTests SOURCES
   Imaging/TestImageMetrics.cxx
   Imaging/TestScatterPlot.cxx
   LINK lumen::Imaging)
+
+# DICOM loading: synthetic series the tests write with GDCM (lumenSyntheticDICOM, also the
+# fuzzer's seeds), the real data of LUMEN_DATA_DIR against GDCM's own tools, and the commands.
+find_package(GDCM REQUIRED)
+add_library(lumenSyntheticDICOM STATIC IO/lumenSyntheticDICOM.cxx)
+target_include_directories(lumenSyntheticDICOM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO)
+target_link_libraries(lumenSyntheticDICOM PRIVATE gdcmMSFF gdcmDSED gdcmCommon lumen::warnings)
+lumen_add_test_executable(lumenIOTests SOURCES
+  IO/lumenDICOMTestSupport.cxx
+  IO/TestDICOMSynthetic.cxx
+  IO/TestDICOMRealData.cxx
+  IO/TestDICOMCommands.cxx
+  LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon)
+target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)

@@ -1,0 +1,171 @@
+// lumen-info, lumen-convert and lumen-render --input on DICOM folders (ARCHITECTURE.md contract).
+#include "lumenDICOMTestSupport.h"
+#include "lumenTestSupport.h"
+#include "lumenVolumeFileReader.h"
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtk_jsoncpp.h>
+
+#include <fstream>
+#include <memory>
+
+using namespace lumen;
+using namespace lumen::test;
+
+namespace
+{
+// Two series (a 3-slice axial one and a 4-slice one with a tilt) and a text file.
+std::string TwoSeriesFolder()
+{
+  const std::string dir = FreshDirectory("commands");
+  SyntheticSeries a;
+  a.Directory = dir;
+  a.Prefix = "a";
+  a.SeriesNumber = 1;
+  a.SeriesUID = "1.2.826.0.1.3680043.2.1125.7.1";
+  SyntheticSeries b = a;
+  b.Prefix = "b";
+  b.SeriesNumber = 2;
+  b.SeriesUID = "1.2.826.0.1.3680043.2.1125.7.2";
+  b.Positions = { { { 0, 0, 0 } }, { { 0, 0.5, 2 } }, { { 0, 1.0, 4 } }, { { 0, 1.5, 6 } } };
+  WriteSyntheticSeries(a);
+  WriteSyntheticSeries(b);
+  std::ofstream(dir + "/readme.txt") << "not DICOM\n";
+  return dir;
+}
+
+Json::Value Parse(const std::string& text)
+{
+  Json::CharReaderBuilder builder;
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  Json::Value root;
+  std::string errors;
+  EXPECT_TRUE(reader->parse(text.data(), text.data() + text.size(), &root, &errors)) << errors;
+  return root;
+}
+
+int Lines(const std::string& text)
+{
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+}
+
+TEST(DICOMCommands, InfoJsonListsAndReportsTheSelectedSeries)
+{
+  const std::string dir = TwoSeriesFolder();
+  const ProcessResult r = RunProgram("lumen-info", { dir, "--json", "--series", "1" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const Json::Value root = Parse(r.Out);
+  ASSERT_EQ(root["series"].size(), 2u);
+  EXPECT_EQ(root["selected"].asInt(), 1);
+  const Json::Value& s = root["series"][1];
+  EXPECT_EQ(s["uid"].asString(), "1.2.826.0.1.3680043.2.1125.7.2");
+  EXPECT_EQ(s["modality"].asString(), "CT");
+  EXPECT_EQ(s["files"].asInt(), 4);
+  EXPECT_EQ(s["scalar_type"].asString(), "int16");
+  EXPECT_EQ(s["dimensions"][0].asInt(), 7);
+  EXPECT_EQ(s["dimensions"][1].asInt(), 5 + 3); // the tilt resampled onto a wider grid
+  EXPECT_EQ(s["dimensions"][2].asInt(), 4);
+  EXPECT_NEAR(s["spacing"][2].asDouble(), 2.0, 1e-4);
+  EXPECT_EQ(s["direction"].size(), 9u);
+  bool tilt = false, skipped = false;
+  for (const auto& w : s["warnings"])
+  {
+    tilt = tilt || w.asString().find("gantry tilt") != std::string::npos;
+    skipped =
+      skipped || w.asString().find("readme.txt: skipped: not a DICOM file") != std::string::npos;
+  }
+  EXPECT_TRUE(tilt);
+  EXPECT_TRUE(skipped);
+  // By UID, the same series.
+  const ProcessResult byUID =
+    RunProgram("lumen-info", { dir, "--json", "--series", "1.2.826.0.1.3680043.2.1125.7.2" });
+  ASSERT_EQ(byUID.ExitCode, 0) << byUID.Err;
+  EXPECT_EQ(Parse(byUID.Out)["selected"].asInt(), 1);
+  // Several series and none chosen: a list, nothing selected.
+  const ProcessResult list = RunProgram("lumen-info", { dir, "--json" });
+  ASSERT_EQ(list.ExitCode, 0) << list.Err;
+  EXPECT_TRUE(Parse(list.Out)["selected"].isNull());
+}
+
+TEST(DICOMCommands, InfoText)
+{
+  const std::string dir = TwoSeriesFolder();
+  const ProcessResult r = RunProgram("lumen-info", { dir, "--series", "0" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Out.find("2 series, 1 files skipped"), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("dimensions: 7 5 3"), std::string::npos) << r.Out;
+  EXPECT_NE(r.Out.find("scalar type: int16"), std::string::npos) << r.Out;
+}
+
+TEST(DICOMCommands, ErrorsAreOneLineAndNonZero)
+{
+  const std::string dir = TwoSeriesFolder();
+  struct Case
+  {
+    const char* Program;
+    std::vector<std::string> Args;
+    int Exit;
+    const char* Says;
+  };
+  const std::vector<Case> cases = {
+    { "lumen-info", { dir + "/absent" }, 1, "no such file or folder" },
+    { "lumen-info", { dir, "--series", "7" }, 1, "no series '7'" },
+    { "lumen-info", { dir, "--series" }, 2, "--series: missing value" },
+    { "lumen-info", { dir, "--bogus" }, 2, "--bogus: unknown option" },
+    { "lumen-info", {}, 2, "missing PATH" },
+    { "lumen-convert", { dir, OutputDirectory() + "/x.mha" }, 1, "choose one with --series" },
+    { "lumen-convert", { dir, OutputDirectory() + "/x.png", "--series", "0" }, 2, "must end in" },
+    { "lumen-convert", { dir }, 2, "missing OUT" },
+    { "lumen-convert", { dir, "a.mha", "--frobnicate" }, 2, "unknown option" },
+    { "lumen-convert", { dir + "/readme.txt", "a.mha" }, 1, "not a DICOM file" },
+  };
+  for (const auto& c : cases)
+  {
+    const ProcessResult r = RunProgram(c.Program, c.Args);
+    EXPECT_EQ(r.ExitCode, c.Exit) << c.Program << " " << r.Err;
+    EXPECT_EQ(r.Signal, 0);
+    EXPECT_EQ(Lines(r.Err), 1) << r.Err;
+    EXPECT_NE(r.Err.find(c.Says), std::string::npos) << r.Err;
+  }
+}
+
+TEST(DICOMCommands, ConvertWritesTheLoadedVolume)
+{
+  const std::string dir = TwoSeriesFolder();
+  for (const char* ext : { ".mha", ".vti" })
+  {
+    const std::string out = OutputDirectory() + "/dicom/converted" + ext;
+    const ProcessResult r = RunProgram("lumen-convert", { dir, out, "--series", "0" });
+    ASSERT_EQ(r.ExitCode, 0) << r.Err;
+    auto image = ReadVolumeFile(out);
+    SyntheticSeries a;
+    a.SeriesNumber = 1;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(CompareSlice(image, k, a, k), "") << ext;
+    EXPECT_NEAR(image->GetSpacing()[2], 2.0, 1e-4);
+  }
+  // The tilted series: converted onto the resampled grid, with a warning on stderr.
+  const std::string out = OutputDirectory() + "/dicom/tilted.mha";
+  const ProcessResult r = RunProgram("lumen-convert", { dir, out, "--series", "1" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Err.find("warning: sheared stack"), std::string::npos) << r.Err;
+  EXPECT_EQ(ReadVolumeFile(out)->GetDimensions()[1], 8);
+}
+
+TEST(DICOMCommands, RenderTakesADICOMFolder)
+{
+  const std::string dir = TwoSeriesFolder();
+  const std::string png = OutputDirectory() + "/dicom/render.png";
+  const ProcessResult r = RunProgram(
+    "lumen-render", { "--input", dir, "--series", "0", "--out", png, "--size", "64x64" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  const ProcessResult bad =
+    RunProgram("lumen-render", { "--input", dir, "--out", png, "--size", "64x64" });
+  EXPECT_EQ(bad.ExitCode, 1);
+  EXPECT_NE(bad.Err.find("holds 2 series"), std::string::npos) << bad.Err;
+  const ProcessResult noInput = RunProgram("lumen-render", { "--series", "0", "--out", png });
+  EXPECT_EQ(noInput.ExitCode, 2);
+}
