@@ -86,3 +86,25 @@ lumen_add_test_executable(lumenIOTests SOURCES
   LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
+
+# The DICOM fuzz target (series assembly and decoding). With clang it is a libFuzzer binary
+# (-fsanitize=fuzzer,address); with GCC a replay driver runs the corpus and fixed mutations of it.
+# Either way ctest seeds the corpus from synthetic files and makes one short, bounded run.
+add_executable(lumenDICOMFuzzSeeds Fuzz/lumenDICOMFuzzSeeds.cxx)
+target_link_libraries(lumenDICOMFuzzSeeds PRIVATE lumenSyntheticDICOM lumen::warnings)
+set(fuzz_corpus "${LUMEN_TEST_OUTPUT_DIR}/dicom-fuzz-corpus")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx)
+  target_compile_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
+  set(fuzz_command lumenDICOMFuzzer -runs=2000 -max_total_time=20 -rss_limit_mb=1024
+    -timeout=10 ${fuzz_corpus})
+else()
+  add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx Fuzz/lumenDICOMFuzzReplay.cxx)
+  set(fuzz_command lumenDICOMFuzzer --seeds-only ${fuzz_corpus})
+endif()
+target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO ${VTK_LIBRARIES} lumen::warnings)
+add_test(NAME DICOMFuzz.Seeds COMMAND lumenDICOMFuzzSeeds ${fuzz_corpus})
+set_tests_properties(DICOMFuzz.Seeds PROPERTIES FIXTURES_SETUP dicom_fuzz_corpus)
+add_test(NAME DICOMFuzz.Run COMMAND ${fuzz_command})
+set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120)

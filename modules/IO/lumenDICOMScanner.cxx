@@ -152,6 +152,12 @@ std::string Trimmed(std::string s)
 FileHeader ReadHeader(const std::string& path)
 {
   FileHeader h;
+  const std::string meta = lumen::CheckFileMetaInformation(path);
+  if (!meta.empty())
+  {
+    h.SkipReason = "not a readable DICOM file: " + meta;
+    return h;
+  }
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   // Skipping the pixel data leaves the stream at its value: the header is all that is read.
@@ -454,6 +460,9 @@ lumen::DICOMScanResult lumen::ScanDICOM(const std::string& path, const DICOMProg
   }
   else if (fs::is_regular_file(path, ec))
   {
+    const std::string meta = CheckFileMetaInformation(path);
+    if (!meta.empty())
+      throw Error(path + ": not a readable DICOM file: " + meta);
     gdcm::Reader probe;
     probe.SetFileName(path.c_str());
     if (probe.ReadUpToTag(gdcm::Tag(0x0008, 0x0000)) &&

@@ -1,0 +1,42 @@
+// The fuzz target: one input is one file in a folder of its own, scanned and, where a series is
+// found, loaded. Any lumen::Error is a correct answer; a crash, a hang or another exception is
+// a finding.
+#include "lumenDICOMScanner.h"
+#include "lumenDICOMSeriesLoader.h"
+#include "lumenError.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  namespace fs = std::filesystem;
+  const fs::path dir =
+    fs::temp_directory_path() / ("lumen-dicom-fuzz-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "input.dcm";
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try
+  {
+    const lumen::DICOMScanResult scan = lumen::ScanDICOM(dir.string());
+    for (const auto& series : scan.Series)
+    {
+      // A header may promise any size; the target bounds what it decodes (64 Mi voxels).
+      const double voxels = static_cast<double>(series.Columns) * series.Rows *
+        static_cast<double>(series.Frames.size());
+      if (series.Loadable && voxels <= 64.0 * 1024 * 1024)
+        lumen::LoadDICOMSeries(series);
+    }
+  }
+  catch (const lumen::Error&)
+  {
+  }
+  return 0;
+}
