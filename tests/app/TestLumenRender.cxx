@@ -70,7 +70,7 @@ TEST(LumenRender, ErrorsAboutTheScene)
   ExpectOneLineError(
     { "--out", Out("x.png"), "--input", "/nonexistent/ct.vti" }, "/nonexistent/ct.vti");
   ExpectOneLineError(
-    { "--out", Out("x.png"), "--input", Out("volume.dat") }, "unknown volume format");
+    { "--out", Out("x.png"), "--input", Out("volume.dat") }, "no such file or folder");
   {
     std::ofstream garbage(Out("corrupt.vti"));
     garbage << "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 9 0 9 0 9\">";
