@@ -63,6 +63,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestRayCastDirection.cxx
   Rendering/TestIsoContourOpacity.cxx
   Rendering/TestRayCastInteraction.cxx
+  Rendering/TestRayCastBoxEdges.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

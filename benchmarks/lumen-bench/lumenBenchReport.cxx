@@ -319,7 +319,10 @@ void lumen::WritePareto(const std::string& path, const BenchRun& run, const std:
       if (s.Mapper == run.Mappers[m])
       {
         mean.Points.push_back({ { s.MedianMilliseconds, s.RMSE } });
-        mean.Labels.push_back("s/" + s.Setting.substr(s.Setting.find('/') + 1));
+        const size_t cut = s.Setting.find_first_of("/*");
+        mean.Labels.push_back(cut == std::string::npos
+            ? s.Setting
+            : std::string(s.Setting[cut] == '/' ? "s/" : "s*") + s.Setting.substr(cut + 1));
       }
     }
     PlotSeries views;

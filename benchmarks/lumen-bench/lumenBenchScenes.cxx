@@ -56,8 +56,9 @@ void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
 
 const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
 {
-  static const std::vector<BenchSetting> settings = { { "spacing*2", "sx2", 0.5 },
-    { "spacing/1", "s1", 1.0 }, { "spacing/2", "s2", 2.0 }, { "spacing/4", "s4", 4.0 } };
+  static const std::vector<BenchSetting> settings = { { "spacing*4", "sx4", 0.25 },
+    { "spacing*2", "sx2", 0.5 }, { "spacing/1", "s1", 1.0 }, { "spacing/2", "s2", 2.0 },
+    { "spacing/4", "s4", 4.0 } };
   return settings;
 }
 

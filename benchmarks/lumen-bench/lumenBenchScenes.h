@@ -38,8 +38,8 @@ struct BenchSetting
 };
 
 /**
- * spacing*2, spacing/1, spacing/2 (VolumeScene's default) and spacing/4, coarse to fine: the
- * coarsest shows what each mapper gives when speed matters most.
+ * spacing*4, spacing*2, spacing/1, spacing/2 (VolumeScene's default) and spacing/4, coarse to fine:
+ * the coarsest shows what each mapper gives when speed matters most.
  */
 const std::vector<BenchSetting>& BenchSettings();
 

@@ -212,15 +212,16 @@ bool ClipToBox(const double o[4], const double d[4], const double box[3][2], dou
   return t1 > t0;
 }
 
+// Casts the rays of pixels [i0, i1) of row j into `out`, the row's first pixel; pixels outside
+// the covered rectangle stay as they are (transparent).
 template <typename Real>
-void CastRow(const lumenRayCastMapper::Frame& f, int j, float* out)
+void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* out)
 {
-  std::fill(out, out + 4 * static_cast<size_t>(f.Width), 0.f);
   if (j < f.J0 || j > f.J1)
   {
     return;
   }
-  for (int i = std::max(f.I0, 0); i <= std::min(f.I1, f.Width - 1); ++i)
+  for (int i = std::max(f.I0, i0); i <= std::min(f.I1, i1 - 1); ++i)
   {
     const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
     const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
@@ -565,11 +566,15 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
       setup.GradientToWorld[r][c] = inverse[c][r];
     }
   }
+  // The closed box of the voxel centres, widened by a millionth of a voxel: a ray along a face
+  // or an edge belongs to the volume whatever the last bit of its computed origin (its samples
+  // are clamped onto the face), and the chord grows by at most that much.
+  constexpr double boundaryTolerance = 1e-6;
   for (int a = 0; a < 3; ++a)
   {
     const int n = impl.Grid.Dims[a];
-    frame.Box[a][0] = n > 1 ? 0.0 : -0.5;
-    frame.Box[a][1] = n > 1 ? n - 1.0 : 0.5;
+    frame.Box[a][0] = (n > 1 ? 0.0 : -0.5) - boundaryTolerance;
+    frame.Box[a][1] = (n > 1 ? n - 1.0 : 0.5) + boundaryTolerance;
   }
 
   // Camera.
@@ -679,19 +684,31 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
 
 void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
 {
-  vtkSMPTools::For(0, frame.Height,
+  // Square tiles, not rows: neighbouring rays in both image directions read the same voxels, and
+  // a tile's working set stays in the core's cache.
+  constexpr int tile = 16;
+  std::fill(rgba, rgba + 4 * static_cast<size_t>(frame.Width) * frame.Height, 0.f);
+  const int tilesX = (frame.Width + tile - 1) / tile;
+  const int tilesY = (frame.Height + tile - 1) / tile;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType j = begin; j < end; ++j)
+      for (vtkIdType t = begin; t < end; ++t)
       {
-        float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
-        if (frame.Double)
+        const int i0 = static_cast<int>(t % tilesX) * tile;
+        const int j0 = static_cast<int>(t / tilesX) * tile;
+        const int i1 = std::min(i0 + tile, frame.Width);
+        for (int j = j0; j < std::min(j0 + tile, frame.Height); ++j)
         {
-          CastRow<double>(frame, static_cast<int>(j), row);
-        }
-        else
-        {
-          CastRow<float>(frame, static_cast<int>(j), row);
+          float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
+          if (frame.Double)
+          {
+            CastSpan<double>(frame, j, i0, i1, row);
+          }
+          else
+          {
+            CastSpan<float>(frame, j, i0, i1, row);
+          }
         }
       }
     });

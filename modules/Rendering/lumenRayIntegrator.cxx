@@ -278,24 +278,15 @@ struct RayWalker
     // Segments of the lattice are Δs long up to rounding; those use the table corrected for Δs.
     const bool full = std::abs(length - this->Step) <= Real(1e-4) * this->Step;
     const Real ratio = length / this->UnitDistance;
-    // With the interleaved lattice the value and the gradient come from the same cache lines.
-    Real gi[3] = { 0, 0, 0 };
-    const bool lattice = this->Gradient && this->S.Grid->Lattice;
-    const float value = lattice ? this->S.Grid->LatticeSample(p, this->S.Interpolation, gi)
-                                : this->S.Grid->Sample(p, this->S.Interpolation);
+    // The value alone first: most samples in sparse data are transparent and need nothing more
+    // (4 bytes per voxel read, not the lattice's 16).
+    const float value = this->S.Grid->Sample(p, this->S.Interpolation);
     Real g[3] = { 0, 0, 0 };
     Real magnitude = 0;
     bool haveGradient = false;
     const auto gradient = [&]
     {
-      if (lattice)
-      {
-        this->ToWorld(gi, g, magnitude);
-      }
-      else
-      {
-        this->WorldGradient(p, value, g, magnitude);
-      }
+      this->WorldGradient(p, value, g, magnitude);
       haveGradient = true;
     };
 
