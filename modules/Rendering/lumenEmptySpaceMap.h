@@ -50,8 +50,12 @@ public:
     int b[3];
     for (int a = 0; a < 3; ++a)
     {
-      const int v = static_cast<int>(std::floor(p[a] + Real(0.5)));
-      b[a] = (v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v)) / BlockSize;
+      // The nearest voxel; truncation is the floor wherever it matters (below −½ the voxel is
+      // clamped to 0 anyway), and cheaper.
+      const int v = static_cast<int>(p[a] + Real(0.5));
+      b[a] = static_cast<int>(
+        static_cast<unsigned>(v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v)) /
+        static_cast<unsigned>(BlockSize));
     }
     const int d =
       this->Distance[(static_cast<size_t>(b[2]) * this->Blocks[1] + b[1]) * this->Blocks[0] + b[0]];

@@ -106,6 +106,7 @@ struct lumenRayCastMapper::Internals
   vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
   // Per-frame buffers, kept so that a frame of the same size allocates nothing.
   std::vector<unsigned char> Texture;
+  int TextureSize[2] = { 0, 0 }; // the image part of Texture
   std::vector<float> Depth;
   std::vector<float> WindowDepth;
   std::vector<float> Pixels;
@@ -214,6 +215,44 @@ bool ClipToBox(const double o[4], const double d[4], const double box[3][2], dou
 
 // Casts the rays of pixels [i0, i1) of row j into `out`, the row's first pixel; pixels outside
 // the covered rectangle stay as they are (transparent).
+// Rays gathered into bundles for lumen::IntegrateRays, each with the pixel it fills.
+template <typename Real>
+struct RayBundle
+{
+  explicit RayBundle(const lumen::IntegrationSetup& setup)
+    : Setup(setup)
+  {
+  }
+
+  const lumen::IntegrationSetup& Setup;
+  lumen::IndexRay<Real> Rays[lumen::MaximumBundle];
+  float* Pixels[lumen::MaximumBundle];
+  int Count = 0;
+
+  void Add(const lumen::IndexRay<Real>& ray, float* pixel)
+  {
+    this->Rays[this->Count] = ray;
+    this->Pixels[this->Count] = pixel;
+    if (++this->Count == lumen::MaximumBundle)
+    {
+      this->Flush();
+    }
+  }
+  void Flush()
+  {
+    Real rgba[lumen::MaximumBundle][4];
+    lumen::IntegrateRays(this->Setup, this->Rays, this->Count, rgba);
+    for (int r = 0; r < this->Count; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        this->Pixels[r][c] = static_cast<float>(rgba[r][c]);
+      }
+    }
+    this->Count = 0;
+  }
+};
+
 template <typename Real>
 void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* out)
 {
@@ -221,6 +260,7 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
   {
     return;
   }
+  RayBundle<Real> bundle(f.Setup);
   for (int i = std::max(f.I0, i0); i <= std::min(f.I1, i1 - 1); ++i)
   {
     const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
@@ -301,13 +341,9 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       ray.VisibleExit = static_cast<Real>(v1);
     }
     ray.Jitter = f.Jitter ? static_cast<Real>(PixelHash(i, j)) : Real(0);
-    Real rgba[4];
-    lumen::IntegrateRay(f.Setup, ray, rgba);
-    for (int c = 0; c < 4; ++c)
-    {
-      pixel[c] = static_cast<float>(rgba[c]);
-    }
+    bundle.Add(ray, pixel);
   }
+  bundle.Flush();
 }
 
 // The pixels whose rays can meet the index-space box: the bounding rectangle of its projected
@@ -823,19 +859,29 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     memory[1] *= 2;
   }
-  impl.Texture.assign(4 * static_cast<size_t>(memory[0]) * memory[1], 0);
-  for (int y = 0; y < height; ++y)
+  // The padding beyond the image stays zero; the image part is rewritten every frame.
+  const size_t textureSize = 4 * static_cast<size_t>(memory[0]) * memory[1];
+  if (impl.Texture.size() != textureSize || impl.TextureSize[0] != width ||
+    impl.TextureSize[1] != height)
   {
-    for (int x = 0; x < width; ++x)
-    {
-      const float* in = &rgba[4 * (static_cast<size_t>(y) * width + x)];
-      unsigned char* out = &impl.Texture[4 * (static_cast<size_t>(y) * memory[0] + x)];
-      for (int c = 0; c < 4; ++c)
-      {
-        out[c] = static_cast<unsigned char>(std::lround(std::clamp(in[c], 0.f, 1.f) * 255.f));
-      }
-    }
+    impl.Texture.assign(textureSize, 0);
+    impl.TextureSize[0] = width;
+    impl.TextureSize[1] = height;
   }
+  vtkSMPTools::For(0, height,
+    [&](vtkIdType y0, vtkIdType y1)
+    {
+      for (vtkIdType y = y0; y < y1; ++y)
+      {
+        const float* in = &rgba[4 * static_cast<size_t>(y) * width];
+        unsigned char* out = &impl.Texture[4 * static_cast<size_t>(y) * memory[0]];
+        // Rounded to nearest (the values are in [0, 255] after the clamp).
+        for (int c = 0; c < 4 * width; ++c)
+        {
+          out[c] = static_cast<unsigned char>(std::clamp(in[c], 0.f, 1.f) * 255.f + 0.5f);
+        }
+      }
+    });
   if (!impl.Display)
   {
     impl.Display =

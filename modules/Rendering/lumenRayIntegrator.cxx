@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 
 bool lumen::IntegrationSetup::NeedsGradient() const
 {
@@ -36,6 +37,11 @@ struct RayWalker
   };
   RayLight Lights[lumen::IntegrationSetup::MaximumLights];
   int LightCount = 0;
+  // RegionExit's per-axis line: the t at block boundary b·BlockSize − ½ is
+  // b·BlockScale + BlockOffset; for an axis the ray runs parallel to, never (BlockOffset = max).
+  Real BlockScale[3];
+  Real BlockOffset[3];
+  bool Ascending[3];
   int IntegerPower; // the specular power when it is a whole number up to 1024, else −1
 
   RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
@@ -50,6 +56,12 @@ struct RayWalker
     {
       this->InverseDirection[a] =
         ray.Direction[a] != Real(0) ? Real(1) / ray.Direction[a] : Real(0);
+      const bool moves = this->InverseDirection[a] != Real(0);
+      this->BlockScale[a] =
+        moves ? static_cast<Real>(lumen::EmptySpaceMap::BlockSize) * this->InverseDirection[a] : 0;
+      this->BlockOffset[a] = moves ? (Real(-0.5) - ray.Origin[a]) * this->InverseDirection[a]
+                                   : std::numeric_limits<Real>::max();
+      this->Ascending[a] = ray.Direction[a] > Real(0);
     }
     const double power = setup.SpecularPower;
     this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
@@ -143,12 +155,8 @@ struct RayWalker
     Real exit = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a)
     {
-      if (this->InverseDirection[a] != Real(0))
-      {
-        const int edge = this->R.Direction[a] > Real(0) ? hi[a] : lo[a];
-        const Real boundary = static_cast<Real>(edge * lumen::EmptySpaceMap::BlockSize) - Real(0.5);
-        exit = std::min(exit, (boundary - this->R.Origin[a]) * this->InverseDirection[a]);
-      }
+      const int edge = this->Ascending[a] ? hi[a] : lo[a];
+      exit = std::min(exit, static_cast<Real>(edge) * this->BlockScale[a] + this->BlockOffset[a]);
     }
     return exit;
   }
@@ -439,16 +447,18 @@ struct RayWalker
       }
       return;
     }
-    this->VisitFrontToBack(
-      [&](const Real rgb[3], Real a)
-      {
-        const Real transparency = Real(1) - rgba[3];
-        rgba[0] += transparency * rgb[0];
-        rgba[1] += transparency * rgb[1];
-        rgba[2] += transparency * rgb[2];
-        rgba[3] += transparency * a;
-        return rgba[3] < stop;
-      });
+    this->VisitFrontToBack([&](const Real rgb[3], Real a) { return Over(rgba, rgb, a, stop); });
+  }
+
+  // Front-to-back "over": C' += (1 − A')·Cᵢ, A' += (1 − A')·αᵢ; false once A' reaches `stop`.
+  static bool Over(Real rgba[4], const Real rgb[3], Real a, Real stop)
+  {
+    const Real transparency = Real(1) - rgba[3];
+    rgba[0] += transparency * rgb[0];
+    rgba[1] += transparency * rgb[1];
+    rgba[2] += transparency * rgb[2];
+    rgba[3] += transparency * a;
+    return rgba[3] < stop;
   }
 
   void Additive(Real rgba[4]) const
@@ -469,33 +479,83 @@ struct RayWalker
     }
   }
 
-  // Walks the segments front to back over [VisibleEnter, VisibleExit], skipping empty blocks,
-  // and hands each visible classified sample (premultiplied colour, opacity) to `visit`, which
-  // returns false to stop the ray.
-  template <typename Visit>
-  void VisitFrontToBack(Visit&& visit) const
+  // The state of a front-to-back walk: the next segment, the segment count, the end of the
+  // visible block the ray is in, and the lattice of inner midpoints.
+  struct Cursor
   {
-    const long long n = this->Segments();
-    Real visibleUntil = std::numeric_limits<Real>::lowest();
-    for (long long k = this->FirstSegmentAfter(this->R.VisibleEnter); k < n; ++k)
+    long long K;
+    long long N;
+    Real VisibleUntil;
+    Real Middle; // midpoint of segment 0 if it were whole; inner midpoints are Middle + k·Δs
+    Real Stop;   // a midpoint beyond this lies past VisibleExit
+  };
+
+  void Begin(Cursor& c) const
+  {
+    c.N = this->Segments();
+    c.K = this->FirstSegmentAfter(this->R.VisibleEnter);
+    c.VisibleUntil = std::numeric_limits<Real>::lowest();
+    c.Middle = this->R.Enter + (Real(0.5) - this->R.Jitter) * this->Step;
+    c.Stop = this->R.VisibleExit + Real(0.5) * this->Step;
+  }
+
+  // One step of the walk over [VisibleEnter, VisibleExit]: skips the empty region the next
+  // segment lies in, or classifies that segment and hands a visible sample (premultiplied
+  // colour, opacity) to `visit`, which returns false to stop the ray. Returns false once the
+  // ray is done.
+  template <typename Visit>
+  LUMEN_ALWAYS_INLINE bool Advance(Cursor& c, Visit&& visit) const
+  {
+    const long long k = c.K;
+    if (k >= c.N)
     {
-      Real s, e, p[3], rgb[3], a;
+      return false;
+    }
+    // Inner segments are Δs long with their midpoints on a lattice: one multiply-add each; the
+    // first and the last (shorter) go through Segment.
+    Real t, length, p[3], rgb[3], a;
+    if (k > 0 && k + 1 < c.N)
+    {
+      t = c.Middle + static_cast<Real>(k) * this->Step;
+      length = this->Step;
+      if (t > c.Stop)
+      {
+        return false;
+      }
+    }
+    else
+    {
+      Real s, e;
       this->Segment(k, s, e);
       if (s > this->R.VisibleExit)
       {
-        break;
+        return false;
       }
-      const Real t = Real(0.5) * (s + e);
-      this->At(t, p);
-      if (const long long next = this->SkipFrom(t, p, k, visibleUntil))
-      {
-        k = next - 1;
-        continue;
-      }
-      if (e > s && this->Classify(p, e - s, rgb, a) && !visit(rgb, a))
-      {
-        break;
-      }
+      t = Real(0.5) * (s + e);
+      length = e - s;
+    }
+    this->At(t, p);
+    if (const long long next = this->SkipFrom(t, p, k, c.VisibleUntil))
+    {
+      c.K = next;
+      return next < c.N;
+    }
+    c.K = k + 1;
+    if (length > Real(0) && this->Classify(p, length, rgb, a) && !visit(rgb, a))
+    {
+      return false;
+    }
+    return c.K < c.N;
+  }
+
+  // Walks the segments front to back, skipping empty regions (see Advance).
+  template <typename Visit>
+  void VisitFrontToBack(Visit&& visit) const
+  {
+    Cursor c;
+    this->Begin(c);
+    while (this->Advance(c, visit))
+    {
     }
   }
 
@@ -634,6 +694,18 @@ struct RayWalker
 };
 }
 
+namespace
+{
+template <typename Real>
+void Finish(Real rgba[4])
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    rgba[c] = std::isfinite(rgba[c]) ? std::clamp(rgba[c], Real(0), Real(1)) : Real(0);
+  }
+}
+}
+
 template <typename Real>
 void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
 {
@@ -660,12 +732,74 @@ void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ra
       walker.IsoSurface(rgba);
       break;
   }
-  for (int c = 0; c < 4; ++c)
+  Finish(rgba);
+}
+
+template <typename Real>
+void lumen::IntegrateRays(
+  const IntegrationSetup& setup, const IndexRay<Real>* rays, int count, Real (*rgba)[4])
+{
+  count = std::clamp(count, 0, MaximumBundle);
+  if (setup.Blend != BlendMode::Composite || setup.BackToFront || !(setup.SampleDistance > 0.0))
   {
-    rgba[c] = std::isfinite(rgba[c]) ? std::clamp(rgba[c], Real(0), Real(1)) : Real(0);
+    for (int i = 0; i < count; ++i)
+    {
+      IntegrateRay(setup, rays[i], rgba[i]);
+    }
+    return;
+  }
+  // Front-to-back composite, the rays' walks interleaved step by step: each step is a chain of
+  // dependent operations (position, block, region exit, next segment), and the processor
+  // overlaps the chains of independent rays. Each ray's result is that of IntegrateRay.
+  alignas(RayWalker<Real>) unsigned char storage[MaximumBundle][sizeof(RayWalker<Real>)];
+  RayWalker<Real>* walkers[MaximumBundle];
+  typename RayWalker<Real>::Cursor cursors[MaximumBundle];
+  bool active[MaximumBundle];
+  const Real stop = static_cast<Real>(setup.TerminationOpacity);
+  int running = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    rgba[i][0] = rgba[i][1] = rgba[i][2] = rgba[i][3] = Real(0);
+    walkers[i] = nullptr;
+    active[i] = rays[i].Exit > rays[i].Enter;
+    if (active[i])
+    {
+      walkers[i] = new (storage[i]) RayWalker<Real>(setup, rays[i]);
+      walkers[i]->Begin(cursors[i]);
+      ++running;
+    }
+  }
+  while (running > 0)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      if (active[i])
+      {
+        Real* out = rgba[i];
+        if (!walkers[i]->Advance(cursors[i],
+              [out, stop](const Real rgb[3], Real a)
+              { return RayWalker<Real>::Over(out, rgb, a, stop); }))
+        {
+          active[i] = false;
+          --running;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    if (walkers[i])
+    {
+      walkers[i]->~RayWalker<Real>();
+    }
+    Finish(rgba[i]);
   }
 }
 
 template void lumen::IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
 template void lumen::IntegrateRay<double>(
   const IntegrationSetup&, const IndexRay<double>&, double[4]);
+template void lumen::IntegrateRays<float>(
+  const IntegrationSetup&, const IndexRay<float>*, int, float (*)[4]);
+template void lumen::IntegrateRays<double>(
+  const IntegrationSetup&, const IndexRay<double>*, int, double (*)[4]);

@@ -81,9 +81,25 @@ struct IndexRay
 template <typename Real>
 void IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4]);
 
+/** The most rays IntegrateRays takes at once. */
+constexpr int MaximumBundle = 4;
+
+/**
+ * IntegrateRay for up to MaximumBundle rays at once, with the same result for each. Front-to-back
+ * composite walks the rays interleaved, step by step, which lets the processor overlap their
+ * dependent chains of operations; the other modes integrate them one after the other.
+ */
+template <typename Real>
+void IntegrateRays(
+  const IntegrationSetup& setup, const IndexRay<Real>* rays, int count, Real (*rgba)[4]);
+
 extern template void IntegrateRay<float>(const IntegrationSetup&, const IndexRay<float>&, float[4]);
 extern template void IntegrateRay<double>(
   const IntegrationSetup&, const IndexRay<double>&, double[4]);
+extern template void IntegrateRays<float>(
+  const IntegrationSetup&, const IndexRay<float>*, int, float (*)[4]);
+extern template void IntegrateRays<double>(
+  const IntegrationSetup&, const IndexRay<double>*, int, double (*)[4]);
 }
 
 #endif

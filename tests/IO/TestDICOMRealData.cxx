@@ -20,6 +20,8 @@
 #include <fstream>
 #include <map>
 
+#include <unistd.h>
+
 using namespace lumen;
 using namespace lumen::test;
 namespace fs = std::filesystem;
@@ -35,13 +37,35 @@ std::string Extracted(const std::string& archive)
   const std::string dir = OutputDirectory() + "/data/" + archive;
   if (!fs::exists(dir + "/.extracted"))
   {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    // Extracted beside it and renamed into place: tests of this executable run in parallel
+    // processes, and the first rename wins; a later one finds the folder there.
+    const std::string scratch = dir + ".part-" + std::to_string(::getpid());
+    fs::remove_all(scratch);
+    fs::create_directories(scratch);
     const std::string command =
-      "cd '" + dir + "' && '" LUMEN_CMAKE_COMMAND "' -E tar xf '" + source + "'";
+      "cd '" + scratch + "' && '" LUMEN_CMAKE_COMMAND "' -E tar xf '" + source + "'";
     if (std::system(command.c_str()) != 0)
+    {
+      fs::remove_all(scratch);
       return "";
-    std::ofstream(dir + "/.extracted") << "ok\n";
+    }
+    std::ofstream(scratch + "/.extracted") << "ok\n";
+    std::error_code error;
+    fs::rename(scratch, dir, error);
+    if (error && !fs::exists(dir + "/.extracted"))
+    {
+      // A folder left half-extracted by an interrupted run.
+      fs::remove_all(dir);
+      fs::rename(scratch, dir, error);
+    }
+    if (error)
+    {
+      fs::remove_all(scratch);
+    }
+    if (!fs::exists(dir + "/.extracted"))
+    {
+      return "";
+    }
   }
   return dir;
 }

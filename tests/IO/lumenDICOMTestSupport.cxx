@@ -11,7 +11,8 @@
 
 std::string lumen::test::FreshDirectory(const std::string& name)
 {
-  const std::string dir = OutputDirectory() + "/dicom/" + name;
+  // One folder per test: ctest runs the tests of one executable in parallel processes.
+  const std::string dir = OutputDirectory() + "/dicom/" + CurrentTestName() + "/" + name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
