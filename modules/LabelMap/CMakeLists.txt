@@ -1,0 +1,9 @@
+lumen_add_module(LabelMap
+  SOURCES
+    lumenGPULabelMapAdapter.cxx
+    lumenLabelMap.cxx
+    lumenSegmentTable.cxx
+  PUBLIC_LINK
+    lumen::Core lumen::IO VTK::CommonDataModel VTK::RenderingVolume
+  PRIVATE_LINK
+    VTK::CommonCore VTK::CommonMath VTK::CommonSystem VTK::IOImage VTK::jsoncpp)

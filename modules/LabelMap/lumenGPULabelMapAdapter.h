@@ -1,0 +1,34 @@
+#ifndef lumenGPULabelMapAdapter_h
+#define lumenGPULabelMapAdapter_h
+
+class vtkGPUVolumeRayCastMapper;
+class vtkImageData;
+class vtkVolumeProperty;
+
+namespace lumen
+{
+struct SegmentTable;
+
+/**
+ * The reference for Lumen's label rendering: configures vtkGPUVolumeRayCastMapper's label-map
+ * API from the same segment table. The uint8 label map becomes the mapper's mask input
+ * (SetMaskInput, SetMaskTypeToLabelMap, blend factor 1); each segment's transfer function goes
+ * to vtkVolumeProperty::SetLabelColor, SetLabelScalarOpacity and SetLabelGradientOpacity; a
+ * hidden segment gets zero opacity; labels present in the map without a segment get the
+ * volume's own functions (Lumen treats them as unlabelled, as label 0 is).
+ *
+ * Limits of VTK 9.1's GPU label maps, refused here with lumen::Error rather than rendered
+ * differently: uint8 maps only; one shading switch for every segment (the property's); the
+ * label opacities are not corrected for the sample distance, so every visible segment must use
+ * the property's scalar-opacity unit distance (and the images agree with lumen-raycast only
+ * where the sample distance equals it); label 0 always uses the volume's functions. The
+ * texture-row lookup of VTK 9.1 (fixed in 9.3) is described in docs/label-maps.md.
+ */
+void ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumeProperty* property,
+  vtkImageData* labels, const SegmentTable& table);
+
+/** Removes the mask input and the property's label functions again. */
+void ClearGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumeProperty* property);
+}
+
+#endif
