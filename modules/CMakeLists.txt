@@ -2,6 +2,7 @@
 add_subdirectory(Core)
 add_subdirectory(IO)
 add_subdirectory(Imaging)
+add_subdirectory(LabelMap)
 add_subdirectory(Rendering)
 add_subdirectory(Logic)
 add_subdirectory(Views)
