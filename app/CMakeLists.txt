@@ -1,6 +1,7 @@
 add_subdirectory(lumen-render)
 add_subdirectory(lumen-info)
 add_subdirectory(lumen-convert)
+add_subdirectory(lumen-segment)
 if(LUMEN_BUILD_GUI)
   add_subdirectory(lumen)
 endif()

@@ -1,0 +1,3 @@
+lumen_add_executable(lumen-segment
+  SOURCES main.cxx lumenSegmentArguments.cxx
+  LINK lumen::Imaging lumen::IO lumen::Logic)
