@@ -73,6 +73,22 @@ lumen_add_test_executable(lumenImagingTests SOURCES
   Imaging/TestScatterPlot.cxx
   LINK lumen::Imaging)
 
+# Segmentation (threshold, region growing, vesselness, morphology, components, split) on
+# synthetic volumes made by the tests, and the lumen-segment command; no display needed.
+lumen_add_test_executable(lumenSegmentationTests SOURCES
+  Imaging/lumenSyntheticVolumes.cxx
+  Imaging/TestThreshold.cxx
+  Imaging/TestRegionGrowing.cxx
+  Imaging/TestVesselness.cxx
+  Imaging/TestMorphology.cxx
+  Imaging/TestConnectedComponents.cxx
+  Imaging/TestSplit.cxx
+  Imaging/TestSegmentationProgress.cxx
+  Imaging/TestSegmentationMetrics.cxx
+  Imaging/TestLumenSegmentCommand.cxx
+  LINK lumen::Imaging lumen::IO)
+add_dependencies(lumenSegmentationTests lumen-segment)
+
 # DICOM loading: synthetic series the tests write with GDCM (lumenSyntheticDICOM, also the
 # fuzzer's seeds), the real data of LUMEN_DATA_DIR against GDCM's own tools, and the commands.
 find_package(GDCM REQUIRED)

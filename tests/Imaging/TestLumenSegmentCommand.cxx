@@ -1,0 +1,162 @@
+// lumen-segment: results read back against masks computed here; usage errors exit 2 and other
+// failures 1, each with one line on stderr naming the problem.
+#include "lumenSyntheticVolumes.h"
+#include "lumenTestSupport.h"
+#include "lumenVolumeFileReader.h"
+#include "lumenVolumeFileWriter.h"
+
+#include <vtkImageData.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+using lumen::test::MakeVolume;
+using lumen::test::RunProgram;
+using lumen::test::Values;
+
+namespace
+{
+// A folder of this test's own under the output directory (tests run in parallel).
+std::string Folder()
+{
+  const std::string dir =
+    lumen::test::OutputDirectory() + "/segment/" + lumen::test::CurrentTestName();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// value = i + 10 j + 100 k on a 10³ grid at 0.5 × 0.5 × 2 mm.
+std::string WriteRamp(const std::string& dir)
+{
+  const std::string path = dir + "/ramp.mha";
+  lumen::WriteVolumeFile(MakeVolume({ { 10, 10, 10 } }, { { 0.5, 0.5, 2.0 } }, VTK_SHORT,
+                           [](int i, int j, int k) { return i + 10 * j + 100 * k; }),
+    path);
+  return path;
+}
+
+int Lines(const std::string& text)
+{
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+void ExpectUsageError(const std::vector<std::string>& args, const std::string& names)
+{
+  const auto r = RunProgram("lumen-segment", args);
+  EXPECT_EQ(r.ExitCode, 2) << r.Err;
+  EXPECT_EQ(Lines(r.Err), 1) << r.Err;
+  EXPECT_NE(r.Err.find(names), std::string::npos) << r.Err;
+}
+}
+
+TEST(LumenSegmentCommand, Help)
+{
+  const auto r = RunProgram("lumen-segment", { "--help" });
+  EXPECT_EQ(r.ExitCode, 0);
+  for (const char* op : { "threshold", "window", "grow", "vesselness", "dilate", "erode", "open",
+         "close", "fill-holes", "components", "keep-largest", "remove-islands", "split" })
+    EXPECT_NE(r.Out.find(op), std::string::npos) << op;
+}
+
+TEST(LumenSegmentCommand, ThresholdWritesTheExpectedMask)
+{
+  const std::string dir = Folder();
+  const std::string in = WriteRamp(dir), out = dir + "/mask.mha";
+  const auto r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "250", "--upper", "449", "--label", "3", "--out",
+      out });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto mask = lumen::ReadVolumeFile(out);
+  ASSERT_EQ(mask->GetScalarType(), VTK_UNSIGNED_CHAR);
+  EXPECT_DOUBLE_EQ(mask->GetSpacing()[2], 2.0);
+  const auto v = Values(mask);
+  for (std::size_t n = 0; n < v.size(); ++n)
+    ASSERT_EQ(v[n], (n >= 250 && n <= 449) ? 3.0 : 0.0) << n;
+}
+
+TEST(LumenSegmentCommand, GrowThenDilateThenComponents)
+{
+  const std::string dir = Folder();
+  const std::string in = WriteRamp(dir);
+  // Values 0..99 are slice k = 0: growing [0, 99] from a seed in it gives exactly that slice.
+  auto r = RunProgram("lumen-segment",
+    { "grow", "--input", in, "--seed", "3,4,0", "--lower", "0", "--upper", "99", "--out",
+      dir + "/grown.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto grown = Values(lumen::ReadVolumeFile(dir + "/grown.mha"));
+  for (std::size_t n = 0; n < grown.size(); ++n)
+    ASSERT_EQ(grown[n], n < 100 ? 1.0 : 0.0) << n;
+  // A 2 mm ball reaches exactly one slice further along k (spacing 2 mm).
+  r = RunProgram("lumen-segment",
+    { "dilate", "--labels", dir + "/grown.mha", "--radius", "2", "--out", dir + "/dilated.vti" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto dilated = Values(lumen::ReadVolumeFile(dir + "/dilated.vti"));
+  for (std::size_t n = 0; n < dilated.size(); ++n)
+    ASSERT_EQ(dilated[n], n < 200 ? 1.0 : 0.0) << n;
+  r = RunProgram("lumen-segment",
+    { "components", "--labels", dir + "/dilated.vti", "--out", dir + "/components.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Out.find("in 1 components"), std::string::npos) << r.Out;
+}
+
+TEST(LumenSegmentCommand, BadOptionsAndValuesAreUsageErrors)
+{
+  const std::string dir = Folder();
+  const std::string in = WriteRamp(dir), out = dir + "/x.mha";
+  ExpectUsageError({}, "OPERATION");
+  ExpectUsageError({ "segment-everything", "--out", out }, "segment-everything");
+  ExpectUsageError(
+    { "threshold", "--input", in, "--lower", "1", "--upper", "2", "--radius", "3", "--out", out },
+    "--radius");
+  ExpectUsageError(
+    { "threshold", "--input", in, "--lower", "abc", "--upper", "2", "--out", out }, "--lower");
+  ExpectUsageError(
+    { "threshold", "--input", in, "--lower", "5", "--upper", "2", "--out", out }, "--lower");
+  ExpectUsageError({ "threshold", "--input", in, "--lower", "1", "--out", out }, "--upper");
+  ExpectUsageError({ "threshold", "--input", in, "--lower", "1", "--upper", "2" }, "--out");
+  ExpectUsageError(
+    { "grow", "--input", in, "--seed", "1,2", "--lower", "0", "--upper", "1", "--out", out },
+    "--seed");
+  ExpectUsageError({ "grow", "--input", in, "--seed", "1,2,3", "--out", out }, "--confidence");
+  ExpectUsageError({ "dilate", "--labels", in, "--radius", "-1", "--out", out }, "--radius");
+  ExpectUsageError(
+    { "dilate", "--labels", in, "--radius", "1", "--shape", "star", "--out", out }, "--shape");
+  ExpectUsageError(
+    { "components", "--labels", in, "--connectivity", "8", "--out", out }, "--connectivity");
+  ExpectUsageError(
+    { "split", "--input", in, "--labels", in, "--seed", "1,1,1", "--out", out }, "LABEL");
+  ExpectUsageError({ "threshold", "--input", in, "--input", in, "--out", out }, "--input");
+}
+
+TEST(LumenSegmentCommand, FailuresExitOneNamingTheProblem)
+{
+  const std::string dir = Folder();
+  const std::string in = WriteRamp(dir), out = dir + "/x.mha";
+  auto r = RunProgram("lumen-segment",
+    { "threshold", "--input", dir + "/missing.mha", "--lower", "0", "--upper", "1", "--out", out });
+  EXPECT_EQ(r.ExitCode, 1);
+  EXPECT_EQ(Lines(r.Err), 1) << r.Err;
+  EXPECT_NE(r.Err.find("missing.mha"), std::string::npos) << r.Err;
+  // A seed outside the image.
+  r = RunProgram("lumen-segment",
+    { "grow", "--input", in, "--seed", "30,0,0", "--lower", "0", "--upper", "1", "--out", out });
+  EXPECT_EQ(r.ExitCode, 1);
+  EXPECT_NE(r.Err.find("outside the image"), std::string::npos) << r.Err;
+  // A float volume is not a label map.
+  const std::string real = dir + "/real.mha";
+  lumen::WriteVolumeFile(
+    MakeVolume({ { 4, 4, 4 } }, { { 1, 1, 1 } }, VTK_FLOAT, [](int, int, int) { return 1.5; }),
+    real);
+  r = RunProgram("lumen-segment", { "fill-holes", "--labels", real, "--out", out });
+  EXPECT_EQ(r.ExitCode, 1);
+  EXPECT_NE(r.Err.find("integer"), std::string::npos) << r.Err;
+  // An output format the writer does not have.
+  r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "0", "--upper", "1", "--out", dir + "/mask.png" });
+  EXPECT_EQ(r.ExitCode, 1);
+  EXPECT_NE(r.Err.find("mask.png"), std::string::npos) << r.Err;
+  EXPECT_EQ(Lines(r.Err), 1) << r.Err;
+}
