@@ -13,3 +13,14 @@ lumen_add_executable(lumen-bench
 target_include_directories(lumen-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lumen-bench)
 # The default --data-dir: the same third-party data folder the tests use.
 target_compile_definitions(lumen-bench PRIVATE LUMEN_DATA_DIR="${LUMEN_DATA_DIR}")
+
+# lumen-segment-bench: segmentation quality (Dice, surface distance) against references.
+lumen_add_executable(lumen-segment-bench
+  SOURCES
+    lumen-segment-bench/main.cxx
+    lumen-segment-bench/lumenSegmentBenchCases.cxx
+  LINK
+    lumen::Imaging lumen::IO)
+target_include_directories(lumen-segment-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lumen-segment-bench)
+target_compile_definitions(lumen-segment-bench PRIVATE LUMEN_DATA_DIR="${LUMEN_DATA_DIR}"
+  LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
