@@ -53,6 +53,12 @@ void lumen::ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumePro
   {
     present[voxels[i]] = true;
   }
+  if (!present[0])
+  {
+    throw lumen::Error("mapper vtk-gpu (VTK 9.1) looks labels up through the mask's value range, "
+                       "which is right only when the label map holds unlabelled (0) voxels; this "
+                       "one has none");
+  }
   ClearGPULabelMap(mapper, property);
   for (int label = 1; label < 256; ++label)
   {

@@ -21,8 +21,10 @@ struct SegmentTable;
  * differently: uint8 maps only; one shading switch for every segment (the property's); the
  * label opacities are not corrected for the sample distance, so every visible segment must use
  * the property's scalar-opacity unit distance (and the images agree with lumen-raycast only
- * where the sample distance equals it); label 0 always uses the volume's functions. The
- * texture-row lookup of VTK 9.1 (fixed in 9.3) is described in docs/label-maps.md.
+ * where the sample distance equals it); label 0 always uses the volume's functions; and the map
+ * must hold label-0 voxels: VTK 9.1 normalises the mask texture by the mask's value range before
+ * its row lookup, which finds the right segment only when that range starts at 0
+ * (docs/label-maps.md).
  */
 void ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumeProperty* property,
   vtkImageData* labels, const SegmentTable& table);
