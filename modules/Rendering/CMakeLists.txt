@@ -6,7 +6,7 @@ lumen_add_module(Rendering
     lumenRayIntegrator.cxx
     lumenVolumeGrid.cxx
   PUBLIC_LINK
-    lumen::Core VTK::RenderingCore VTK::RenderingVolume
+    lumen::Core lumen::LabelMap VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK
     VTK::CommonMath VTK::CommonSystem VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
 include(LumenCpu)

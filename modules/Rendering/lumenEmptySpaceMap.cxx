@@ -1,6 +1,7 @@
 #include "lumenEmptySpaceMap.h"
 
 #include "lumenClassifier.h"
+#include "lumenLabelField.h"
 
 #include <vtkSMPTools.h>
 
@@ -70,6 +71,76 @@ void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
   for (size_t i = 0; i < this->Visible.size(); ++i)
   {
     this->Visible[i] = classifier.AnyVisible(this->Min[i], this->Max[i]) ? 1 : 0;
+  }
+  this->UpdateSummaries();
+}
+
+void lumen::EmptySpaceMap::BuildLabels(const VolumeGrid& grid, const std::uint16_t* labels)
+{
+  const int apron = this->Apron;
+  const size_t count = this->Visible.size();
+  std::vector<std::vector<std::uint16_t>> perBlock(count);
+  vtkSMPTools::For(0, this->Blocks[2],
+    [&](vtkIdType kb0, vtkIdType kb1)
+    {
+      for (vtkIdType kb = kb0; kb < kb1; ++kb)
+      {
+        for (int jb = 0; jb < this->Blocks[1]; ++jb)
+        {
+          for (int ib = 0; ib < this->Blocks[0]; ++ib)
+          {
+            const int lo[3] = { ib * BlockSize - apron, jb * BlockSize - apron,
+              static_cast<int>(kb) * BlockSize - apron };
+            std::vector<std::uint16_t>& found =
+              perBlock[(kb * this->Blocks[1] + jb) * this->Blocks[0] + ib];
+            int last = -1;
+            for (int k = std::max(lo[2], 0);
+                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1); ++k)
+            {
+              for (int j = std::max(lo[1], 0);
+                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1); ++j)
+              {
+                const std::uint16_t* row = labels + j * grid.Stride[1] + k * grid.Stride[2];
+                for (int i = std::max(lo[0], 0);
+                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1); ++i)
+                {
+                  if (row[i] != last)
+                  {
+                    last = row[i];
+                    if (std::find(found.begin(), found.end(), row[i]) == found.end())
+                    {
+                      found.push_back(row[i]);
+                    }
+                  }
+                }
+              }
+            }
+          }
+        }
+      }
+    });
+  this->LabelStart.assign(count + 1, 0);
+  this->BlockLabels.clear();
+  for (size_t b = 0; b < count; ++b)
+  {
+    this->BlockLabels.insert(this->BlockLabels.end(), perBlock[b].begin(), perBlock[b].end());
+    this->LabelStart[b + 1] = static_cast<std::uint32_t>(this->BlockLabels.size());
+  }
+}
+
+void lumen::EmptySpaceMap::ClassifyLabelled(const LabelField& field)
+{
+  for (size_t b = 0; b < this->Visible.size(); ++b)
+  {
+    bool visible = false;
+    for (std::uint32_t i = this->LabelStart[b]; i < this->LabelStart[b + 1] && !visible; ++i)
+    {
+      const std::uint16_t label = this->BlockLabels[i];
+      const std::uint16_t c = label < field.ClassOfSize ? field.ClassOf[label] : 0;
+      visible =
+        c != LabelField::Hidden && field.Classes[c].Tables->AnyVisible(this->Min[b], this->Max[b]);
+    }
+    this->Visible[b] = visible ? 1 : 0;
   }
   this->UpdateSummaries();
 }

@@ -3,11 +3,13 @@
 
 #include "lumenVolumeGrid.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace lumen
 {
 class Classifier;
+struct LabelField;
 
 /**
  * Min-max blocks over the volume for empty-space skipping. A block holds the samples whose
@@ -24,6 +26,12 @@ class Classifier;
  * an empty block is empty, so a ray leaps out of that whole cube in one step, however far it is
  * from visible blocks, and takes single-block steps only next to them. The distances come from
  * three separable passes over the block grid, once per classification.
+ *
+ * With a label field, BuildLabels keeps each block's distinct labels (over the same voxels and
+ * apron), and ClassifyLabelled marks a block visible only when one of the classes of those
+ * labels that is not hidden (the volume's own function for label 0 and ids without a segment)
+ * gives a value of the block's range non-zero opacity: a block of hidden or transparent
+ * segments is skipped like empty space.
  */
 class EmptySpaceMap
 {
@@ -33,6 +41,10 @@ public:
   void Build(const VolumeGrid& grid, int apron);
   int GetApron() const { return this->Apron; }
   void Classify(const Classifier& classifier);
+  /** The distinct labels of every block (call after Build, with the same grid). */
+  void BuildLabels(const VolumeGrid& grid, const std::uint16_t* labels);
+  /** Classify by the classes of each block's labels (after BuildLabels). */
+  void ClassifyLabelled(const LabelField& field);
   /** Marks the blocks whose range holds `value` (isosurface search). */
   void ClassifyContaining(float value);
   /** Marks every block visible (no skipping). */
@@ -92,6 +104,8 @@ private:
   std::vector<float> Min;
   std::vector<float> Max;
   std::vector<unsigned char> Visible;
+  std::vector<std::uint32_t> LabelStart; // block b's labels: BlockLabels[LabelStart[b], [b + 1])
+  std::vector<std::uint16_t> BlockLabels;
   std::vector<unsigned char> Distance;
 };
 }

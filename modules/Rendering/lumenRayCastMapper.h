@@ -6,6 +6,12 @@
 #include <memory>
 
 class vtkImageData;
+class vtkVolumeProperty;
+
+namespace lumen
+{
+struct SegmentTable;
+}
 
 /**
  * @class lumenRayCastMapper
@@ -36,6 +42,15 @@ class vtkImageData;
  * Memory: the volume is kept as float voxels (4 bytes each), plus lattice gradients (12 bytes per
  * voxel) while shading, gradient opacity or Levoy's opacity need them with nearest or trilinear
  * interpolation; they are computed once per data change, not per frame.
+ *
+ * Segments (SetLabelMap, SetSegments): each sample is classified by the transfer functions of
+ * the segments around it, the trilinear one-hot weights of its eight voxels' labels blending
+ * their classifications of the interpolated value (lumenLabelField.h; NearestLabels for the
+ * nearest voxel's label alone). Label 0 and ids without a segment use the property's functions;
+ * hidden segments contribute nothing and their blocks are skipped as empty space. Labels need the
+ * composite or additive blend, post-classification, nearest or linear interpolation, and 1D
+ * transfer functions without Levoy's opacity; anything else is an error. The labels are kept as
+ * 2 bytes per voxel, with the distinct labels of each empty-space block.
  *
  * Limits: one-component point scalars of any type (converted once to float; NaN voxels read as
  * the lowest finite value, ±Inf as the extreme finite values); at most 1e6 samples per ray (a
@@ -114,6 +129,21 @@ public:
   vtkGetMacro(EmptySpaceSkipping, bool);
   vtkBooleanMacro(EmptySpaceSkipping, bool);
 
+  /**
+   * The label map, uint8 or uint16 with the input's dimensions; it is taken to lie on the input's
+   * grid (lumen::PrepareLabelMap checks or resamples). nullptr (the default): no labels.
+   */
+  void SetLabelMap(vtkImageData* labels);
+  vtkImageData* GetLabelMap();
+  /** The segments of the label map: each one's transfer function, shading and visibility. */
+  void SetSegments(const lumen::SegmentTable& table);
+  const lumen::SegmentTable& GetSegments() const;
+
+  /** Classify by the nearest voxel's label instead of the smooth blend (to compare). Off. */
+  vtkSetMacro(NearestLabels, bool);
+  vtkGetMacro(NearestLabels, bool);
+  vtkBooleanMacro(NearestLabels, bool);
+
   /** Levoy's iso-contour opacity: replaces the scalar opacity by α_v at f_v falling off over r. */
   void SetIsoContourOpacity(bool enabled, double value, double opacity, double radiusMm);
 
@@ -148,12 +178,15 @@ protected:
   bool BackToFront = false;
   bool DoublePrecision = false;
   bool EmptySpaceSkipping = true;
+  bool NearestLabels = false;
 
 private:
   lumenRayCastMapper(const lumenRayCastMapper&) = delete;
   void operator=(const lumenRayCastMapper&) = delete;
 
   struct Internals;
+  /** The label field for this frame (validated), or false after an error. */
+  bool PrepareLabels(vtkImageData* input, vtkVolumeProperty* property, double sampleDistance);
   /** Prepares voxels, tables, the empty-space map and the frame; false after an error. */
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
     double sampleDistance, Frame& frame);

@@ -10,14 +10,17 @@
 bool lumen::IntegrationSetup::NeedsGradient() const
 {
   return this->Shade || this->Tables->UsesGradientOpacity() ||
-    this->Tables->IsoContour.has_value() || this->Tables->Uses2D();
+    this->Tables->IsoContour.has_value() || this->Tables->Uses2D() ||
+    (this->Labels && this->Labels->AnyGradient);
 }
 
 namespace
 {
 using lumen::BlendMode;
 
-template <typename Real>
+// Labelled: samples are classified through the label field (ClassifyLabelled); a separate
+// instantiation, so that the walk without labels stays the code it was.
+template <typename Real, bool Labelled = false>
 struct RayWalker
 {
   const lumen::IntegrationSetup& S;
@@ -67,7 +70,7 @@ struct RayWalker
     this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
       ? static_cast<int>(power)
       : -1;
-    if (setup.Shade)
+    if (setup.Shade || setup.Labels)
     {
       this->LightCount = static_cast<int>(
         std::min<size_t>(setup.Lights.size(), lumen::IntegrationSetup::MaximumLights));
@@ -282,6 +285,10 @@ struct RayWalker
   // premultiplied colour and opacity. Returns false for a transparent sample.
   bool Classify(const Real p[3], Real length, Real rgb[3], Real& alpha) const
   {
+    if constexpr (Labelled)
+    {
+      return this->ClassifyLabelled(p, length, rgb, alpha);
+    }
     const auto& tables = *this->S.Tables;
     // Segments of the lattice are Δs long up to rounding; those use the table corrected for Δs.
     const bool full = std::abs(length - this->Step) <= Real(1e-4) * this->Step;
@@ -368,6 +375,139 @@ struct RayWalker
     rgb[0] *= alpha;
     rgb[1] *= alpha;
     rgb[2] *= alpha;
+    return alpha > Real(0);
+  }
+
+  // The label field's classification (lumenLabelField.h): the classes of the eight voxels around
+  // p weighted by their trilinear weights (or the nearest voxel's class), each classifying the
+  // interpolated value with its own tables. Premultiplied, as Classify.
+  bool ClassifyLabelled(const Real p[3], Real length, Real rgb[3], Real& alpha) const
+  {
+    const lumen::LabelField& field = *this->S.Labels;
+    const auto& grid = *this->S.Grid;
+    std::uint16_t classes[8];
+    Real weights[8];
+    int count = 0;
+    bool dropped = false;
+    if (field.Mode == lumen::LabelField::Lookup::Nearest)
+    {
+      vtkIdType at = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const int n =
+          std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, grid.Dims[a] - 1);
+        at += n * grid.Stride[a];
+      }
+      const std::uint16_t c = field.ClassAt(at);
+      if (c == lumen::LabelField::Hidden)
+      {
+        return false;
+      }
+      classes[0] = c;
+      weights[0] = Real(1);
+      count = 1;
+    }
+    else
+    {
+      int base[3];
+      Real f[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        const Real x = std::clamp(p[a], Real(0), static_cast<Real>(grid.Dims[a] - 1));
+        base[a] = std::min(static_cast<int>(x), std::max(grid.Dims[a] - 2, 0));
+        f[a] = x - static_cast<Real>(base[a]);
+      }
+      const vtkIdType origin =
+        base[0] * grid.Stride[0] + base[1] * grid.Stride[1] + base[2] * grid.Stride[2];
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+        Real w = 1;
+        vtkIdType at = origin;
+        for (int a = 0; a < 3; ++a)
+        {
+          w *= d[a] ? f[a] : Real(1) - f[a];
+          at += (d[a] && base[a] + 1 < grid.Dims[a]) ? grid.Stride[a] : 0;
+        }
+        if (w == Real(0))
+        {
+          continue;
+        }
+        const std::uint16_t c = field.ClassAt(at);
+        if (c == lumen::LabelField::Hidden)
+        {
+          dropped = true;
+          continue;
+        }
+        int slot = 0;
+        while (slot < count && classes[slot] != c)
+        {
+          ++slot;
+        }
+        if (slot == count)
+        {
+          classes[count] = c;
+          weights[count++] = 0;
+        }
+        weights[slot] += w;
+      }
+      if (count == 0)
+      {
+        return false;
+      }
+      // One class over the whole stencil: its classification exactly, not up to the rounding of
+      // the weights' sum.
+      if (count == 1 && !dropped)
+      {
+        weights[0] = Real(1);
+      }
+    }
+
+    const float value = grid.Sample(p, this->S.Interpolation);
+    Real g[3] = { 0, 0, 0 };
+    Real magnitude = 0;
+    bool haveGradient = false;
+    Real sum[4] = { 0, 0, 0, 0 };
+    for (int i = 0; i < count; ++i)
+    {
+      const lumen::LabelClass& c = field.Classes[classes[i]];
+      const lumen::Classifier& tables = *c.Tables;
+      const Real a0 = tables.Opacity(value);
+      if (!(a0 > Real(0)))
+      {
+        continue;
+      }
+      const Real unit = static_cast<Real>(tables.GetUnitDistance());
+      const Real step = this->Step;
+      Real a = std::abs(length - step) <= Real(1e-4) * step
+        ? static_cast<Real>(tables.CorrectedOpacity(value))
+        : lumen::CorrectOpacity(a0, length / unit);
+      float colour[3];
+      tables.Color(value, colour);
+      Real shaded[3] = { colour[0], colour[1], colour[2] };
+      if (c.Gradient)
+      {
+        if (!haveGradient)
+        {
+          this->WorldGradient(p, value, g, magnitude);
+          haveGradient = true;
+        }
+        a *= static_cast<Real>(tables.GradientFactor(static_cast<float>(magnitude)));
+        if (c.Shade)
+        {
+          this->Shade(shaded, g, magnitude);
+        }
+      }
+      const Real wa = weights[i] * a;
+      sum[0] += wa * shaded[0];
+      sum[1] += wa * shaded[1];
+      sum[2] += wa * shaded[2];
+      sum[3] += wa;
+    }
+    rgb[0] = sum[0];
+    rgb[1] = sum[1];
+    rgb[2] = sum[2];
+    alpha = sum[3];
     return alpha > Real(0);
   }
 
@@ -706,15 +846,17 @@ void Finish(Real rgba[4])
 }
 }
 
-template <typename Real>
-void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
+namespace
+{
+template <typename Real, bool Labelled>
+void WalkRay(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray, Real rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = Real(0);
   if (!(ray.Exit > ray.Enter) || !(setup.SampleDistance > 0.0))
   {
     return;
   }
-  const RayWalker<Real> walker(setup, ray);
+  const RayWalker<Real, Labelled> walker(setup, ray);
   switch (setup.Blend)
   {
     case BlendMode::Composite:
@@ -735,6 +877,74 @@ void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ra
   Finish(rgba);
 }
 
+template <typename Real, bool Labelled>
+void WalkRays(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>* rays, int count,
+  Real (*rgba)[4])
+{
+  using lumen::MaximumBundle;
+  using Walker = RayWalker<Real, Labelled>;
+  // Front-to-back composite, the rays' walks interleaved step by step: each step is a chain of
+  // dependent operations (position, block, region exit, next segment), and the processor
+  // overlaps the chains of independent rays. Each ray's result is that of IntegrateRay.
+  alignas(Walker) unsigned char storage[MaximumBundle][sizeof(Walker)];
+  Walker* walkers[MaximumBundle];
+  typename Walker::Cursor cursors[MaximumBundle];
+  bool active[MaximumBundle];
+  const Real stop = static_cast<Real>(setup.TerminationOpacity);
+  int running = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    rgba[i][0] = rgba[i][1] = rgba[i][2] = rgba[i][3] = Real(0);
+    walkers[i] = nullptr;
+    active[i] = rays[i].Exit > rays[i].Enter;
+    if (active[i])
+    {
+      walkers[i] = new (storage[i]) Walker(setup, rays[i]);
+      walkers[i]->Begin(cursors[i]);
+      ++running;
+    }
+  }
+  while (running > 0)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      if (active[i])
+      {
+        Real* out = rgba[i];
+        if (!walkers[i]->Advance(cursors[i],
+              [out, stop](const Real rgb[3], Real a) { return Walker::Over(out, rgb, a, stop); }))
+        {
+          active[i] = false;
+          --running;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    if (walkers[i])
+    {
+      walkers[i]->~Walker();
+    }
+    Finish(rgba[i]);
+  }
+}
+
+}
+
+template <typename Real>
+void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
+{
+  if (setup.Labels)
+  {
+    WalkRay<Real, true>(setup, ray, rgba);
+  }
+  else
+  {
+    WalkRay<Real, false>(setup, ray, rgba);
+  }
+}
+
 template <typename Real>
 void lumen::IntegrateRays(
   const IntegrationSetup& setup, const IndexRay<Real>* rays, int count, Real (*rgba)[4])
@@ -748,51 +958,13 @@ void lumen::IntegrateRays(
     }
     return;
   }
-  // Front-to-back composite, the rays' walks interleaved step by step: each step is a chain of
-  // dependent operations (position, block, region exit, next segment), and the processor
-  // overlaps the chains of independent rays. Each ray's result is that of IntegrateRay.
-  alignas(RayWalker<Real>) unsigned char storage[MaximumBundle][sizeof(RayWalker<Real>)];
-  RayWalker<Real>* walkers[MaximumBundle];
-  typename RayWalker<Real>::Cursor cursors[MaximumBundle];
-  bool active[MaximumBundle];
-  const Real stop = static_cast<Real>(setup.TerminationOpacity);
-  int running = 0;
-  for (int i = 0; i < count; ++i)
+  if (setup.Labels)
   {
-    rgba[i][0] = rgba[i][1] = rgba[i][2] = rgba[i][3] = Real(0);
-    walkers[i] = nullptr;
-    active[i] = rays[i].Exit > rays[i].Enter;
-    if (active[i])
-    {
-      walkers[i] = new (storage[i]) RayWalker<Real>(setup, rays[i]);
-      walkers[i]->Begin(cursors[i]);
-      ++running;
-    }
+    WalkRays<Real, true>(setup, rays, count, rgba);
   }
-  while (running > 0)
+  else
   {
-    for (int i = 0; i < count; ++i)
-    {
-      if (active[i])
-      {
-        Real* out = rgba[i];
-        if (!walkers[i]->Advance(cursors[i],
-              [out, stop](const Real rgb[3], Real a)
-              { return RayWalker<Real>::Over(out, rgb, a, stop); }))
-        {
-          active[i] = false;
-          --running;
-        }
-      }
-    }
-  }
-  for (int i = 0; i < count; ++i)
-  {
-    if (walkers[i])
-    {
-      walkers[i]->~RayWalker<Real>();
-    }
-    Finish(rgba[i]);
+    WalkRays<Real, false>(setup, rays, count, rgba);
   }
 }
 

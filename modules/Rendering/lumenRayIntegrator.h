@@ -3,6 +3,7 @@
 
 #include "lumenClassifier.h"
 #include "lumenEmptySpaceMap.h"
+#include "lumenLabelField.h"
 #include "lumenPreset.h"
 #include "lumenVolumeGrid.h"
 
@@ -27,6 +28,11 @@ struct IntegrationSetup
   const VolumeGrid* Grid = nullptr;
   const Classifier* Tables = nullptr;
   const EmptySpaceMap* EmptySpace = nullptr; // nullptr: no skipping
+  /**
+   * Per-segment classification (composite and additive blends; post-classification with nearest
+   * or linear interpolation): nullptr classifies every sample with Tables.
+   */
+  const LabelField* Labels = nullptr;
   BlendMode Blend = BlendMode::Composite;
   SampleInterpolation Interpolation = SampleInterpolation::Linear;
   bool PreClassification = false;
