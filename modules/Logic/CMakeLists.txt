@@ -6,7 +6,8 @@ lumen_add_module(Logic
     lumenRenderSettings.cxx
     lumenRenderingMethodRegistry.cxx
   PUBLIC_LINK
-    lumen::Core lumen::IO VTK::RenderingVolume
+    lumen::Core lumen::IO lumen::LabelMap VTK::RenderingVolume
   PRIVATE_LINK
     VTK::vtksys)
-target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}")
+target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}"
+  LUMEN_SEGMENTS_DIR="${PROJECT_SOURCE_DIR}/resources/segments")

@@ -97,3 +97,10 @@ lumen::Preset lumen::PresetLibrary::Load(const std::string& nameOrFile) const
   }
   throw lumen::Error("unknown preset '" + nameOrFile + "' (known: " + known + ")");
 }
+
+std::string lumen::SegmentTablePath(const std::string& nameOrFile)
+{
+  const bool file = nameOrFile.find('/') != std::string::npos ||
+    (nameOrFile.size() >= 5 && nameOrFile.compare(nameOrFile.size() - 5, 5, ".json") == 0);
+  return file ? nameOrFile : std::string(LUMEN_SEGMENTS_DIR) + "/" + nameOrFile + ".json";
+}

@@ -30,6 +30,12 @@ public:
 private:
   std::vector<std::string> Dirs;
 };
+
+/**
+ * The file of a segment table: a name without '/' and without the .json suffix is a shipped
+ * table in the source tree's resources/segments ("phantom-vessels"); anything else is a path.
+ */
+std::string SegmentTablePath(const std::string& nameOrFile);
 }
 
 #endif

@@ -27,6 +27,13 @@ Scene
                           .nrrd/.nhdr, .nii/.nii.gz)
   --series UID|INDEX      which DICOM series, when the input holds several (see lumen-info)
   --phantom               the embedded CT-angiography phantom (the default without --input)
+  --labels PATH           a label map on the image grid (.nrrd/.nhdr, .mha/.mhd, .nii/.nii.gz,
+                          .vti; uint8 or uint16 labels)
+  --segments FILE.json|NAME  per-segment transfer functions (docs/label-maps.md), a file
+                          or a shipped table (phantom-vessels, phantom-bone); with the
+                          phantom and no --labels, its ground-truth labels are used
+  --resample-labels       resample --labels onto the image grid by nearest label when the
+                          grids differ (otherwise a different grid is an error)
   --out FILE.png          where the image goes (required unless --frames is given)
   --size WxH              image size, 16..8192 each; default 512x512
   --mapper NAME           rendering method; default lumen-raycast (see --list-mappers)
@@ -106,6 +113,26 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     else if (option == "--phantom")
     {
       phantom = true;
+    }
+    else if (option == "--labels")
+    {
+      s.Labels = value();
+      if (s.Labels.empty())
+      {
+        throw lumen::Error("--labels: empty path");
+      }
+    }
+    else if (option == "--segments")
+    {
+      s.Segments = value();
+      if (s.Segments.empty())
+      {
+        throw lumen::Error("--segments: empty path");
+      }
+    }
+    else if (option == "--resample-labels")
+    {
+      s.ResampleLabels = true;
     }
     else if (option == "--out")
     {
@@ -248,6 +275,19 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   if (phantom && input)
   {
     throw lumen::Error("--phantom and --input exclude each other");
+  }
+  if (!s.Labels.empty() && s.Segments.empty())
+  {
+    throw lumen::Error("--labels: needs --segments FILE.json (the segments' transfer functions)");
+  }
+  if (!s.Segments.empty() && s.Labels.empty() && input)
+  {
+    throw lumen::Error("--segments: needs --labels PATH for --input (only the phantom comes with "
+                       "its own labels)");
+  }
+  if (s.ResampleLabels && s.Labels.empty())
+  {
+    throw lumen::Error("--resample-labels: needs --labels PATH");
   }
   if (!s.Series.empty() && !input)
   {

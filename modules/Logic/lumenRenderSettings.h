@@ -35,6 +35,9 @@ struct RenderSettings
 {
   std::string Input;                    // empty: the embedded phantom
   std::string Series;                   // DICOM series UID or index; empty: the only one
+  std::string Labels;                   // --labels: a label map file; empty: none
+  std::string Segments;                 // --segments: a segment table (JSON); empty: none
+  bool ResampleLabels = false;          // nearest-label resampling of --labels onto the image grid
   std::string PresetName = "ct-angio";  // shipped preset name or a .json path
   std::string Mapper = "lumen-raycast"; // a rendering-method registry name
   std::array<int, 2> Size{ { 512, 512 } };

@@ -8,6 +8,11 @@ void lumen::RenderingMethodRegistry::Register(RenderingMethod method)
   {
     throw lumen::Error("rendering method registry: a method needs a name, Create and Configure");
   }
+  if (!method.Capabilities.LabelBlends.empty() && !method.ConfigureLabels)
+  {
+    throw lumen::Error(
+      "rendering method registry: '" + method.Name + "' takes labels but has no ConfigureLabels");
+  }
   if (this->Find(method.Name))
   {
     throw lumen::Error("rendering method registry: '" + method.Name + "' is registered already");
@@ -133,5 +138,41 @@ void lumen::RenderingMethodRegistry::Validate(
   if (settings.IsoValue && blend != BlendMode::IsoSurface)
   {
     throw lumen::Error("--iso applies to --blend isosurface only");
+  }
+  if (!settings.Labels.empty() || !settings.Segments.empty())
+  {
+    ValidateLabels(method, effective, settings, false);
+  }
+}
+
+void lumen::RenderingMethodRegistry::ValidateLabels(
+  const RenderingMethod& method, const Preset& effective, const RenderSettings& settings, bool wide)
+{
+  const RenderingCapabilities& c = method.Capabilities;
+  auto fail = [&](const std::string& what)
+  { throw lumen::Error("mapper " + method.Name + " does not support " + what); };
+  if (c.LabelBlends.empty())
+  {
+    fail("label maps (--labels, --segments)");
+  }
+  if (wide && !c.WideLabels)
+  {
+    fail("uint16 label maps (it renders uint8 labels only)");
+  }
+  const BlendMode blend = effective.Blend.value_or(BlendMode::Composite);
+  if (!c.LabelBlends.count(blend))
+  {
+    fail(std::string("label maps with --blend ") + ToString(blend));
+  }
+  if (settings.ClassificationMode == Classification::Pre ||
+    effective.InterpolationMode == Interpolation::Cubic)
+  {
+    throw lumen::Error("label maps need --classification post and --interpolation nearest or "
+                       "linear");
+  }
+  if (!effective.TransferFunction2D.empty() || effective.IsoContour)
+  {
+    throw lumen::Error("label maps need a 1D transfer function for the volume; preset " +
+      effective.Name + " has a 2D or iso-contour one");
   }
 }

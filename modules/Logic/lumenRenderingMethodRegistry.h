@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkVolumeMapper;
 class vtkVolumeProperty;
 
 namespace lumen
 {
+struct SegmentTable;
+
 /** What a rendering method can do; a request outside it is an error, never a fallback. */
 struct RenderingCapabilities
 {
@@ -32,6 +35,9 @@ struct RenderingCapabilities
   bool Jitter = false;
   bool EarlyTermination = false; // a configurable early-ray-termination opacity
   bool BackToFront = false;
+  /** Label maps with per-segment transfer functions, in these blends (empty: no labels). */
+  std::set<BlendMode> LabelBlends;
+  bool WideLabels = false; // uint16 label maps (else uint8 only)
 };
 
 /** One way to render a volume, found by name by the CLI, the GUI, the tests and the benchmark. */
@@ -48,6 +54,12 @@ struct RenderingMethod
    */
   std::function<void(vtkVolumeMapper*, vtkVolumeProperty*, const Preset&, const RenderSettings&)>
     Configure;
+  /**
+   * Gives a mapper made by Create the label map and its segments, after Configure and with the
+   * configured property; labels nullptr removes them. Required when the method takes labels.
+   */
+  std::function<void(vtkVolumeMapper*, vtkVolumeProperty*, vtkImageData*, const SegmentTable&)>
+    ConfigureLabels;
 };
 
 /**
@@ -72,6 +84,14 @@ public:
    */
   static void Validate(
     const RenderingMethod& method, const Preset& effective, const RenderSettings& settings);
+
+  /**
+   * Throws lumen::Error when the method cannot render these labels with this preset: labels at
+   * all, the label map's type (uint16 needs WideLabels), the blend, pre-classification, cubic
+   * interpolation, 2D or iso-contour transfer functions. `wide`: the map is uint16.
+   */
+  static void ValidateLabels(const RenderingMethod& method, const Preset& effective,
+    const RenderSettings& settings, bool wide);
 
 private:
   std::vector<RenderingMethod> Methods;
