@@ -59,9 +59,16 @@ int main(int argc, char* argv[])
     lumen::RenderingMethodRegistry::Validate(
       registry.Get(settings.Mapper), lumen::EffectivePreset(preset, settings), settings);
 
+    // The segments are read first: a bad table is reported before the volume is loaded.
+    if (!settings.Segments.empty())
+    {
+      lumen::ReadSegmentTableFile(lumen::SegmentTablePath(settings.Segments));
+    }
     const auto volume = lumen::LoadSceneVolume(settings);
+    const lumen::SceneLabels labels = lumen::LoadSceneLabels(settings, volume);
     lumen::HeadlessDisplay display;
-    const lumen::BatchResult result = lumen::RenderScene(volume, preset, settings, registry);
+    const lumen::BatchResult result =
+      lumen::RenderScene(volume, preset, settings, registry, &labels);
     if (!settings.Output.empty())
     {
       lumen::WritePNG(result.Image, settings.Output);

@@ -1,7 +1,9 @@
 #include "lumenBatchRender.h"
 
 #include "lumenError.h"
+#include "lumenLabelMap.h"
 #include "lumenPhantom.h"
+#include "lumenPresetLibrary.h"
 #include "lumenVTKMessageCapture.h"
 #include "lumenVolumeLoader.h"
 #include "lumenVolumeScene.h"
@@ -27,11 +29,44 @@ vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(const RenderSettings& setti
   return LoadVolume(settings.Input, settings.Series).Image;
 }
 
+lumen::SceneLabels lumen::LoadSceneLabels(const RenderSettings& settings, vtkImageData* volume)
+{
+  SceneLabels labels;
+  if (settings.Labels.empty() && settings.Segments.empty())
+  {
+    return labels;
+  }
+  if (!settings.Labels.empty())
+  {
+    LabelMapOptions options;
+    options.Resample = settings.ResampleLabels;
+    labels.Labels = ReadLabelMap(settings.Labels, volume, options);
+  }
+  else if (settings.Input.empty())
+  {
+    labels.Labels = MakePhantom().Labels;
+  }
+  else
+  {
+    throw lumen::Error("--segments: needs --labels PATH for --input");
+  }
+  if (!settings.Segments.empty())
+  {
+    labels.Segments = ReadSegmentTableFile(SegmentTablePath(settings.Segments));
+  }
+  return labels;
+}
+
 lumen::BatchResult lumen::RenderScene(vtkImageData* volume, const Preset& preset,
-  const RenderSettings& settings, const RenderingMethodRegistry& registry)
+  const RenderSettings& settings, const RenderingMethodRegistry& registry,
+  const SceneLabels* labels)
 {
   VolumeScene scene(registry);
   scene.SetImage(volume);
+  if (labels && labels->Labels)
+  {
+    scene.SetLabels(labels->Labels, labels->Segments);
+  }
   scene.Apply(preset, settings);
 
   VTKMessageCapture capture;

@@ -1,8 +1,9 @@
 #include "lumenBuiltinRenderingMethods.h"
 
 #include "lumenError.h"
-
+#include "lumenGPULabelMapAdapter.h"
 #include "lumenRayCastMapper.h"
+#include "lumenSegmentTable.h"
 
 #include <vtkContourValues.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
@@ -87,6 +88,22 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
       mapper->SetSampleDistance(static_cast<float>(*settings.SampleDistance));
     }
   };
+  // The reference for label maps (lumenGPULabelMapAdapter): uint8 maps, composite only (VTK
+  // 9.1's label-map shader code sits in the composite path).
+  gpu.Capabilities.LabelBlends = { BlendMode::Composite };
+  gpu.ConfigureLabels = [](vtkVolumeMapper* m, vtkVolumeProperty* property, vtkImageData* labels,
+                          const SegmentTable& table)
+  {
+    auto* mapper = As<vtkGPUVolumeRayCastMapper>(m);
+    if (labels)
+    {
+      ConfigureGPULabelMap(mapper, property, labels, table);
+    }
+    else
+    {
+      ClearGPULabelMap(mapper, property);
+    }
+  };
   registry.Register(gpu);
 
   RenderingMethod fixed;
@@ -158,8 +175,17 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   raycast.Capabilities.Jitter = true;
   raycast.Capabilities.EarlyTermination = true;
   raycast.Capabilities.BackToFront = true;
+  raycast.Capabilities.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
+  raycast.Capabilities.WideLabels = true;
   raycast.Create = []
   { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenRayCastMapper>::New()); };
+  raycast.ConfigureLabels =
+    [](vtkVolumeMapper* m, vtkVolumeProperty*, vtkImageData* labels, const SegmentTable& table)
+  {
+    auto* mapper = As<lumenRayCastMapper>(m);
+    mapper->SetLabelMap(labels);
+    mapper->SetSegments(labels ? table : SegmentTable());
+  };
   raycast.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
                         const RenderSettings& settings)
   {

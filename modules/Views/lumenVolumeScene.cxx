@@ -21,6 +21,8 @@ struct lumen::VolumeScene::Internals
   vtkNew<vtkVolume> Volume;
   vtkSmartPointer<vtkVolumeMapper> Mapper;
   vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkImageData> Labels;
+  SegmentTable Segments;
   std::string MethodName;
 };
 
@@ -47,6 +49,17 @@ vtkImageData* lumen::VolumeScene::GetImage() const
   return this->Impl->Image;
 }
 
+void lumen::VolumeScene::SetLabels(vtkImageData* labels, const SegmentTable& table)
+{
+  this->Impl->Labels = labels;
+  this->Impl->Segments = labels ? table : SegmentTable();
+}
+
+vtkImageData* lumen::VolumeScene::GetLabels() const
+{
+  return this->Impl->Labels;
+}
+
 double lumen::VolumeScene::DefaultSampleDistance(vtkImageData* image)
 {
   if (!image)
@@ -62,6 +75,11 @@ void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& setti
   const RenderingMethod& method = this->Impl->Registry->Get(settings.Mapper);
   const Preset effective = EffectivePreset(preset, settings);
   RenderingMethodRegistry::Validate(method, effective, settings);
+  if (this->Impl->Labels)
+  {
+    RenderingMethodRegistry::ValidateLabels(
+      method, effective, settings, this->Impl->Labels->GetScalarType() != VTK_UNSIGNED_CHAR);
+  }
   if (!method.Capabilities.DirectionMatrix && this->Impl->Image)
   {
     vtkMatrix3x3* d = this->Impl->Image->GetDirectionMatrix();
@@ -116,6 +134,10 @@ void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& setti
     }
   }
   method.Configure(mapper, property, effective, resolved);
+  if (method.ConfigureLabels)
+  {
+    method.ConfigureLabels(mapper, property, this->Impl->Labels, this->Impl->Segments);
+  }
   mapper->SetInputData(this->Impl->Image);
 
   this->Impl->Mapper = mapper;

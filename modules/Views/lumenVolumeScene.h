@@ -3,6 +3,7 @@
 
 #include "lumenRenderSettings.h"
 #include "lumenRenderingMethodRegistry.h"
+#include "lumenSegmentTable.h"
 
 #include <vtkSmartPointer.h>
 
@@ -36,6 +37,14 @@ public:
   /** The volume to render; the previous one is released. */
   void SetImage(vtkImageData* image);
   vtkImageData* GetImage() const;
+
+  /**
+   * A label map on the image's grid (uint8 or uint16; see lumen::PrepareLabelMap) and its
+   * segments, rendered by methods that take labels; nullptr removes them. Takes effect at the
+   * next Apply, which refuses a method that cannot render them.
+   */
+  void SetLabels(vtkImageData* labels, const SegmentTable& table);
+  vtkImageData* GetLabels() const;
 
   /**
    * Validates the settings against the method (throws lumen::Error on anything it cannot do)
