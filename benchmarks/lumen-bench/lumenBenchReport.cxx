@@ -222,7 +222,8 @@ void lumen::WriteReferenceCSV(const std::string& path, const std::vector<Referen
 }
 
 void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
-  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references)
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
+  const std::vector<LabelRow>& labels)
 {
   std::ofstream md = Open(path);
   md << "# lumen-bench results\n\n"
@@ -290,6 +291,31 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
       }
     }
     md << "\n";
+    bool header = false;
+    for (const auto& l : labels)
+    {
+      if (l.Scene != scene.Name)
+      {
+        continue;
+      }
+      if (!header)
+      {
+        md << "Labels (lumen-raycast, the ground-truth label map; \"same\": every label with the "
+              "preset's function, the same image):\n\n"
+           << "| view | setting | without labels ms | labels, same image ms | max abs change | "
+              "labels, "
+           << l.SegmentsTable << " ms |\n"
+           << "|---|---|---:|---:|---:|---:|\n";
+        header = true;
+      }
+      md << "| " << l.View << " | " << l.Setting << " | " << Fixed(l.WithoutMilliseconds, 1)
+         << " | " << Fixed(l.SameMilliseconds, 1) << " | " << Fixed(l.SameMaxAbsChange, 3) << " | "
+         << Fixed(l.SegmentsMilliseconds, 1) << " |\n";
+    }
+    if (header)
+    {
+      md << "\n";
+    }
   }
   Close(md, path);
 }

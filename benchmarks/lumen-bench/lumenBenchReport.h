@@ -29,6 +29,18 @@ struct ReferenceRow
   ImageMetrics Change;
 };
 
+/** Render cost with labels against without, on one scene and view at one setting. */
+struct LabelRow
+{
+  std::string Scene, View, Setting;
+  double SampleDistance = 0.0;
+  double WithoutMilliseconds = 0.0;  // no labels
+  double SameMilliseconds = 0.0;     // every label with the preset's function: the same image
+  double SegmentsMilliseconds = 0.0; // the shipped segment table
+  std::string SegmentsTable;         // its file name
+  double SameMaxAbsChange = 0.0;     // the same-image render against the one without labels
+};
+
 struct SceneInfo
 {
   std::string Name, Preset, Source;
@@ -69,7 +81,8 @@ void WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows)
 void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>& references);
 /** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
 void WriteResultsMarkdown(const std::string& path, const BenchRun& run,
-  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);
+  const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
+  const std::vector<LabelRow>& labels = {});
 /** pareto-<scene>.png: RMSE against median time, log axes, one colour per mapper. */
 void WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);

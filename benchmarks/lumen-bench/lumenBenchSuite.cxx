@@ -5,15 +5,19 @@
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
 #include "lumenImageMetrics.h"
+#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastMapper.h"
+#include "lumenSegmentTable.h"
 #include "lumenVolumeScene.h"
 
 #include <vtkImageData.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace
 {
@@ -108,6 +112,12 @@ void lumen::BenchSuite::RunScene(const std::string& name)
         this->RenderMapper(scene, preset, mapper, setting);
       }
     }
+    const auto& mappers = this->Options.Mappers;
+    if (name == "phantom" &&
+      std::find(mappers.begin(), mappers.end(), "lumen-raycast") != mappers.end())
+    {
+      this->RenderLabels(scene, preset);
+    }
   }
   catch (const lumen::Error& e)
   {
@@ -169,6 +179,72 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
   }
 }
 
+void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& preset)
+{
+  const std::string tablePath = SegmentTablePath("phantom-vessels");
+  try
+  {
+    const Phantom phantom = MakePhantom();
+    SegmentTable same;
+    for (std::uint16_t id = LabelSoftTissue; id <= LabelAneurysm; ++id)
+    {
+      Segment s;
+      s.Id = id;
+      s.TransferFunction = preset;
+      same.Segments.push_back(s);
+    }
+    const SegmentTable segments = ReadSegmentTableFile(tablePath);
+    const double step = SmallestSpacing(scene.Volume) / 2.0;
+    // Three scenes, each in its own window, rendered in turn per view: a load change on the
+    // machine touches all three alike.
+    VolumeScene plain(this->Registry), withSame(this->Registry), withSegments(this->Registry);
+    VolumeScene* scenes[3] = { &plain, &withSame, &withSegments };
+    const SegmentTable* tables[3] = { nullptr, &same, &segments };
+    std::unique_ptr<BenchWindow> windows[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      scenes[i]->SetImage(scene.Volume);
+      if (tables[i])
+      {
+        scenes[i]->SetLabels(phantom.Labels, *tables[i]);
+      }
+      scenes[i]->Apply(preset, Settings("lumen-raycast", this->Options.Size, step));
+      windows[i] = std::make_unique<BenchWindow>(*scenes[i], this->Options.Size);
+    }
+    for (const auto& view : this->Views)
+    {
+      BenchFrame frames[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        frames[i] = windows[i]->RenderTimed(view, this->Options.Frames);
+      }
+      LabelRow row;
+      row.Scene = scene.Name;
+      row.View = view.Name;
+      row.Setting = "spacing/2";
+      row.SampleDistance = step;
+      row.WithoutMilliseconds = frames[0].MedianMilliseconds;
+      row.SameMilliseconds = frames[1].MedianMilliseconds;
+      row.SegmentsMilliseconds = frames[2].MedianMilliseconds;
+      row.SegmentsTable = vtksys::SystemTools::GetFilenameName(tablePath);
+      row.SameMaxAbsChange = CompareImages(frames[1].Image, frames[0].Image).MaxAbsError;
+      this->Labels.push_back(row);
+      WritePNG(frames[2].Image, this->ImagePath(scene.Name, view.Name, "lumen-raycast-labels"));
+      std::cout << "[" << scene.Name << "/" << view.Name
+                << "] lumen-raycast spacing/2 labels: " << Number(row.WithoutMilliseconds, "%.1f")
+                << " ms without, " << Number(row.SameMilliseconds, "%.1f")
+                << " ms same image (max change " << Number(row.SameMaxAbsChange) << "), "
+                << Number(row.SegmentsMilliseconds, "%.1f") << " ms " << row.SegmentsTable
+                << std::endl;
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    std::cerr << "lumen-bench: " << scene.Name << " labels: " << e.what() << std::endl;
+    this->Failed = true;
+  }
+}
+
 void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& preset,
   const std::string& mapper, const BenchSetting& setting)
 {
@@ -219,7 +295,7 @@ void lumen::BenchSuite::WriteOutputs() const
   const std::string& out = this->Options.OutputDirectory;
   WriteResultsCSV(out + "/results.csv", this->Rows);
   WriteReferenceCSV(out + "/reference.csv", this->References);
-  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References);
+  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References, this->Labels);
   for (const auto& scene : this->Run.Scenes)
   {
     if (!scene.Skipped)

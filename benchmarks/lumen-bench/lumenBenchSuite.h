@@ -37,11 +37,14 @@ public:
   BenchRun Run;
   std::vector<BenchRow> Rows;
   std::vector<ReferenceRow> References;
+  std::vector<LabelRow> Labels;
   /** True once a scene or rendering failed (missing data is a skip, not a failure). */
   bool Failed = false;
 
 private:
   void RenderReferences(const BenchScene& scene, const Preset& preset);
+  /** The phantom with and without its labels (lumen-raycast at spacing/2), interleaved per view. */
+  void RenderLabels(const BenchScene& scene, const Preset& preset);
   void RenderMapper(const BenchScene& scene, const Preset& preset, const std::string& mapper,
     const BenchSetting& setting);
   std::string ImagePath(
