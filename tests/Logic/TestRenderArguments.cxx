@@ -133,3 +133,38 @@ TEST(RenderArguments, LumenExtensions)
   EXPECT_NE(ErrorOf({ "--out", "x.png", "--image-sample-distance", "17" }), "");
   EXPECT_NE(ErrorOf({ "--out", "x.png", "--early-termination", "0.3" }), "");
 }
+
+TEST(RenderArguments, LabelsAndSegments)
+{
+  const auto a = lumen::ParseRenderArguments({ "--out", "x.png", "--input", "ct.nrrd", "--labels",
+    "labels.nrrd", "--segments", "segments.json", "--resample-labels" });
+  EXPECT_EQ(a.Settings.Labels, "labels.nrrd");
+  EXPECT_EQ(a.Settings.Segments, "segments.json");
+  EXPECT_TRUE(a.Settings.ResampleLabels);
+  // The phantom brings its own labels.
+  const auto p = lumen::ParseRenderArguments({ "--out", "x.png", "--segments", "s.json" });
+  EXPECT_EQ(p.Settings.Segments, "s.json");
+  EXPECT_TRUE(p.Settings.Labels.empty());
+  EXPECT_FALSE(p.Settings.ResampleLabels);
+  auto error = [](const std::vector<std::string>& args)
+  {
+    try
+    {
+      lumen::ParseRenderArguments(args);
+    }
+    catch (const lumen::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({ "--out", "x.png", "--labels", "l.nrrd" }).find("--labels: needs --segments"),
+    std::string::npos);
+  EXPECT_NE(error({ "--out", "x.png", "--input", "ct.nrrd", "--segments", "s.json" })
+              .find("--segments: needs --labels"),
+    std::string::npos);
+  EXPECT_NE(
+    error({ "--out", "x.png", "--resample-labels" }).find("--resample-labels"), std::string::npos);
+  EXPECT_NE(
+    error({ "--out", "x.png", "--labels" }).find("--labels: missing value"), std::string::npos);
+}

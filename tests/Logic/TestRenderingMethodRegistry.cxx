@@ -175,3 +175,59 @@ TEST(RenderingMethodRegistry, TheRayCasterTakesEveryInterpolationClassificationA
   s.Blend = lumen::BlendMode::AverageIntensity;
   EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
 }
+
+// Labels reach the methods that render them (lumen-raycast; vtk-gpu for uint8 maps and the
+// composite blend); every other request is an error naming what is missing.
+TEST(RenderingMethodRegistry, LabelsOnlyWhereSupported)
+{
+  lumen::RenderSettings s;
+  s.Segments = "segments.json";
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+  EXPECT_EQ(ErrorOf("vtk-gpu", Composite(), s), "");
+  for (const char* name : { "vtk-fixed", "vtk-smart" })
+  {
+    EXPECT_NE(ErrorOf(name, Composite(), s).find("does not support label maps"), std::string::npos)
+      << name;
+  }
+  s.Blend = lumen::BlendMode::MaximumIntensity;
+  EXPECT_NE(
+    ErrorOf("vtk-gpu", Composite(), s).find("label maps with --blend mip"), std::string::npos);
+  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("label maps with --blend mip"),
+    std::string::npos);
+  s.Blend = lumen::BlendMode::Additive;
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("additive"), std::string::npos);
+  s.Blend.reset();
+  s.ClassificationMode = lumen::Classification::Pre;
+  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("label maps need --classification post"),
+    std::string::npos);
+  s.ClassificationMode.reset();
+  lumen::Preset contour = Composite();
+  contour.IsoContour = lumen::IsoContourSettings{ 100, 0.5, 1.0 };
+  EXPECT_NE(ErrorOf("lumen-raycast", contour, s).find("1D transfer function"), std::string::npos);
+
+  // uint16 label maps: lumen-raycast only.
+  const auto& registry = lumen::BuiltinRenderingMethods();
+  EXPECT_NO_THROW(lumen::RenderingMethodRegistry::ValidateLabels(
+    registry.Get("lumen-raycast"), Composite(), s, true));
+  try
+  {
+    lumen::RenderingMethodRegistry::ValidateLabels(registry.Get("vtk-gpu"), Composite(), s, true);
+    ADD_FAILURE() << "vtk-gpu accepted a uint16 label map";
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("uint16 label maps"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RenderingMethodRegistry, AMethodTakingLabelsNeedsConfigureLabels)
+{
+  lumen::RenderingMethodRegistry registry;
+  lumen::RenderingMethod m = lumen::BuiltinRenderingMethods().Get("lumen-raycast");
+  m.Name = "copy";
+  m.ConfigureLabels = nullptr;
+  EXPECT_THROW(registry.Register(m), lumen::Error);
+  m.Capabilities.LabelBlends.clear();
+  EXPECT_NO_THROW(registry.Register(m));
+}

@@ -1,11 +1,14 @@
 // lumen-render as users drive it: exit status, the one-line error, and the image it writes.
 #include "lumenTestSupport.h"
 
+#include "lumenLabelMap.h"
+
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <fstream>
@@ -148,4 +151,83 @@ TEST(LumenRender, AnUnwritableOutputIsAnErrorNamingIt)
   ExpectOneLineError(
     { "--out", "/nonexistent-dir/x.png", "--size", "32x32", "--mapper", "vtk-fixed" },
     "/nonexistent-dir/x.png");
+}
+
+namespace
+{
+std::string Segments(const std::string& name)
+{
+  return std::string(LUMEN_SOURCE_DIR) + "/resources/segments/" + name + ".json";
+}
+
+std::string OwnFile(const std::string& name)
+{
+  const std::string dir = Out(lumen::test::CurrentTestName());
+  vtksys::SystemTools::MakeDirectory(dir);
+  return dir + "/" + name;
+}
+}
+
+// The phantom with its ground-truth labels and a shipped segment table, for each mapper that
+// renders labels: written, and different from the image without labels.
+TEST(LumenRender, RendersThePhantomsSegments)
+{
+  for (const char* mapper : { "lumen-raycast", "vtk-gpu" })
+  {
+    const std::string with = OwnFile(std::string(mapper) + "-segments.png");
+    const std::string without = OwnFile(std::string(mapper) + "-plain.png");
+    const std::vector<std::string> common = { "--size", "96x96", "--mapper", mapper, "--elevation",
+      "-90", "--zoom", "1.3" };
+    std::vector<std::string> a = common, b = common;
+    a.insert(a.end(), { "--out", with, "--segments", Segments("phantom-vessels") });
+    b.insert(b.end(), { "--out", without });
+    const auto r = lumen::test::RunProgram("lumen-render", a);
+    ASSERT_EQ(r.ExitCode, 0) << mapper << ": " << r.Err;
+    ASSERT_EQ(lumen::test::RunProgram("lumen-render", b).ExitCode, 0) << mapper;
+    vtkNew<vtkPNGReader> ra, rb;
+    ra->SetFileName(with.c_str());
+    ra->Update();
+    rb->SetFileName(without.c_str());
+    rb->Update();
+    EXPECT_GT(lumen::test::MeanAbsoluteDifference(ra->GetOutput(), rb->GetOutput()), 0.005)
+      << mapper;
+  }
+}
+
+TEST(LumenRender, LabelErrorsAreOneLine)
+{
+  ExpectOneLineError({ "--out", OwnFile("x.png"), "--mapper", "vtk-fixed", "--segments",
+                       Segments("phantom-vessels") },
+    "mapper vtk-fixed does not support label maps");
+  ExpectOneLineError({ "--out", OwnFile("x.png"), "--segments", OwnFile("missing.json") },
+    "missing.json: cannot open");
+  {
+    std::ofstream bad(OwnFile("bad.json"));
+    bad << R"({"segments": [{"id": 1, "opacity": 1}]})";
+  }
+  ExpectOneLineError(
+    { "--out", OwnFile("x.png"), "--segments", OwnFile("bad.json") }, "'opacity': unknown key");
+  ExpectOneLineError({ "--out", OwnFile("x.png"), "--labels", OwnFile("none.nrrd"), "--segments",
+                       Segments("phantom-vessels") },
+    "none.nrrd: no such file");
+  // A label map on another grid: an error naming what differs, unless resampling is asked for.
+  auto small = vtkSmartPointer<vtkImageData>::New();
+  small->SetDimensions(16, 16, 10);
+  small->SetSpacing(11.2, 11.2, 25.0);
+  small->SetOrigin(-89.25, -110.65, 412.625);
+  small->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* p = static_cast<unsigned char*>(small->GetScalarPointer());
+  for (vtkIdType i = 0; i < small->GetNumberOfPoints(); ++i)
+  {
+    p[i] = static_cast<unsigned char>(i % 5);
+  }
+  const std::string coarse = OwnFile("coarse.mha");
+  lumen::WriteLabelMap(small, coarse);
+  ExpectOneLineError(
+    { "--out", OwnFile("x.png"), "--labels", coarse, "--segments", Segments("phantom-vessels") },
+    "dimensions 16x16x10 vs the image's 256x256x200");
+  const auto r = lumen::test::RunProgram("lumen-render",
+    { "--out", OwnFile("resampled.png"), "--size", "64x64", "--labels", coarse, "--segments",
+      Segments("phantom-vessels"), "--resample-labels" });
+  EXPECT_EQ(r.ExitCode, 0) << r.Err;
 }

@@ -1,0 +1,352 @@
+// Rendering with segments: each sample classified by the transfer functions of the labels around
+// it (lumenLabelField.h), through lumenRayCastMapper::RenderToImage (no display).
+#include "lumenRayCastTestScene.h"
+#include "lumenTestSupport.h"
+
+#include "lumenEmptySpaceMap.h"
+#include "lumenLabelField.h"
+#include "lumenSegmentTable.h"
+#include "lumenVolumePropertyBuilder.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <cmath>
+#include <cstdint>
+
+namespace
+{
+using lumen::test::Vec3;
+
+constexpr int N = 32;
+
+// Values vary smoothly (a ramp with a bump), so that gradients, shading and interpolation matter.
+vtkSmartPointer<vtkImageData> RampVolume()
+{
+  return lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_SHORT,
+    [](int i, int j, int k)
+    { return 100.0 + 4.0 * i + 2.0 * j + k + 30.0 * std::sin(0.4 * i) * std::cos(0.3 * k); });
+}
+
+double Distance(double i, double j, double k, const Vec3& c)
+{
+  return std::sqrt((i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]));
+}
+
+// Two touching balls: label 1 around (11, 16, 15), label 2 around (20, 15.5, 16.5), each voxel
+// with the label of the nearer centre when within 7 voxels of it; `other` replaces label 2.
+vtkSmartPointer<vtkImageData> TwoBalls(int other = 2)
+{
+  const Vec3 a{ { 11.0, 16.0, 15.0 } }, b{ { 20.0, 15.5, 16.5 } };
+  return lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_UNSIGNED_CHAR,
+    [&](int i, int j, int k)
+    {
+      const double da = Distance(i, j, k, a), db = Distance(i, j, k, b);
+      if (std::min(da, db) > 7.0)
+      {
+        return 0.0;
+      }
+      return da <= db ? 1.0 : static_cast<double>(other);
+    });
+}
+
+lumen::Preset RampPreset(double maximumOpacity, bool shade)
+{
+  lumen::Preset p;
+  p.Name = "test";
+  p.Color = { { 100, 0.2, 0.4, 0.9 }, { 250, 0.9, 0.5, 0.1 } };
+  p.Opacity = { { 100, 0.0 }, { 250, maximumOpacity } };
+  p.Shade = shade;
+  p.InterpolationMode = lumen::Interpolation::Linear;
+  return p;
+}
+
+lumen::Preset Transparent()
+{
+  lumen::Preset p = RampPreset(0.0, false);
+  p.Opacity = { { 0, 0.0 }, { 1000, 0.0 } };
+  return p;
+}
+
+lumen::Segment MakeSegment(std::uint16_t id, const lumen::Preset& tf, bool visible = true)
+{
+  lumen::Segment s;
+  s.Id = id;
+  s.Name = "segment " + std::to_string(id);
+  s.Visible = visible;
+  s.TransferFunction = tf;
+  return s;
+}
+
+struct LabelScene : lumen::test::RayCastScene
+{
+  explicit LabelScene(vtkImageData* volume, const lumen::Preset& own)
+    : RayCastScene(volume)
+  {
+    lumen::ApplyPreset(own, this->Property);
+    this->Mapper->SetSampleDistance(0.5);
+    this->LookParallel({ { 15.5, 15.5, 15.5 } }, { { 0.3, -0.4, -1.0 } }, { { 0, 1, 0 } }, 17.0);
+  }
+
+  lumen::test::RGBAImage With(vtkImageData* labels, const lumen::SegmentTable& table)
+  {
+    this->Mapper->SetLabelMap(labels);
+    this->Mapper->SetSegments(table);
+    return this->Render(96, 96);
+  }
+};
+
+double MaxDifference(const lumen::test::RGBAImage& a, const lumen::test::RGBAImage& b)
+{
+  return lumen::test::Compare(a, b).Max;
+}
+}
+
+// "Without that segment's voxels": the segment's voxels neither emit nor absorb; they are what
+// unlabelled voxels are in a volume whose own transfer function is transparent (air). So a scene
+// with segment 2 at zero opacity must equal, bit for bit, the scene whose label map has segment
+// 2's voxels set to 0, the volume's own function being transparent: the boundary of segment 1
+// fades against them exactly as it fades against air.
+TEST(RayCastLabels, ZeroOpacitySegmentEqualsItsVoxelsRemoved)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, Transparent());
+  lumen::SegmentTable table;
+  table.Segments = { MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) };
+  const auto withZero = scene.With(TwoBalls(2), table);
+  const auto removed = scene.With(TwoBalls(0), table);
+  ASSERT_GT(lumen::test::CountCovered(removed, 0.05f), 200); // segment 1 is there
+  EXPECT_EQ(MaxDifference(withZero, removed), 0.0);
+  EXPECT_EQ(lumen::test::CheckPremultiplied(withZero), "");
+
+  // And segment 2 at non-zero opacity does show: the test above can fail.
+  table.Segments[1] = MakeSegment(2, RampPreset(0.6, false));
+  EXPECT_GT(MaxDifference(scene.With(TwoBalls(2), table), removed), 0.1);
+}
+
+// A hidden segment is a segment of zero opacity: the same image, bit for bit.
+TEST(RayCastLabels, HiddenSegmentEqualsZeroOpacity)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.05, false));
+  lumen::SegmentTable zero, hidden;
+  zero.Segments = { MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) };
+  hidden.Segments = { MakeSegment(1, RampPreset(0.6, true)),
+    MakeSegment(2, RampPreset(0.9, true), false) };
+  auto labels = TwoBalls(2);
+  const auto a = scene.With(labels, zero);
+  const auto b = scene.With(labels, hidden);
+  EXPECT_EQ(MaxDifference(a, b), 0.0);
+  for (bool nearest : { true })
+  {
+    scene.Mapper->SetNearestLabels(nearest);
+    EXPECT_EQ(MaxDifference(scene.With(labels, zero), scene.With(labels, hidden)), 0.0);
+  }
+}
+
+// One segment whose transfer function (and shading) equals the volume's: the image without
+// labels, within 1e-4 (the weights of the one-hot interpolation sum to 1 up to rounding).
+TEST(RayCastLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
+{
+  auto volume = RampVolume();
+  for (bool shade : { false, true })
+  {
+    const lumen::Preset own = RampPreset(0.4, shade);
+    LabelScene scene(volume, own);
+    const auto plain = scene.Render(96, 96);
+    lumen::SegmentTable table;
+    table.Segments = { MakeSegment(1, own) };
+    const auto labelled = scene.With(TwoBalls(0), table);
+    ASSERT_GT(lumen::test::CountCovered(plain, 0.05f), 1000);
+    const double d = MaxDifference(plain, labelled);
+    lumen::test::ReportMeasured(std::string("one segment with the volume's function, shade ") +
+        (shade ? "on" : "off") + ", max |diff|",
+      d);
+    EXPECT_LT(d, 1e-4) << "shade " << shade;
+
+    // Removing the labels again gives the path without labels, bit for bit.
+    scene.Mapper->SetLabelMap(nullptr);
+    EXPECT_EQ(MaxDifference(plain, scene.Render(96, 96)), 0.0);
+  }
+}
+
+// Blocks whose labels are all hidden (or transparent) segments are empty space: a hidden
+// segment's voxels cause no per-sample work there.
+TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
+{
+  auto volume = RampVolume();
+  std::vector<float> voxels(static_cast<size_t>(N) * N * N);
+  std::vector<std::uint16_t> labels(voxels.size(), 0);
+  for (size_t i = 0; i < voxels.size(); ++i)
+  {
+    voxels[i] = static_cast<float>(volume->GetPointData()->GetScalars()->GetComponent(i, 0));
+  }
+  // Label 5 fills the first 16 slices, label 0 the others.
+  for (size_t i = 0; i < labels.size() / 2; ++i)
+  {
+    labels[i] = 5;
+  }
+  lumen::VolumeGrid grid;
+  grid.Data = voxels.data();
+  grid.Dims[0] = grid.Dims[1] = grid.Dims[2] = N;
+  grid.Stride[0] = 1;
+  grid.Stride[1] = N;
+  grid.Stride[2] = N * N;
+  vtkNew<vtkVolumeProperty> transparent, opaque;
+  lumen::ApplyPreset(Transparent(), transparent);
+  lumen::ApplyPreset(RampPreset(0.8, false), opaque);
+  const double range[2] = { 0.0, 400.0 };
+  lumen::Classifier own, segment;
+  own.Build(transparent, range, true);
+  segment.Build(opaque, range, true);
+  const lumen::LabelClass classes[2] = { { &own, false, false }, { &segment, false, false } };
+  std::vector<std::uint16_t> classOf(6, 0);
+  lumen::LabelField field;
+  field.Labels = labels.data();
+  field.ClassOf = classOf.data();
+  field.ClassOfSize = classOf.size();
+  field.Classes = classes;
+  field.ClassCount = 2;
+  lumen::EmptySpaceMap map;
+  map.Build(grid, 1);
+  map.BuildLabels(grid, labels.data());
+  auto visibleBlocks = [&]
+  {
+    int count = 0;
+    const int* b = map.GetBlocks();
+    for (int k = 0; k < b[2]; ++k)
+      for (int j = 0; j < b[1]; ++j)
+        for (int i = 0; i < b[0]; ++i)
+          count += map.BlockDistance(i, j, k) == 0;
+    return count;
+  };
+  classOf[5] = 1; // visible segment 5: the blocks holding it are visible
+  map.ClassifyLabelled(field);
+  const int* b = map.GetBlocks();
+  const int blocksWithFive = b[0] * b[1] *
+    ((N / 2 + 1 + lumen::EmptySpaceMap::BlockSize - 1) / lumen::EmptySpaceMap::BlockSize);
+  EXPECT_EQ(visibleBlocks(), blocksWithFive);
+  classOf[5] = lumen::LabelField::Hidden; // hidden: nothing left to see
+  map.ClassifyLabelled(field);
+  EXPECT_EQ(visibleBlocks(), 0);
+  double lo[3], hi[3];
+  EXPECT_FALSE(map.VisibleBounds(lo, hi));
+}
+
+namespace
+{
+// Opacity of a pixel against the analytic ball: the RMS error over the pixels whose rays pass
+// within `band` voxels of the ball's silhouette (where the label boundary decides), and over the
+// whole disk.
+struct BallError
+{
+  double Edge = 0.0;
+  double Disk = 0.0;
+};
+
+BallError MeasureBall(const lumen::test::RGBAImage& image, double pixelsPerVoxel, double radius,
+  double alpha, double band)
+{
+  double edge = 0.0, disk = 0.0;
+  int edgeCount = 0, diskCount = 0;
+  for (int j = 0; j < image.Height; ++j)
+  {
+    for (int i = 0; i < image.Width; ++i)
+    {
+      const double x = (i + 0.5 - image.Width / 2.0) / pixelsPerVoxel;
+      const double y = (j + 0.5 - image.Height / 2.0) / pixelsPerVoxel;
+      const double r = std::sqrt(x * x + y * y);
+      if (r > radius + band)
+      {
+        continue;
+      }
+      const double chord = r < radius ? 2.0 * std::sqrt(radius * radius - r * r) : 0.0;
+      const double expected = 1.0 - std::pow(1.0 - alpha, chord);
+      const double e = image.At(i, j)[3] - expected;
+      disk += e * e;
+      ++diskCount;
+      if (std::abs(r - radius) <= band)
+      {
+        edge += e * e;
+        ++edgeCount;
+      }
+    }
+  }
+  return { std::sqrt(edge / edgeCount), std::sqrt(disk / diskCount) };
+}
+}
+
+// Smooth boundaries: a ball label (the voxels whose centres lie within the analytic radius) over
+// a constant volume, its segment of constant opacity α per mm, the volume's own function
+// transparent, viewed along z with 8 pixels per voxel. Each pixel's opacity is compared with the
+// analytic ball's, 1 − (1 − α)^chord. Both lookups share the error of the voxelisation itself
+// (a voxel is in or out by its centre); on top of it the nearest lookup adds the staircase. The
+// smooth lookup's error near the silhouette (within 1.5 voxels of it) must be below 3/4 of the
+// nearest one's (measured: 0.034 against 0.062, a ratio of 0.56; docs/label-maps.md), and
+// smaller over the whole disk too.
+TEST(RayCastLabels, SmoothBoundariesBeatNearestLabelsOnASphere)
+{
+  const Vec3 centre{ { 15.3, 16.1, 15.7 } };
+  const double radius = 9.37, alpha = 0.05;
+  auto volume = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
+    { { 0.0, 0.0, 0.0 } }, VTK_SHORT, [](int, int, int) { return 200.0; });
+  auto ball = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_UNSIGNED_CHAR,
+    [&](int i, int j, int k) { return Distance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
+  LabelScene scene(volume, Transparent());
+  const int size = 256;
+  const double halfHeight = 16.0; // voxels: 8 pixels per voxel
+  scene.LookParallel(centre, { { 0, 0, -1 } }, { { 0, 1, 0 } }, halfHeight);
+  scene.Mapper->SetSampleDistance(0.1);
+  scene.Mapper->SetEarlyRayTerminationOpacity(1.0);
+  lumen::Preset constant = RampPreset(alpha, false);
+  constant.Opacity = { { 0, alpha }, { 1000, alpha } };
+  lumen::SegmentTable table;
+  table.Segments = { MakeSegment(1, constant) };
+  BallError e[2];
+  for (int nearest = 0; nearest < 2; ++nearest)
+  {
+    scene.Mapper->SetNearestLabels(nearest == 1);
+    scene.Mapper->SetLabelMap(ball);
+    scene.Mapper->SetSegments(table);
+    e[nearest] =
+      MeasureBall(scene.Render(size, size), size / (2.0 * halfHeight), radius, alpha, 1.5);
+  }
+  lumen::test::ReportMeasured(
+    "ball, smooth labels, RMS opacity error at the silhouette", e[0].Edge);
+  lumen::test::ReportMeasured(
+    "ball, nearest labels, RMS opacity error at the silhouette", e[1].Edge);
+  lumen::test::ReportMeasured("ball, smooth labels, RMS opacity error over the disk", e[0].Disk);
+  lumen::test::ReportMeasured("ball, nearest labels, RMS opacity error over the disk", e[1].Disk);
+  EXPECT_LT(e[0].Edge, 0.75 * e[1].Edge);
+  EXPECT_LT(e[0].Disk, e[1].Disk);
+}
+
+// Labels the ray caster cannot render are errors, not fallbacks: the image stays empty.
+TEST(RayCastLabels, UnsupportedCombinationsRenderNothing)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.4, false));
+  lumen::SegmentTable table;
+  table.Segments = { MakeSegment(1, RampPreset(0.6, false)) };
+  scene.Mapper->SetLabelMap(TwoBalls());
+  scene.Mapper->SetSegments(table);
+  ASSERT_GT(lumen::test::CountCovered(scene.Render(48, 48)), 100);
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
+  scene.Mapper->SetBlendModeToComposite();
+  scene.Mapper->SetCubicInterpolation(true);
+  EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
+  scene.Mapper->SetCubicInterpolation(false);
+  auto small = lumen::test::MakeVolume({ { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } },
+    { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR, [](int, int, int) { return 1.0; });
+  scene.Mapper->SetLabelMap(small);
+  EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
+  vtkObject::GlobalWarningDisplayOn();
+}
