@@ -67,6 +67,19 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
+# Label maps: the segment table and label files (no display), and rendering with segments
+# through the ray caster's RenderToImage and against vtk-gpu's label maps (a display).
+lumen_add_test_executable(lumenLabelMapTests SOURCES
+  LabelMap/TestSegmentTable.cxx
+  LabelMap/TestLabelMapFile.cxx
+  LINK lumen::LabelMap)
+lumen_add_test_executable(lumenLabelRenderingTests SOURCES
+  Rendering/lumenRayCastTestScene.cxx
+  Rendering/TestRayCastLabels.cxx
+  LabelMap/TestGPULabelMap.cxx
+  LINK lumen::Rendering lumen::LabelMap
+  PROPERTIES TIMEOUT 300 ${gl_test_environment})
+
 # Image metrics and the benchmark's plot writer (OpenCV inside lumen::Imaging); no display needed.
 lumen_add_test_executable(lumenImagingTests SOURCES
   Imaging/TestImageMetrics.cxx
