@@ -83,11 +83,7 @@ lumen::Components ComponentsOf(vtkImageData* labels, lumen::Connectivity connect
 vtkSmartPointer<vtkImageData> KeepRanks(vtkImageData* labels, const lumen::Components& c,
   std::size_t ranks, int outputLabel, const std::string& what)
 {
-  if (outputLabel < 1 || outputLabel > 255)
-  {
-    throw lumen::Error(
-      what + ": output label " + std::to_string(outputLabel) + " is not in [1, 255]");
-  }
+  lumen::RequireLabel(outputLabel, 255, what + ": output label");
   std::vector<std::uint8_t> mask(c.Labels.size());
   for (std::size_t i = 0; i < mask.size(); ++i)
     mask[i] =

@@ -115,15 +115,6 @@ void lumen::Morphology(std::vector<std::uint8_t>& mask, const VoxelGrid& grid,
 
 namespace
 {
-void CheckOutputLabel(int outputLabel, const std::string& what)
-{
-  if (outputLabel < 1 || outputLabel > 255)
-  {
-    throw lumen::Error(
-      what + ": output label " + std::to_string(outputLabel) + " is not in [1, 255]");
-  }
-}
-
 vtkSmartPointer<vtkImageData> Labelled(
   vtkImageData* reference, std::vector<std::uint8_t>& mask, int outputLabel)
 {
@@ -154,7 +145,7 @@ vtkSmartPointer<vtkImageData> lumen::Morphology(vtkImageData* labels, Morphology
   const ImagingProgress& progress)
 {
   const std::string what = Name(operation);
-  CheckOutputLabel(outputLabel, what);
+  RequireLabel(outputLabel, 255, what + ": output label");
   const VoxelGrid grid = GridOf(labels, what);
   std::vector<std::uint8_t> mask = MaskOf(labels, label, what);
   Morphology(mask, grid, operation, element, radius, ProgressStage(progress, what));
@@ -215,7 +206,7 @@ void lumen::FillHoles(
 vtkSmartPointer<vtkImageData> lumen::FillHoles(
   vtkImageData* labels, int label, int outputLabel, const ImagingProgress& progress)
 {
-  CheckOutputLabel(outputLabel, "fill holes");
+  RequireLabel(outputLabel, 255, "fill holes: output label");
   const VoxelGrid grid = GridOf(labels, "fill holes");
   std::vector<std::uint8_t> mask = MaskOf(labels, label, "fill holes");
   FillHoles(mask, grid, ProgressStage(progress, "fill holes"));

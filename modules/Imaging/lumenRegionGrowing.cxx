@@ -83,10 +83,7 @@ lumen::RegionGrowingResult lumen::GrowRegion(
   {
     throw Error("region growing: no seed point");
   }
-  if (p.Label < 1 || p.Label > 255)
-  {
-    throw Error("region growing: label " + std::to_string(p.Label) + " is not in [1, 255]");
-  }
+  RequireLabel(p.Label, 255, "region growing: label");
   const VoxelGrid grid = GridOf(image, "region growing");
   const std::vector<float> values = ScalarsAsFloat(image, "region growing");
   std::vector<std::size_t> seeds;

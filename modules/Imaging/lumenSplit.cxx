@@ -52,10 +52,7 @@ vtkSmartPointer<vtkImageData> lumen::SplitBySeeds(vtkImageData* image, vtkImageD
   std::vector<std::pair<std::size_t, int>> seeds;
   for (const auto& s : p.Seeds)
   {
-    if (s.Label < 1 || s.Label > 65535)
-    {
-      throw Error("split: seed label " + std::to_string(s.Label) + " is not in [1, 65535]");
-    }
+    RequireLabel(s.Label, 65535, "split: seed label");
     const auto ijk = SeedIndex(image, s);
     const std::size_t at = grid.Index(ijk[0], ijk[1], ijk[2]);
     if (!mask[at])

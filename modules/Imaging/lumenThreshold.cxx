@@ -9,21 +9,10 @@
 #include <cmath>
 #include <sstream>
 
-namespace
-{
-void CheckLabel(int label)
-{
-  if (label < 1 || label > 255)
-  {
-    throw lumen::Error("threshold: label " + std::to_string(label) + " is not in [1, 255]");
-  }
-}
-}
-
 vtkSmartPointer<vtkImageData> lumen::Threshold(
   vtkImageData* image, double lower, double upper, int label, const ImagingProgress& progress)
 {
-  CheckLabel(label);
+  RequireLabel(label, 255, "threshold: label");
   if (std::isnan(lower) || std::isnan(upper) || lower > upper)
   {
     std::ostringstream s;

@@ -91,6 +91,15 @@ std::vector<std::uint8_t> lumen::MaskOf(vtkImageData* labels, int label, const s
   return mask;
 }
 
+void lumen::RequireLabel(int label, int highest, const std::string& what)
+{
+  if (label < 1 || label > highest)
+  {
+    throw Error(
+      what + " " + std::to_string(label) + " is not in [1, " + std::to_string(highest) + "]");
+  }
+}
+
 void lumen::RequireSameGrid(vtkImageData* a, vtkImageData* b, const std::string& what)
 {
   const VoxelGrid ga = GridOf(a, what);

@@ -58,6 +58,9 @@ std::vector<float> ScalarsAsFloat(vtkImageData* image, const std::string& what);
  */
 std::vector<std::uint8_t> MaskOf(vtkImageData* labels, int label, const std::string& what);
 
+/** Throws lumen::Error ("<what> <label> is not in [1, <highest>]") for a label out of range. */
+void RequireLabel(int label, int highest, const std::string& what);
+
 /** Throws lumen::Error unless `b` has the dimensions of `a` (and spacing within 1e-6 mm). */
 void RequireSameGrid(vtkImageData* a, vtkImageData* b, const std::string& what);
 

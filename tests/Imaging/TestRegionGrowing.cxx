@@ -50,16 +50,22 @@ std::vector<std::uint8_t> Expected(const std::function<bool(int, int, int)>& ins
         m.push_back(inside(i, j, k));
   return m;
 }
+
+// The scene's cubes at [50, 150] from one seed.
+lumen::RegionGrowingParameters SceneRange(const lumen::SeedPoint& seed)
+{
+  lumen::RegionGrowingParameters p;
+  p.Seeds = { seed };
+  p.Lower = 50;
+  p.Upper = 150;
+  return p;
+}
 }
 
 TEST(RegionGrowing, SixConnectedStopsAtCorners)
 {
   auto image = MakeVolume({ { 20, 20, 20 } }, { { 1, 1, 1 } }, VTK_SHORT, Scene);
-  lumen::RegionGrowingParameters p;
-  p.Seeds = { Index(5, 5, 5) };
-  p.Lower = 50;
-  p.Upper = 150;
-  const auto r = lumen::GrowRegion(image, p);
+  const auto r = lumen::GrowRegion(image, SceneRange(Index(5, 5, 5)));
   EXPECT_EQ(
     Foreground(r.Labels), Expected([](int i, int j, int k) { return InBox(i, j, k, 2, 8); }));
   EXPECT_EQ(r.Voxels, 343u);
@@ -68,10 +74,7 @@ TEST(RegionGrowing, SixConnectedStopsAtCorners)
 TEST(RegionGrowing, TwentySixConnectedCrossesCorners)
 {
   auto image = MakeVolume({ { 20, 20, 20 } }, { { 1, 1, 1 } }, VTK_SHORT, Scene);
-  lumen::RegionGrowingParameters p;
-  p.Seeds = { Index(5, 5, 5) };
-  p.Lower = 50;
-  p.Upper = 150;
+  auto p = SceneRange(Index(5, 5, 5));
   p.Neighbours = lumen::Connectivity::Full26;
   const auto r = lumen::GrowRegion(image, p);
   EXPECT_EQ(Foreground(r.Labels), Expected([](int i, int j, int k) { return Scene(i, j, k) > 0; }));
@@ -102,11 +105,7 @@ TEST(RegionGrowing, WorldSeedsMapThroughOriginSpacingAndDirection)
   lumen::SeedPoint world;
   world.World = true;
   world.Position = { { 10 - 15 * 0.8, -20 + 14 * 0.5, 30 + 13 * 2.0 } };
-  lumen::RegionGrowingParameters p;
-  p.Seeds = { world };
-  p.Lower = 50;
-  p.Upper = 150;
-  const auto r = lumen::GrowRegion(image, p);
+  const auto r = lumen::GrowRegion(image, SceneRange(world));
   EXPECT_EQ(
     Foreground(r.Labels), Expected([](int i, int j, int k) { return InBox(i, j, k, 12, 17); }));
   EXPECT_EQ(lumen::SeedIndex(image, world), (std::array<int, 3>{ { 14, 15, 13 } }));
