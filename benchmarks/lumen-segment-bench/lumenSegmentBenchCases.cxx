@@ -6,6 +6,8 @@
 #include "lumenPhantom.h"
 #include "lumenRegionGrowing.h"
 #include "lumenSegmentationMetrics.h"
+#include "lumenThreshold.h"
+#include "lumenVesselness.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeLoader.h"
 
@@ -87,6 +89,15 @@ std::vector<std::uint8_t> CleanUp(vtkImageData* grown, double closeRadius)
   }
   return Mask(m);
 }
+std::vector<std::uint8_t> PhantomVesselLabels(const lumen::Phantom& phantom)
+{
+  const std::size_t n = static_cast<std::size_t>(phantom.Labels->GetNumberOfPoints());
+  std::vector<std::uint8_t> reference(n);
+  const auto* labels = static_cast<const unsigned char*>(phantom.Labels->GetScalarPointer());
+  for (std::size_t i = 0; i < n; ++i)
+    reference[i] = labels[i] == lumen::LabelVessel || labels[i] == lumen::LabelAneurysm;
+  return reference;
+}
 }
 
 lumen::SegmentBenchCase lumen::PhantomVesselsCase()
@@ -116,11 +127,36 @@ lumen::SegmentBenchCase lumen::PhantomVesselsCase()
   c.Seconds = Since(start);
   c.Pipeline = "grow from the seed over [250, 600] HU, 6-connected; fill holes; keep the largest "
                "component";
-  std::vector<std::uint8_t> reference(c.Grid.Count());
-  const auto* labels = static_cast<const unsigned char*>(phantom.Labels->GetScalarPointer());
-  for (std::size_t i = 0; i < reference.size(); ++i)
-    reference[i] = labels[i] == LabelVessel || labels[i] == LabelAneurysm;
-  c.ReferenceMask = reference;
+  c.ReferenceMask = PhantomVesselLabels(phantom);
+  return c;
+}
+
+lumen::SegmentBenchCase lumen::PhantomVesselnessCase()
+{
+  SegmentBenchCase c;
+  c.Name = "phantom vessels, vesselness";
+  c.Reference = "lumen::MakePhantom() ground-truth labels 3 (vessel) and 4 (aneurysm)";
+  const Phantom phantom = MakePhantom();
+  c.Grid = GridOf(phantom.Image, "phantom");
+  c.ReferenceMask = PhantomVesselLabels(phantom);
+  const auto start = Clock::now();
+  VesselnessParameters p;
+  p.Scales = { 1.5, 2.5, 4.0, 6.0, 8.0 };
+  // c in HU: a fixed value well below the vessels' structureness (about half their contrast
+  // of 320 HU); the automatic c (half the largest, set by the cortical bone at 1100 HU) damps
+  // the vessels (docs/segmentation.md).
+  p.C = 60.0;
+  const auto v = Vesselness(phantom.Image, p);
+  auto inRange = Threshold(phantom.Image, 250, 600);
+  auto tubular = Threshold(v.Response, 0.05, 1.0);
+  auto* a = static_cast<unsigned char*>(inRange->GetScalarPointer());
+  const auto* b = static_cast<const unsigned char*>(tubular->GetScalarPointer());
+  for (std::size_t i = 0; i < c.Grid.Count(); ++i)
+    a[i] = a[i] && b[i];
+  c.Segmentation = CleanUp(inRange, 0.0);
+  c.Seconds = Since(start);
+  c.Pipeline = "vesselness (σ = 1.5, 2.5, 4, 6, 8 mm; α = β = 0.5; c = 60 HU) above 0.05 and "
+               "[250, 600] HU; fill holes; keep the largest component";
   return c;
 }
 

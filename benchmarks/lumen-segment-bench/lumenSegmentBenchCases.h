@@ -25,6 +25,12 @@ struct SegmentBenchCase
 /** The phantom's vessels (labels 3 and 4) from its HU image. */
 SegmentBenchCase PhantomVesselsCase();
 
+/**
+ * The phantom's vessels again, without seeds: vesselness, its response thresholded within the
+ * vessels' HU range, the largest component.
+ */
+SegmentBenchCase PhantomVesselnessCase();
+
 /** The vmtk aorta (level set < 0) from aorta.mha, extracted from the archive into `work`. */
 SegmentBenchCase VmtkAortaCase(const std::string& dataDirectory, const std::string& work);
 

@@ -16,12 +16,13 @@
 namespace
 {
 const char* Usage =
-  "usage: lumen-segment-bench --out DIR [--data-dir DIR] [--case phantom|aorta|totalseg]\n"
+  "usage: lumen-segment-bench --out DIR [--data-dir DIR] [--case "
+  "phantom|vesselness|aorta|totalseg]\n"
   "  Runs the vessel segmentation pipelines of docs/segmentation.md and scores each against its\n"
   "  reference: Dice, mean symmetric surface distance and Hausdorff distance in mm.\n"
   "  --out DIR       where archives are extracted and results.md / results.csv are written\n"
   "  --data-dir DIR  the third-party data folder (default: the build's LUMEN_DATA_DIR)\n"
-  "  --case NAME     one case only (default: all three)\n";
+  "  --case NAME     one case only (default: all four)\n";
 }
 
 int main(int argc, char* argv[])
@@ -53,10 +54,11 @@ int main(int argc, char* argv[])
     std::cerr << "lumen-segment-bench: --out is required\n";
     return 2;
   }
-  if (!only.empty() && only != "phantom" && only != "aorta" && only != "totalseg")
+  if (!only.empty() && only != "phantom" && only != "vesselness" && only != "aorta" &&
+    only != "totalseg")
   {
     std::cerr << "lumen-segment-bench: --case: '" << only
-              << "' is not phantom, aorta or totalseg\n";
+              << "' is not phantom, vesselness, aorta or totalseg\n";
     return 2;
   }
   try
@@ -64,6 +66,7 @@ int main(int argc, char* argv[])
     std::filesystem::create_directories(out);
     std::vector<std::pair<std::string, std::function<lumen::SegmentBenchCase()>>> cases = {
       { "phantom", [] { return lumen::PhantomVesselsCase(); } },
+      { "vesselness", [] { return lumen::PhantomVesselnessCase(); } },
       { "aorta", [&] { return lumen::VmtkAortaCase(data, out); } },
       { "totalseg", [&] { return lumen::TotalSegAortaCase(data, out); } },
     };
