@@ -8,6 +8,33 @@
 #include <algorithm>
 #include <limits>
 
+template <typename Visit>
+void lumen::EmptySpaceMap::ForEachBlock(const VolumeGrid& grid, Visit&& visit) const
+{
+  const int apron = this->Apron;
+  vtkSMPTools::For(0, this->Blocks[2],
+    [&](vtkIdType kb0, vtkIdType kb1)
+    {
+      for (vtkIdType kb = kb0; kb < kb1; ++kb)
+      {
+        for (int jb = 0; jb < this->Blocks[1]; ++jb)
+        {
+          for (int ib = 0; ib < this->Blocks[0]; ++ib)
+          {
+            const int b[3] = { ib, jb, static_cast<int>(kb) };
+            int lo[3], hi[3];
+            for (int a = 0; a < 3; ++a)
+            {
+              lo[a] = std::max(b[a] * BlockSize - apron, 0);
+              hi[a] = std::min(b[a] * BlockSize - apron + BlockSize + 2 * apron, grid.Dims[a] - 1);
+            }
+            visit((kb * this->Blocks[1] + jb) * this->Blocks[0] + ib, lo, hi);
+          }
+        }
+      }
+    });
+}
+
 void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
 {
   this->Apron = apron;
@@ -20,48 +47,33 @@ void lumen::EmptySpaceMap::Build(const VolumeGrid& grid, int apron)
   this->Min.assign(count, std::numeric_limits<float>::max());
   this->Max.assign(count, std::numeric_limits<float>::lowest());
   this->Visible.assign(count, 1);
-  vtkSMPTools::For(0, this->Blocks[2],
-    [&](vtkIdType kb0, vtkIdType kb1)
+  this->ForEachBlock(grid,
+    [&](size_t index, const int lo[3], const int hi[3])
     {
-      for (vtkIdType kb = kb0; kb < kb1; ++kb)
+      float mn = std::numeric_limits<float>::max();
+      float mx = std::numeric_limits<float>::lowest();
+      for (int k = lo[2]; k <= hi[2]; ++k)
       {
-        for (int jb = 0; jb < this->Blocks[1]; ++jb)
+        for (int j = lo[1]; j <= hi[1]; ++j)
         {
-          for (int ib = 0; ib < this->Blocks[0]; ++ib)
+          const float* row = grid.Data + j * grid.Stride[1] + k * grid.Stride[2];
+          for (int i = lo[0]; i <= hi[0]; ++i)
           {
-            const int lo[3] = { ib * BlockSize - apron, jb * BlockSize - apron,
-              static_cast<int>(kb) * BlockSize - apron };
-            float mn = std::numeric_limits<float>::max();
-            float mx = std::numeric_limits<float>::lowest();
-            for (int k = std::max(lo[2], 0);
-                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1); ++k)
-            {
-              for (int j = std::max(lo[1], 0);
-                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1); ++j)
-              {
-                const float* row = grid.Data + j * grid.Stride[1] + k * grid.Stride[2];
-                for (int i = std::max(lo[0], 0);
-                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1); ++i)
-                {
-                  mn = std::min(mn, row[i]);
-                  mx = std::max(mx, row[i]);
-                }
-              }
-            }
-            if (apron >= 3)
-            {
-              // Catmull-Rom leaves its stencil's range by up to the weight of its negative
-              // lobes, (1.25³ − 1)/2 of the range in 3D.
-              const float overshoot = 0.4765625f * (mx - mn);
-              mn -= overshoot;
-              mx += overshoot;
-            }
-            const size_t index = (kb * this->Blocks[1] + jb) * this->Blocks[0] + ib;
-            this->Min[index] = mn;
-            this->Max[index] = mx;
+            mn = std::min(mn, row[i]);
+            mx = std::max(mx, row[i]);
           }
         }
       }
+      if (apron >= 3)
+      {
+        // Catmull-Rom leaves its stencil's range by up to the weight of its negative
+        // lobes, (1.25³ − 1)/2 of the range in 3D.
+        const float overshoot = 0.4765625f * (mx - mn);
+        mn -= overshoot;
+        mx += overshoot;
+      }
+      this->Min[index] = mn;
+      this->Max[index] = mx;
     });
   this->UpdateSummaries();
 }
@@ -77,42 +89,26 @@ void lumen::EmptySpaceMap::Classify(const Classifier& classifier)
 
 void lumen::EmptySpaceMap::BuildLabels(const VolumeGrid& grid, const std::uint16_t* labels)
 {
-  const int apron = this->Apron;
   const size_t count = this->Visible.size();
   std::vector<std::vector<std::uint16_t>> perBlock(count);
-  vtkSMPTools::For(0, this->Blocks[2],
-    [&](vtkIdType kb0, vtkIdType kb1)
+  this->ForEachBlock(grid,
+    [&](size_t index, const int lo[3], const int hi[3])
     {
-      for (vtkIdType kb = kb0; kb < kb1; ++kb)
+      std::vector<std::uint16_t>& found = perBlock[index];
+      int last = -1;
+      for (int k = lo[2]; k <= hi[2]; ++k)
       {
-        for (int jb = 0; jb < this->Blocks[1]; ++jb)
+        for (int j = lo[1]; j <= hi[1]; ++j)
         {
-          for (int ib = 0; ib < this->Blocks[0]; ++ib)
+          const std::uint16_t* row = labels + j * grid.Stride[1] + k * grid.Stride[2];
+          for (int i = lo[0]; i <= hi[0]; ++i)
           {
-            const int lo[3] = { ib * BlockSize - apron, jb * BlockSize - apron,
-              static_cast<int>(kb) * BlockSize - apron };
-            std::vector<std::uint16_t>& found =
-              perBlock[(kb * this->Blocks[1] + jb) * this->Blocks[0] + ib];
-            int last = -1;
-            for (int k = std::max(lo[2], 0);
-                 k <= std::min(lo[2] + BlockSize + 2 * apron, grid.Dims[2] - 1); ++k)
+            if (row[i] != last)
             {
-              for (int j = std::max(lo[1], 0);
-                   j <= std::min(lo[1] + BlockSize + 2 * apron, grid.Dims[1] - 1); ++j)
+              last = row[i];
+              if (std::find(found.begin(), found.end(), row[i]) == found.end())
               {
-                const std::uint16_t* row = labels + j * grid.Stride[1] + k * grid.Stride[2];
-                for (int i = std::max(lo[0], 0);
-                     i <= std::min(lo[0] + BlockSize + 2 * apron, grid.Dims[0] - 1); ++i)
-                {
-                  if (row[i] != last)
-                  {
-                    last = row[i];
-                    if (std::find(found.begin(), found.end(), row[i]) == found.end())
-                    {
-                      found.push_back(row[i]);
-                    }
-                  }
-                }
+                found.push_back(row[i]);
               }
             }
           }

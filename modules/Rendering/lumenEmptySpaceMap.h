@@ -95,6 +95,12 @@ public:
 
 private:
   void UpdateSummaries();
+  /**
+   * Calls visit(block index, lo, hi) for every block, in parallel over z, with the inclusive
+   * voxel ranges of the block and its apron clamped to the grid.
+   */
+  template <typename Visit>
+  void ForEachBlock(const VolumeGrid& grid, Visit&& visit) const;
 
   int Apron = -1;
   int Dims[3] = { 0, 0, 0 };

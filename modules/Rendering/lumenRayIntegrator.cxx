@@ -378,6 +378,18 @@ struct RayWalker
     return alpha > Real(0);
   }
 
+  // The trilinear cell around p: its first voxel and p's fractions in it, clamped to the grid.
+  void Cell(const Real p[3], int base[3], Real f[3]) const
+  {
+    const auto& grid = *this->S.Grid;
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(grid.Dims[a] - 1));
+      base[a] = std::min(static_cast<int>(x), std::max(grid.Dims[a] - 2, 0));
+      f[a] = x - static_cast<Real>(base[a]);
+    }
+  }
+
   // The label field's classification (lumenLabelField.h): the classes of the eight voxels around
   // p weighted by their trilinear weights (or the nearest voxel's class), each classifying the
   // interpolated value with its own tables. Premultiplied, as Classify.
@@ -411,12 +423,7 @@ struct RayWalker
     {
       int base[3];
       Real f[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        const Real x = std::clamp(p[a], Real(0), static_cast<Real>(grid.Dims[a] - 1));
-        base[a] = std::min(static_cast<int>(x), std::max(grid.Dims[a] - 2, 0));
-        f[a] = x - static_cast<Real>(base[a]);
-      }
+      this->Cell(p, base, f);
       const vtkIdType origin =
         base[0] * grid.Stride[0] + base[1] * grid.Stride[1] + base[2] * grid.Stride[2];
       for (int corner = 0; corner < 8; ++corner)
@@ -519,12 +526,7 @@ struct RayWalker
     const auto& tables = *this->S.Tables;
     int base[3];
     Real f[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(grid.Dims[a] - 1));
-      base[a] = std::min(static_cast<int>(x), std::max(grid.Dims[a] - 2, 0));
-      f[a] = x - static_cast<Real>(base[a]);
-    }
+    this->Cell(p, base, f);
     Real sum[4] = { 0, 0, 0, 0 };
     for (int corner = 0; corner < 8; ++corner)
     {
