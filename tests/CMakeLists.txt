@@ -90,6 +90,7 @@ lumen_add_test_executable(lumenImagingTests SOURCES
 # synthetic volumes made by the tests, and the lumen-segment command; no display needed.
 lumen_add_test_executable(lumenSegmentationTests SOURCES
   Imaging/lumenSyntheticVolumes.cxx
+  Imaging/TestGaussianDerivatives.cxx
   Imaging/TestThreshold.cxx
   Imaging/TestRegionGrowing.cxx
   Imaging/TestVesselness.cxx

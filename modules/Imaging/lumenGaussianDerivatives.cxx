@@ -6,7 +6,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -32,6 +34,11 @@ std::vector<double> lumen::GaussianKernel(double sigmaVoxels, int order)
   if (!(sigmaVoxels > 0.0) || order < 0 || order > 2)
   {
     throw Error("Gaussian kernel: sigma must be positive and the order 0, 1 or 2");
+  }
+  if (sigmaVoxels > 1000.0)
+  {
+    throw Error("Gaussian kernel: a scale of " + std::to_string(sigmaVoxels) +
+      " voxels is too large (at most 1000)");
   }
   const int r = std::max(1, static_cast<int>(std::ceil(4.0 * sigmaVoxels)));
   std::vector<double> w(2 * r + 1);

@@ -14,7 +14,8 @@ namespace lumen
  * of its first or second derivative (order 1, 2), over [-r, r] with r = ceil(4 sigma), r >= 1.
  * The weights are corrected so that the discrete filter is exact on polynomials: order 0 sums
  * to 1; order 1 gives 1 on f(t) = t; order 2 sums to 0 and gives 1 on f(t) = t²/2. Derivatives
- * are per voxel; divide by spacing^order for per mm.
+ * are per voxel; divide by spacing^order for per mm. Throws lumen::Error for sigma <= 0 or above
+ * 1000 voxels.
  */
 std::vector<double> GaussianKernel(double sigmaVoxels, int order);
 

@@ -6,6 +6,7 @@
 
 #include <vtkImageData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -51,7 +52,9 @@ void Dilate(std::vector<std::uint8_t>& mask, const lumen::VoxelGrid& grid,
   {
     std::array<int, 3> w;
     for (int a = 0; a < 3; ++a)
-      w[a] = static_cast<int>(std::floor(radius / grid.Spacing[a] + 1e-9));
+      // Wider than the image changes nothing: clamped, so that a huge radius cannot overflow.
+      w[a] = static_cast<int>(
+        std::min<double>(grid.Dimensions[a], std::floor(radius / grid.Spacing[a] + 1e-9)));
     BoxDilate(mask, grid, w, stage);
     return;
   }

@@ -102,6 +102,68 @@ TEST(LumenSegmentCommand, GrowThenDilateThenComponents)
   EXPECT_NE(r.Out.find("in 1 components"), std::string::npos) << r.Out;
 }
 
+TEST(LumenSegmentCommand, VesselnessSplitAndIslands)
+{
+  const std::string dir = Folder();
+  // A bright tube (radius 2 mm) along k at 0.5 mm spacing: the vesselness is high on its axis
+  // and nothing far from it.
+  const std::string alone = dir + "/tube.mha";
+  auto tube = [](int i, int j, int)
+  {
+    const double x = (i - 10) * 0.5, y = (j - 16) * 0.5;
+    return x * x + y * y <= 4.0 ? 300.0 : 0.0;
+  };
+  lumen::WriteVolumeFile(
+    MakeVolume({ { 32, 32, 8 } }, { { 0.5, 0.5, 0.5 } }, VTK_SHORT, tube), alone);
+  auto r = RunProgram("lumen-segment",
+    { "vesselness", "--input", alone, "--scales", "1,1.5,2", "--c", "50", "--out", dir + "/v.mha",
+      "--scale-out", dir + "/s.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto v = lumen::ReadVolumeFile(dir + "/v.mha");
+  ASSERT_EQ(v->GetScalarType(), VTK_FLOAT);
+  EXPECT_GT(v->GetScalarComponentAsDouble(10, 16, 4, 0), 0.5);
+  EXPECT_LT(v->GetScalarComponentAsDouble(25, 16, 4, 0), 0.01);
+  // sqrt(2) σ nearest the radius 2 mm: σ = 1.5.
+  EXPECT_EQ(lumen::ReadVolumeFile(dir + "/s.mha")->GetScalarComponentAsDouble(10, 16, 4, 0), 1.5);
+  // The tube touching a brighter block: threshold both, then split them by one seed each.
+  const std::string in = dir + "/touching.mha";
+  lumen::WriteVolumeFile(MakeVolume({ { 32, 32, 8 } }, { { 0.5, 0.5, 0.5 } }, VTK_SHORT,
+                           [&](int i, int j, int k) {
+                             return i >= 14 && i <= 24 && j >= 8 && j <= 24 ? 600.0 : tube(i, j, k);
+                           }),
+    in);
+  // Threshold both, then split them by one seed each.
+  r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "100", "--upper", "1000", "--out",
+      dir + "/mask.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  r = RunProgram("lumen-segment",
+    { "split", "--input", in, "--labels", dir + "/mask.mha", "--seed", "9,16,4:1", "--seed-mm",
+      "10,8,2:2", "--out", dir + "/split.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto split = lumen::ReadVolumeFile(dir + "/split.mha");
+  EXPECT_EQ(split->GetScalarComponentAsDouble(8, 16, 4, 0), 1.0);
+  EXPECT_EQ(split->GetScalarComponentAsDouble(13, 16, 4, 0), 1.0);
+  EXPECT_EQ(split->GetScalarComponentAsDouble(14, 16, 4, 0), 2.0);
+  EXPECT_EQ(split->GetScalarComponentAsDouble(24, 24, 7, 0), 2.0);
+  EXPECT_EQ(split->GetScalarComponentAsDouble(0, 0, 0, 0), 0.0);
+  // Islands: the mask is one component of 0.125 mm³ voxels; a minimum volume above its volume
+  // removes it, one below keeps it.
+  const auto mask = Values(lumen::ReadVolumeFile(dir + "/mask.mha"));
+  const double volume = 0.125 * static_cast<double>(std::count(mask.begin(), mask.end(), 1.0));
+  for (const double minimum : { volume - 1, volume + 1 })
+  {
+    r = RunProgram("lumen-segment",
+      { "remove-islands", "--labels", dir + "/mask.mha", "--min-volume", std::to_string(minimum),
+        "--out", dir + "/kept.mha" });
+    ASSERT_EQ(r.ExitCode, 0) << r.Err;
+    const auto kept = Values(lumen::ReadVolumeFile(dir + "/kept.mha"));
+    EXPECT_EQ(std::count(kept.begin(), kept.end(), 1.0),
+      minimum < volume ? std::count(mask.begin(), mask.end(), 1.0) : 0)
+      << minimum;
+  }
+}
+
 TEST(LumenSegmentCommand, BadOptionsAndValuesAreUsageErrors)
 {
   const std::string dir = Folder();
