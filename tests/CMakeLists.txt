@@ -100,7 +100,7 @@ lumen_add_test_executable(lumenSegmentationTests SOURCES
   Imaging/TestSegmentationProgress.cxx
   Imaging/TestSegmentationMetrics.cxx
   Imaging/TestLumenSegmentCommand.cxx
-  LINK lumen::Imaging lumen::IO)
+  LINK lumen::Imaging lumen::IO lumenSyntheticDICOM)
 add_dependencies(lumenSegmentationTests lumen-segment)
 
 # DICOM loading: synthetic series the tests write with GDCM (lumenSyntheticDICOM, also the

@@ -1,5 +1,6 @@
 // lumen-segment: results read back against masks computed here; usage errors exit 2 and other
 // failures 1, each with one line on stderr naming the problem.
+#include "lumenSyntheticDICOM.h"
 #include "lumenSyntheticVolumes.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeFileReader.h"
@@ -161,6 +162,54 @@ TEST(LumenSegmentCommand, VesselnessSplitAndIslands)
     EXPECT_EQ(std::count(kept.begin(), kept.end(), 1.0),
       minimum < volume ? std::count(mask.begin(), mask.end(), 1.0) : 0)
       << minimum;
+  }
+}
+
+TEST(LumenSegmentCommand, DICOMInputAndSeriesChoice)
+{
+  // Two synthetic series in one folder, told apart by --series.
+  const std::string dir = Folder();
+  lumen::test::SyntheticSeries a, b;
+  a.Directory = b.Directory = dir + "/dicom";
+  a.SeriesUID = lumen::test::NewUID();
+  b.SeriesUID = lumen::test::NewUID();
+  a.Prefix = "a";
+  b.Prefix = "b";
+  b.ValueSeed = 3;
+  b.SeriesNumber = 2;
+  lumen::test::WriteSyntheticSeries(a);
+  lumen::test::WriteSyntheticSeries(b);
+  const std::string out = dir + "/mask.mha";
+  auto r = RunProgram("lumen-segment",
+    { "threshold", "--input", a.Directory, "--lower", "-1000", "--upper", "1000", "--out", out });
+  EXPECT_EQ(r.ExitCode, 1) << "two series need --series";
+  EXPECT_EQ(Lines(r.Err), 1) << r.Err;
+  for (const auto* s : { &a, &b })
+  {
+    r = RunProgram("lumen-segment",
+      { "threshold", "--input", a.Directory, "--series", s->SeriesUID, "--lower", "-10000",
+        "--upper", "10000", "--out", out });
+    ASSERT_EQ(r.ExitCode, 0) << r.Err;
+    auto mask = lumen::ReadVolumeFile(out);
+    int dims[3];
+    mask->GetDimensions(dims);
+    ASSERT_EQ(dims[0], s->Columns);
+    ASSERT_EQ(dims[1], s->Rows);
+    ASSERT_EQ(dims[2], 3);
+    EXPECT_DOUBLE_EQ(mask->GetSpacing()[0], s->ColumnSpacing);
+    EXPECT_DOUBLE_EQ(mask->GetSpacing()[2], 2.0);
+    std::size_t inside = 0;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < s->Rows; ++j)
+        for (int i = 0; i < s->Columns; ++i)
+        {
+          const auto v = lumen::test::SyntheticValue(*s, k, i, j);
+          const double expected = (v >= -10000 && v <= 10000) ? 1.0 : 0.0;
+          inside += expected != 0.0;
+          ASSERT_EQ(mask->GetScalarComponentAsDouble(i, j, k, 0), expected)
+            << i << "," << j << "," << k;
+        }
+    EXPECT_GT(inside, 0u);
   }
 }
 
