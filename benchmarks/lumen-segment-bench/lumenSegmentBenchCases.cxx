@@ -89,24 +89,25 @@ std::vector<std::uint8_t> CleanUp(vtkImageData* grown, double closeRadius)
   }
   return Mask(m);
 }
-std::vector<std::uint8_t> PhantomVesselLabels(const lumen::Phantom& phantom)
+// A phantom case: its grid and the reference, the ground-truth vessel and aneurysm labels.
+lumen::SegmentBenchCase PhantomCase(const std::string& name, const lumen::Phantom& phantom)
 {
-  const std::size_t n = static_cast<std::size_t>(phantom.Labels->GetNumberOfPoints());
-  std::vector<std::uint8_t> reference(n);
+  lumen::SegmentBenchCase c;
+  c.Name = name;
+  c.Reference = "lumen::MakePhantom() ground-truth labels 3 (vessel) and 4 (aneurysm)";
+  c.Grid = lumen::GridOf(phantom.Image, "phantom");
+  c.ReferenceMask.resize(c.Grid.Count());
   const auto* labels = static_cast<const unsigned char*>(phantom.Labels->GetScalarPointer());
-  for (std::size_t i = 0; i < n; ++i)
-    reference[i] = labels[i] == lumen::LabelVessel || labels[i] == lumen::LabelAneurysm;
-  return reference;
+  for (std::size_t i = 0; i < c.ReferenceMask.size(); ++i)
+    c.ReferenceMask[i] = labels[i] == lumen::LabelVessel || labels[i] == lumen::LabelAneurysm;
+  return c;
 }
 }
 
 lumen::SegmentBenchCase lumen::PhantomVesselsCase()
 {
-  SegmentBenchCase c;
-  c.Name = "phantom vessels";
-  c.Reference = "lumen::MakePhantom() ground-truth labels 3 (vessel) and 4 (aneurysm)";
   const Phantom phantom = MakePhantom();
-  c.Grid = GridOf(phantom.Image, "phantom");
+  SegmentBenchCase c = PhantomCase("phantom vessels", phantom);
   // The seed: the middle of the aorta's axis (its first segment), as a user would click it.
   const auto& aorta = phantom.Geometry.Vessels.front();
   PhantomParameters defaults;
@@ -127,18 +128,13 @@ lumen::SegmentBenchCase lumen::PhantomVesselsCase()
   c.Seconds = Since(start);
   c.Pipeline = "grow from the seed over [250, 600] HU, 6-connected; fill holes; keep the largest "
                "component";
-  c.ReferenceMask = PhantomVesselLabels(phantom);
   return c;
 }
 
 lumen::SegmentBenchCase lumen::PhantomVesselnessCase()
 {
-  SegmentBenchCase c;
-  c.Name = "phantom vessels, vesselness";
-  c.Reference = "lumen::MakePhantom() ground-truth labels 3 (vessel) and 4 (aneurysm)";
   const Phantom phantom = MakePhantom();
-  c.Grid = GridOf(phantom.Image, "phantom");
-  c.ReferenceMask = PhantomVesselLabels(phantom);
+  SegmentBenchCase c = PhantomCase("phantom vessels, vesselness", phantom);
   const auto start = Clock::now();
   VesselnessParameters p;
   p.Scales = { 1.5, 2.5, 4.0, 6.0, 8.0 };

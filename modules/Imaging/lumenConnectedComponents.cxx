@@ -1,6 +1,7 @@
 #include "lumenConnectedComponents.h"
 
 #include "lumenError.h"
+#include "lumenFloodFill.h"
 
 #include <vtkImageData.h>
 
@@ -27,27 +28,19 @@ lumen::Components lumen::LabelComponents(const std::vector<std::uint8_t>& mask,
     if (!mask[start] || raw[start])
       continue;
     const auto id = static_cast<std::uint32_t>(sizes.size() + 1);
-    std::size_t size = 1;
     raw[start] = id;
     queue.push_back(start);
-    while (!queue.empty())
-    {
-      const std::size_t at = queue.front();
-      queue.pop_front();
-      if ((++visited & 0xFFFF) == 0)
-        stage.Report(static_cast<double>(at) / static_cast<double>(mask.size()));
-      const auto v = VoxelOf(grid, at);
-      ForEachNeighbour(grid, offsets, v[0], v[1], v[2],
+    const std::size_t size = 1 +
+      FloodFill(
+        grid, offsets, queue,
         [&](std::size_t n)
         {
-          if (mask[n] && !raw[n])
-          {
-            raw[n] = id;
-            queue.push_back(n);
-            ++size;
-          }
-        });
-    }
+          if (!mask[n] || raw[n])
+            return false;
+          raw[n] = id;
+          return true;
+        },
+        stage, visited, static_cast<double>(mask.size()));
     sizes.push_back(size);
   }
   // Rank by size, ties by discovery order (= first voxel in point order).

@@ -2,7 +2,7 @@
 
 #include "lumenDistanceTransform.h"
 #include "lumenError.h"
-#include "lumenNeighbourhood.h"
+#include "lumenFloodFill.h"
 
 #include <vtkImageData.h>
 
@@ -182,25 +182,17 @@ void lumen::FillHoles(
       for (int i = 0; i < nx; ++i)
         if (i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1)
           start(i, j, k);
-  const auto offsets = NeighbourOffsets(Connectivity::Faces6);
   std::size_t popped = 0;
-  while (!queue.empty())
-  {
-    const std::size_t at = queue.front();
-    queue.pop_front();
-    if ((++popped & 0xFFFF) == 0)
-      stage.Report(static_cast<double>(popped) / static_cast<double>(mask.size()));
-    const auto v = VoxelOf(grid, at);
-    ForEachNeighbour(grid, offsets, v[0], v[1], v[2],
-      [&](std::size_t n)
-      {
-        if (!mask[n])
-        {
-          mask[n] = 2;
-          queue.push_back(n);
-        }
-      });
-  }
+  FloodFill(
+    grid, NeighbourOffsets(Connectivity::Faces6), queue,
+    [&](std::size_t n)
+    {
+      if (mask[n])
+        return false;
+      mask[n] = 2;
+      return true;
+    },
+    stage, popped, static_cast<double>(mask.size()));
   for (auto& m : mask)
     m = m != 2;
   stage.Report(1.0);

@@ -1,6 +1,7 @@
 #include "lumenRegionGrowing.h"
 
 #include "lumenError.h"
+#include "lumenFloodFill.h"
 
 #include <vtkImageData.h>
 
@@ -27,29 +28,18 @@ std::size_t Flood(const std::vector<float>& values, const lumen::VoxelGrid& grid
       queue.push_back(s);
     }
   }
-  std::size_t reached = queue.size();
   std::size_t popped = 0;
-  const double total = static_cast<double>(grid.Count());
-  while (!queue.empty())
-  {
-    const std::size_t at = queue.front();
-    queue.pop_front();
-    if ((++popped & 0xFFFF) == 0)
-    {
-      stage.Report(static_cast<double>(popped) / total);
-    }
-    const auto v = lumen::VoxelOf(grid, at);
-    lumen::ForEachNeighbour(grid, offsets, v[0], v[1], v[2],
+  const std::size_t reached = queue.size() +
+    lumen::FloodFill(
+      grid, offsets, queue,
       [&](std::size_t n)
       {
-        if (!region[n] && inside(n))
-        {
-          region[n] = 1;
-          queue.push_back(n);
-          ++reached;
-        }
-      });
-  }
+        if (region[n] || !inside(n))
+          return false;
+        region[n] = 1;
+        return true;
+      },
+      stage, popped, static_cast<double>(grid.Count()));
   stage.Report(1.0);
   return reached;
 }
