@@ -138,6 +138,50 @@ TEST(Vesselness, LargestOnTheAxisAtTheScaleOfTheRadius)
   }
 }
 
+TEST(Vesselness, AnyDirectionAndAnisotropicSpacing)
+{
+  // A tube of radius 2 mm through the centre of a 40³ volume at 0.45 × 0.5 × 0.6 mm, along x,
+  // along y, along z and along the diagonal (1, 1, 1), each voxel covered by 3³ samples. The
+  // response on the axis is the same for every direction to within 10 %, and the scale is the
+  // one nearest r / sqrt(2).
+  const std::array<double, 3> spacing{ { 0.45, 0.5, 0.6 } };
+  const double r = 2.0;
+  std::vector<double> onAxis;
+  for (const std::array<double, 3> d : { std::array<double, 3>{ { 1, 0, 0 } },
+         std::array<double, 3>{ { 0, 1, 0 } }, std::array<double, 3>{ { 0, 0, 1 } },
+         std::array<double, 3>{ { 1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0) } } })
+  {
+    auto image = MakeVolume({ { 40, 40, 40 } }, spacing, VTK_FLOAT,
+      [&](int i, int j, int k)
+      {
+        int inside = 0;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            for (int c = 0; c < 3; ++c)
+            {
+              const double p[3] = { (i - 19.5 + (a - 1) / 3.0) * spacing[0],
+                (j - 19.5 + (b - 1) / 3.0) * spacing[1], (k - 19.5 + (c - 1) / 3.0) * spacing[2] };
+              const double along = p[0] * d[0] + p[1] * d[1] + p[2] * d[2];
+              const double q[3] = { p[0] - along * d[0], p[1] - along * d[1], p[2] - along * d[2] };
+              inside += q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= r * r;
+            }
+        return 100.0 * inside / 27.0;
+      });
+    lumen::VesselnessParameters p;
+    p.Scales = { 1.0, 1.4, 2.0 };
+    p.C = 20;
+    const auto v = lumen::Vesselness(image, p);
+    // Voxel (20, 20, 20) lies half a voxel from the centre along each axis: on or beside the axis.
+    onAxis.push_back(At(v.Response, 20, 20, 20));
+    EXPECT_FLOAT_EQ(At(v.Scale, 20, 20, 20), 1.4) << d[0] << "," << d[1] << "," << d[2];
+  }
+  for (double value : onAxis)
+  {
+    EXPECT_GT(value, 0.5);
+    EXPECT_NEAR(value, onAxis[2], 0.1 * onAxis[2]);
+  }
+}
+
 TEST(Vesselness, PlatesAndBlobsRespondLittle)
 {
   lumen::VesselnessParameters p;
