@@ -132,7 +132,7 @@ void lumen::EmptySpaceMap::ClassifyLabelled(const LabelField& field)
     for (std::uint32_t i = this->LabelStart[b]; i < this->LabelStart[b + 1] && !visible; ++i)
     {
       const std::uint16_t label = this->BlockLabels[i];
-      const std::uint16_t c = label < field.ClassOfSize ? field.ClassOf[label] : 0;
+      const std::uint32_t c = label < field.ClassOfSize ? field.ClassOf[label] : 0;
       visible =
         c != LabelField::Hidden && field.Classes[c].Tables->AnyVisible(this->Min[b], this->Max[b]);
     }

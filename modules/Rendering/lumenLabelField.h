@@ -35,7 +35,7 @@ struct LabelClass
  */
 struct LabelField
 {
-  static constexpr std::uint16_t Hidden = 0xFFFF;
+  static constexpr std::uint32_t Hidden = 0xFFFFFFFF;
   enum class Lookup
   {
     Smooth,
@@ -43,8 +43,9 @@ struct LabelField
   };
 
   const std::uint16_t* Labels = nullptr;
-  /** Class of each label id below its size; larger ids are class 0. */
-  const std::uint16_t* ClassOf = nullptr;
+  /** Class of each label id below its size (65535 segments and the volume's: 32 bits); larger
+   * ids are class 0. */
+  const std::uint32_t* ClassOf = nullptr;
   std::size_t ClassOfSize = 0;
   const LabelClass* Classes = nullptr;
   int ClassCount = 0;
@@ -52,10 +53,10 @@ struct LabelField
   /** Whether any class needs the gradient. */
   bool AnyGradient = false;
 
-  std::uint16_t ClassAt(vtkIdType voxel) const
+  std::uint32_t ClassAt(vtkIdType voxel) const
   {
     const std::uint16_t label = this->Labels[voxel];
-    return label < this->ClassOfSize ? this->ClassOf[label] : std::uint16_t(0);
+    return label < this->ClassOfSize ? this->ClassOf[label] : std::uint32_t(0);
   }
 };
 }

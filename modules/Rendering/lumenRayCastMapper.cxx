@@ -111,7 +111,7 @@ struct lumenRayCastMapper::Internals
   unsigned long SegmentTablesVersion = 0;
   vtkMTimeType SegmentTablesRangeTime = 0;
   std::vector<lumen::LabelClass> Classes;
-  std::vector<std::uint16_t> ClassOf;
+  std::vector<std::uint32_t> ClassOf;
   lumen::LabelField Field;
   // Changes whenever the labels or their classes do (the empty-space flags follow it).
   unsigned long LabelState = 0;
@@ -891,7 +891,7 @@ bool lumenRayCastMapper::PrepareLabels(
         impl.ClassOf.resize(static_cast<size_t>(id) + 1, 0);
       }
       impl.ClassOf[id] =
-        segments[i].Visible ? static_cast<std::uint16_t>(i + 1) : lumen::LabelField::Hidden;
+        segments[i].Visible ? static_cast<std::uint32_t>(i + 1) : lumen::LabelField::Hidden;
     }
     impl.SegmentTablesVersion = impl.SegmentsVersion;
     impl.SegmentTablesRangeTime = impl.VoxelTime;

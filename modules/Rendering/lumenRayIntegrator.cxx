@@ -397,7 +397,7 @@ struct RayWalker
   {
     const lumen::LabelField& field = *this->S.Labels;
     const auto& grid = *this->S.Grid;
-    std::uint16_t classes[8];
+    std::uint32_t classes[8];
     Real weights[8];
     int count = 0;
     bool dropped = false;
@@ -410,7 +410,7 @@ struct RayWalker
           std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, grid.Dims[a] - 1);
         at += n * grid.Stride[a];
       }
-      const std::uint16_t c = field.ClassAt(at);
+      const std::uint32_t c = field.ClassAt(at);
       if (c == lumen::LabelField::Hidden)
       {
         return false;
@@ -440,7 +440,7 @@ struct RayWalker
         {
           continue;
         }
-        const std::uint16_t c = field.ClassAt(at);
+        const std::uint32_t c = field.ClassAt(at);
         if (c == lumen::LabelField::Hidden)
         {
           dropped = true;

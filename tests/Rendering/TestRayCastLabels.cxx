@@ -175,6 +175,30 @@ TEST(RayCastLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
   }
 }
 
+// uint16 label maps and ids up to 65535: the same image as the uint8 map with ids 1 and 2, when
+// the segments carry the same functions.
+TEST(RayCastLabels, WideIdsRenderAsNarrowOnes)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.05, false));
+  lumen::SegmentTable narrow, wide;
+  narrow.Segments = { MakeSegment(1, RampPreset(0.6, true)),
+    MakeSegment(2, RampPreset(0.3, false)) };
+  wide.Segments = { MakeSegment(65535, RampPreset(0.6, true)),
+    MakeSegment(300, RampPreset(0.3, false)) };
+  auto small = TwoBalls(2);
+  auto large = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
+    { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_SHORT,
+    [&](int i, int j, int k)
+    {
+      const double v = small->GetScalarComponentAsDouble(i, j, k, 0);
+      return v == 1.0 ? 65535.0 : (v == 2.0 ? 300.0 : 0.0);
+    });
+  const auto a = scene.With(small, narrow);
+  ASSERT_GT(lumen::test::CountCovered(a, 0.05f), 200);
+  EXPECT_EQ(MaxDifference(a, scene.With(large, wide)), 0.0);
+}
+
 // Blocks whose labels are all hidden (or transparent) segments are empty space: a hidden
 // segment's voxels cause no per-sample work there.
 TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
@@ -205,7 +229,7 @@ TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
   own.Build(transparent, range, true);
   segment.Build(opaque, range, true);
   const lumen::LabelClass classes[2] = { { &own, false, false }, { &segment, false, false } };
-  std::vector<std::uint16_t> classOf(6, 0);
+  std::vector<std::uint32_t> classOf(6, 0);
   lumen::LabelField field;
   field.Labels = labels.data();
   field.ClassOf = classOf.data();
