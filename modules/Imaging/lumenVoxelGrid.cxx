@@ -8,6 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkType.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -117,6 +118,27 @@ void lumen::RequireSameGrid(vtkImageData* a, vtkImageData* b, const std::string&
       << " mm against " << ga.Dimensions[0] << "x" << ga.Dimensions[1] << "x" << ga.Dimensions[2]
       << " at " << ga.Spacing[0] << "," << ga.Spacing[1] << "," << ga.Spacing[2] << " mm)";
     throw Error(s.str());
+  }
+  const double* oa = a->GetOrigin();
+  const double* ob = b->GetOrigin();
+  const double tolerance = 1e-3 * std::min({ ga.Spacing[0], ga.Spacing[1], ga.Spacing[2] });
+  for (int i = 0; i < 3; ++i)
+  {
+    if (std::abs(oa[i] - ob[i]) > tolerance)
+    {
+      std::ostringstream s;
+      s << what << ": the origins differ (" << ob[0] << "," << ob[1] << "," << ob[2]
+        << " mm against " << oa[0] << "," << oa[1] << "," << oa[2] << " mm)";
+      throw Error(s.str());
+    }
+  }
+  for (int e = 0; e < 9; ++e)
+  {
+    if (std::abs(a->GetDirectionMatrix()->GetData()[e] - b->GetDirectionMatrix()->GetData()[e]) >
+      1e-6)
+    {
+      throw Error(what + ": the direction matrices differ");
+    }
   }
 }
 

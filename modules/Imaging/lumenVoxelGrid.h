@@ -61,7 +61,10 @@ std::vector<std::uint8_t> MaskOf(vtkImageData* labels, int label, const std::str
 /** Throws lumen::Error ("<what> <label> is not in [1, <highest>]") for a label out of range. */
 void RequireLabel(int label, int highest, const std::string& what);
 
-/** Throws lumen::Error unless `b` has the dimensions of `a` (and spacing within 1e-6 mm). */
+/**
+ * Throws lumen::Error unless `b` lies on the grid of `a`: the same dimensions, spacing (to 1e-6
+ * relative), origin (to 1e-3 of the smallest spacing) and direction (to 1e-6 per element).
+ */
 void RequireSameGrid(vtkImageData* a, vtkImageData* b, const std::string& what);
 
 /**

@@ -103,4 +103,11 @@ TEST(Split, BadSeedsAndGridsAreErrors)
   auto other = MakeVolume({ { NX, NY, NZ + 1 } }, { { 0.8, 0.8, 1.0 } }, VTK_UNSIGNED_CHAR,
     [](int, int, int) { return 1; });
   EXPECT_THROW(lumen::SplitBySeeds(image, other, p), lumen::Error);
+  auto moved = Mask();
+  moved->SetOrigin(0, 0, 0.5);
+  EXPECT_THROW(lumen::SplitBySeeds(image, moved, p), lumen::Error);
+  auto turned = Mask();
+  const double flipped[9] = { -1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  turned->SetDirectionMatrix(flipped);
+  EXPECT_THROW(lumen::SplitBySeeds(image, turned, p), lumen::Error);
 }
