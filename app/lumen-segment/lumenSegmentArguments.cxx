@@ -134,8 +134,13 @@ lumen::SegmentArguments lumen::ParseSegmentArguments(int argc, char* argv[])
     if (std::find(allowed.begin(), allowed.end(), option) == allowed.end())
       throw Error(option + ": unknown option for " + a.Operation + " (see --help)");
   }
-  if (!a.Has("--out"))
-    throw Error(a.Operation + ": --out is required");
+  // The inputs an operation reads are required here, so that missing ones are usage errors.
+  for (const std::string input : { "--input", "--labels", "--out" })
+  {
+    const bool takes = std::find(allowed.begin(), allowed.end(), input) != allowed.end();
+    if (takes && !a.Has(input))
+      throw Error(a.Operation + ": " + input + " is required");
+  }
   return a;
 }
 

@@ -228,6 +228,9 @@ TEST(LumenSegmentCommand, BadOptionsAndValuesAreUsageErrors)
     { "threshold", "--input", in, "--lower", "5", "--upper", "2", "--out", out }, "--lower");
   ExpectUsageError({ "threshold", "--input", in, "--lower", "1", "--out", out }, "--upper");
   ExpectUsageError({ "threshold", "--input", in, "--lower", "1", "--upper", "2" }, "--out");
+  ExpectUsageError({ "threshold", "--lower", "1", "--upper", "2", "--out", out }, "--input");
+  ExpectUsageError({ "dilate", "--radius", "1", "--out", out }, "--labels");
+  ExpectUsageError({ "split", "--input", in, "--seed", "1,1,1:1", "--out", out }, "--labels");
   ExpectUsageError(
     { "grow", "--input", in, "--seed", "1,2", "--lower", "0", "--upper", "1", "--out", out },
     "--seed");
