@@ -106,6 +106,7 @@ add_dependencies(lumenSegmentationTests lumen-segment)
 # DICOM loading: synthetic series the tests write with GDCM (lumenSyntheticDICOM, also the
 # fuzzer's seeds), the real data of LUMEN_DATA_DIR against GDCM's own tools, and the commands.
 find_package(GDCM REQUIRED)
+find_package(ZLIB REQUIRED)
 add_library(lumenSyntheticDICOM STATIC IO/lumenSyntheticDICOM.cxx)
 target_include_directories(lumenSyntheticDICOM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO)
 target_link_libraries(lumenSyntheticDICOM PRIVATE gdcmMSFF gdcmDSED gdcmCommon lumen::warnings)
@@ -114,7 +115,8 @@ lumen_add_test_executable(lumenIOTests SOURCES
   IO/TestDICOMSynthetic.cxx
   IO/TestDICOMRealData.cxx
   IO/TestDICOMCommands.cxx
-  LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon)
+  IO/TestDICOMStructureCheck.cxx
+  LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
 
@@ -132,7 +134,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     -timeout=10 ${fuzz_corpus})
 else()
   add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx Fuzz/lumenDICOMFuzzReplay.cxx)
-  set(fuzz_command lumenDICOMFuzzer --seeds-only ${fuzz_corpus})
+  set(fuzz_command lumenDICOMFuzzer --mutations 300 --seed 1 ${fuzz_corpus})
 endif()
 target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO ${VTK_LIBRARIES} lumen::warnings)
 add_test(NAME DICOMFuzz.Seeds COMMAND lumenDICOMFuzzSeeds ${fuzz_corpus})
