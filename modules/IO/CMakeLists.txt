@@ -1,6 +1,7 @@
 # GDCM is private: nothing outside this module includes a GDCM header.
 find_package(GDCM REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 lumen_add_module(IO
   SOURCES
@@ -8,6 +9,7 @@ lumen_add_module(IO
     lumenDICOMPixelDecoder.cxx
     lumenDICOMScanner.cxx
     lumenDICOMSeriesLoader.cxx
+    lumenDICOMStructureCheck.cxx
     lumenDICOMTags.cxx
     lumenParallelFor.cxx
     lumenVolumeFileReader.cxx
@@ -16,5 +18,5 @@ lumen_add_module(IO
   PUBLIC_LINK
     lumen::Core
   PRIVATE_LINK
-    gdcmMSFF gdcmDSED gdcmCommon Threads::Threads
+    gdcmMSFF gdcmDSED gdcmCommon Threads::Threads ZLIB::ZLIB
     VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::CommonMath VTK::CommonSystem)

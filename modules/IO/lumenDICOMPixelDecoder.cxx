@@ -1,9 +1,10 @@
 #include "lumenDICOMPixelDecoder.h"
 
+#include "lumenDICOMStructureCheck.h"
 #include "lumenError.h"
 
-#include <gdcmImage.h>
-#include <gdcmImageReader.h>
+#include <gdcmPixmap.h>
+#include <gdcmPixmapReader.h>
 #include <gdcmTransferSyntax.h>
 
 #include <algorithm>
@@ -11,13 +12,25 @@
 lumen::DecodedPixels lumen::DecodeDICOMPixels(
   const std::string& file, const DICOMSeries& series, long long pixelBytesInFile)
 {
-  gdcm::ImageReader reader;
+  // Checked again: the file may have changed since the scan, and GDCM aborts on corrupt ones.
+  DICOMExpectedImage attributes;
+  attributes.Columns = series.Columns;
+  attributes.Rows = series.Rows;
+  attributes.BitsAllocated = series.Format.BitsAllocated;
+  attributes.Frames = static_cast<int>(std::count_if(series.Frames.begin(), series.Frames.end(),
+    [&file](const DICOMFrame& frame) { return frame.File == file; }));
+  const std::string problem = CheckDICOMFileStructure(file, &attributes);
+  if (!problem.empty())
+    throw Error(file + ": " + problem);
+  // PixmapReader, not ImageReader: the pixels are all Lumen takes from GDCM (geometry and rescale
+  // come from its own scan), and ImageReader's geometry code asserts on corrupt enhanced objects.
+  gdcm::PixmapReader reader;
   reader.SetFileName(file.c_str());
   if (!reader.Read())
   {
     throw Error(file + ": cannot be read as a DICOM image (truncated or corrupt pixel data?)");
   }
-  const gdcm::Image& image = reader.GetImage();
+  const gdcm::Pixmap& image = reader.GetPixmap();
   const unsigned int* dims = image.GetDimensions();
   if (static_cast<int>(dims[0]) != series.Columns || static_cast<int>(dims[1]) != series.Rows)
   {

@@ -1,7 +1,8 @@
 #ifndef lumenDICOMPixelDecoder_h
 #define lumenDICOMPixelDecoder_h
 
-// Private to the IO module: one file's pixel data through gdcm::ImageReader.
+// Private to the IO module: one file's pixel data through gdcm::PixmapReader, after the
+// structural check of lumenDICOMStructureCheck.h.
 
 #include "lumenDICOMSeries.h"
 

@@ -1,5 +1,6 @@
 #include "lumenDICOMScanner.h"
 
+#include "lumenDICOMStructureCheck.h"
 #include "lumenDICOMTags.h"
 #include "lumenError.h"
 #include "lumenParallelFor.h"
@@ -152,10 +153,13 @@ std::string Trimmed(std::string s)
 FileHeader ReadHeader(const std::string& path)
 {
   FileHeader h;
-  const std::string meta = lumen::CheckFileMetaInformation(path);
-  if (!meta.empty())
+  // GDCM aborts on some corrupt encodings: only structurally sound headers reach it. A file
+  // whose problem lies in its pixel data stays in its series, whose loading then names it.
+  bool headerSound = false;
+  const std::string problem = lumen::CheckDICOMFileStructure(path, nullptr, &headerSound);
+  if (!problem.empty() && !headerSound)
   {
-    h.SkipReason = "not a readable DICOM file: " + meta;
+    h.SkipReason = problem;
     return h;
   }
   gdcm::Reader reader;
@@ -460,9 +464,10 @@ lumen::DICOMScanResult lumen::ScanDICOM(const std::string& path, const DICOMProg
   }
   else if (fs::is_regular_file(path, ec))
   {
-    const std::string meta = CheckFileMetaInformation(path);
-    if (!meta.empty())
-      throw Error(path + ": not a readable DICOM file: " + meta);
+    bool headerSound = false;
+    const std::string problem = CheckDICOMFileStructure(path, nullptr, &headerSound);
+    if (!problem.empty() && !headerSound)
+      throw Error(path + ": " + problem);
     gdcm::Reader probe;
     probe.SetFileName(path.c_str());
     if (probe.ReadUpToTag(gdcm::Tag(0x0008, 0x0000)) &&

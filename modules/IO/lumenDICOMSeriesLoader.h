@@ -30,7 +30,8 @@ struct DICOMVolume
  * (columns: IOP row, IOP column, normal) set on the image; uneven spacing and gantry tilt are
  * resampled by default (options).
  *
- * Pixels: every file is decoded by gdcm::ImageReader (every transfer syntax GDCM decodes:
+ * Pixels: every file is checked structurally (lumenDICOMStructureCheck.h), then decoded by
+ * gdcm::PixmapReader (every transfer syntax GDCM decodes:
  * implicit/explicit little endian, explicit big endian, RLE, JPEG baseline/extended/lossless,
  * JPEG-LS, JPEG 2000), on options.Threads threads. Stored values are taken from BitsStored bits
  * ending at HighBit and sign-extended when PixelRepresentation is 1; MONOCHROME1 is inverted

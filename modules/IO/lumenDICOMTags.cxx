@@ -3,11 +3,7 @@
 #include <gdcmSequenceOfItems.h>
 #include <gdcmTrace.h>
 
-#include <algorithm>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <sstream>
 
@@ -70,49 +66,6 @@ std::vector<double> lumen::DICOMNumbers(const std::string& text)
     values.push_back(v);
   }
   return values;
-}
-
-std::string lumen::CheckFileMetaInformation(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  char preamble[132];
-  if (!in.read(preamble, 132) || std::memcmp(preamble + 128, "DICM", 4) != 0)
-    return "";
-  in.seekg(0, std::ios::end);
-  const long long size = static_cast<long long>(in.tellg());
-  long long at = 132;
-  static const char* const vrs[] = { "AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS",
-    "LO", "LT", "OB", "OD", "OF", "OL", "OV", "OW", "PN", "SH", "SL", "SQ", "SS", "ST", "SV", "TM",
-    "UC", "UI", "UL", "UN", "UR", "US", "UT", "UV" };
-  static const std::string longForm = "OB OD OF OL OV OW SQ UC UN UR UT UV";
-  while (at + 8 <= size)
-  {
-    unsigned char e[8];
-    in.seekg(at);
-    if (!in.read(reinterpret_cast<char*>(e), 8))
-      return "unreadable file meta information";
-    const unsigned group = e[0] | (e[1] << 8);
-    if (group != 0x0002)
-      return "";
-    const std::string vr(reinterpret_cast<const char*>(e + 4), 2);
-    if (std::find(std::begin(vrs), std::end(vrs), vr) == std::end(vrs))
-      return "corrupt file meta information (an element with VR '" + vr + "')";
-    long long length = e[6] | (e[7] << 8);
-    long long header = 8;
-    if (longForm.find(vr) != std::string::npos)
-    {
-      unsigned char l[4];
-      if (!in.read(reinterpret_cast<char*>(l), 4))
-        return "truncated file meta information";
-      length = static_cast<long long>(l[0] | (l[1] << 8) | (l[2] << 16)) |
-        (static_cast<long long>(l[3]) << 24);
-      header = 12;
-    }
-    if (length == 0xFFFFFFFFLL || at + header + length > size)
-      return "corrupt file meta information (an element longer than the file)";
-    at += header + length;
-  }
-  return at < size ? "truncated file meta information" : "";
 }
 
 void lumen::InitializeDICOMLibrary()

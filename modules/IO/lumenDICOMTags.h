@@ -38,14 +38,6 @@ private:
 /** The numbers of a multi-valued DS/IS text such as "1\0\0"; stops at the first non-number. */
 std::vector<double> DICOMNumbers(const std::string& text);
 
-/**
- * Checks the file meta information group of a file with a DICM preamble (explicit VR little
- * endian by definition): tags of group 0002 with known VRs and lengths inside the file. GDCM
- * asserts (aborts) on some corrupt meta groups, so files are checked before GDCM sees them.
- * Returns "" when the group is sound or the file has no preamble, else the problem.
- */
-std::string CheckFileMetaInformation(const std::string& path);
-
 /** Silences GDCM's own messages on stderr (Lumen reports errors itself); safe to call often. */
 void InitializeDICOMLibrary();
 }

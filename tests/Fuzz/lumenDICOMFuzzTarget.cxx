@@ -12,6 +12,19 @@
 #include <string>
 #include <unistd.h>
 
+namespace
+{
+long long Volumes = 0, Skipped = 0, Errors = 0;
+}
+
+/** What the inputs so far ended in (for the replay driver's summary). */
+void LumenDICOMFuzzOutcomes(long long& volumes, long long& skipped, long long& errors)
+{
+  volumes = Volumes;
+  skipped = Skipped;
+  errors = Errors;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   namespace fs = std::filesystem;
@@ -26,17 +39,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try
   {
     const lumen::DICOMScanResult scan = lumen::ScanDICOM(dir.string());
+    Skipped += static_cast<long long>(scan.Skipped.size());
     for (const auto& series : scan.Series)
     {
       // A header may promise any size; the target bounds what it decodes (64 Mi voxels).
       const double voxels = static_cast<double>(series.Columns) * series.Rows *
         static_cast<double>(series.Frames.size());
       if (series.Loadable && voxels <= 64.0 * 1024 * 1024)
-        lumen::LoadDICOMSeries(series);
+      {
+        const lumen::DICOMVolume volume = lumen::LoadDICOMSeries(series);
+        Volumes += volume.Image != nullptr;
+      }
     }
   }
   catch (const lumen::Error&)
   {
+    ++Errors;
   }
   return 0;
 }

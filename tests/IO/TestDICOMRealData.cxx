@@ -401,6 +401,9 @@ TEST(DICOMRealData, TruncatedFileIsAClearError)
   catch (const Error& e)
   {
     EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("cannot be decoded"), std::string::npos) << e.what();
+    // The file ends inside its encapsulated pixel data: the structure check says so, naming
+    // the element, before GDCM decodes anything.
+    EXPECT_NE(std::string(e.what()).find("pixel data (7FE0,0010) is cut"), std::string::npos)
+      << e.what();
   }
 }
