@@ -12,9 +12,40 @@
 #include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+
+namespace
+{
+// VTK 9.1 uses label opacities per sample as they are: the function corrected for the sample
+// distance, α' = 1 − (1 − α)^ratio, sampled at 2048 points over its points' range (and at the
+// points themselves), as VTK's own opacity table corrects the volume's function.
+void CorrectedOpacity(vtkPiecewiseFunction* in, double ratio, vtkPiecewiseFunction* out)
+{
+  auto correct = [ratio](double alpha)
+  {
+    alpha = std::clamp(alpha, 0.0, 1.0);
+    return alpha >= 1.0 ? 1.0 : -std::expm1(ratio * std::log1p(-alpha));
+  };
+  out->RemoveAllPoints();
+  double range[2];
+  in->GetRange(range);
+  const int n = 2048;
+  for (int i = 0; i < n; ++i)
+  {
+    const double x = range[0] + (range[1] - range[0]) * i / (n - 1);
+    out->AddPoint(x, correct(in->GetValue(x)));
+  }
+  for (int i = 0; i < in->GetSize(); ++i)
+  {
+    double node[4];
+    in->GetNodeValue(i, node);
+    out->AddPoint(node[0], correct(node[1]));
+  }
+}
+}
 
 void lumen::ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumeProperty* property,
   vtkImageData* labels, const SegmentTable& table)
@@ -26,23 +57,12 @@ void lumen::ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumePro
       std::string(labels ? labels->GetScalarTypeAsString() : "missing"));
   }
   const bool shade = property->GetShade() != 0;
-  const double unit = property->GetScalarOpacityUnitDistance();
   for (const auto& s : table.Segments)
   {
-    if (!s.Visible)
-    {
-      continue;
-    }
-    if (s.TransferFunction.Shade != shade)
+    if (s.Visible && s.TransferFunction.Shade != shade)
     {
       throw lumen::Error("mapper vtk-gpu shades every segment as the volume (VTK 9.1); segment " +
         std::to_string(s.Id) + " asks for shading " + (s.TransferFunction.Shade ? "on" : "off"));
-    }
-    if (std::abs(s.TransferFunction.ScalarOpacityUnitDistance - unit) > 1e-9 * unit)
-    {
-      throw lumen::Error("mapper vtk-gpu does not correct label opacities for the sample "
-                         "distance (VTK 9.1); segment " +
-        std::to_string(s.Id) + " needs the volume's scalar_opacity_unit_distance");
     }
   }
   // Which labels occur: those without a segment take the volume's own functions.
@@ -76,11 +96,14 @@ void lumen::ConfigureGPULabelMap(vtkGPUVolumeRayCastMapper* mapper, vtkVolumePro
     vtkNew<vtkColorTransferFunction> color;
     color->DeepCopy(source->GetRGBTransferFunction());
     vtkNew<vtkPiecewiseFunction> opacity;
-    opacity->DeepCopy(source->GetScalarOpacity());
     if (segment && !segment->Visible)
     {
-      opacity->RemoveAllPoints();
       opacity->AddPoint(0.0, 0.0);
+    }
+    else
+    {
+      CorrectedOpacity(source->GetScalarOpacity(),
+        mapper->GetSampleDistance() / source->GetScalarOpacityUnitDistance(), opacity);
     }
     property->SetLabelColor(label, color);
     property->SetLabelScalarOpacity(label, opacity);

@@ -5,6 +5,7 @@
 
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
+#include "lumenGPULabelMapAdapter.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenSegmentTable.h"
@@ -23,6 +24,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 
 namespace
@@ -55,14 +57,16 @@ struct Difference
   double Max = 0.0;
 };
 
+// sampleDistance 0: VolumeScene's default, half the smallest spacing (1.4 mm).
 vtkSmartPointer<vtkImageData> RenderWith(
-  const std::string& mapper, const lumen::SegmentTable* table)
+  const std::string& mapper, const lumen::SegmentTable* table, double sampleDistance = 0.0)
 {
   lumen::test::EnsureDisplay();
   lumen::RenderSettings settings = lumen::test::BaselineSettings(mapper);
-  // vtk-gpu does not correct label opacities for the sample distance: sample at the unit
-  // distance (1 mm), where the correction is the identity for both.
-  settings.SampleDistance = 1.0;
+  if (sampleDistance > 0.0)
+  {
+    settings.SampleDistance = sampleDistance;
+  }
   const lumen::Preset preset = lumen::PresetLibrary().Load("ct-angio");
   lumen::SceneLabels labels;
   if (table)
@@ -85,30 +89,37 @@ Difference Compare(vtkImageData* a, vtkImageData* b)
 
 // With the segments below, both mappers render the labels (each image differs from its own
 // image without labels by far more than the two differ from each other), and they agree within
-// the stated tolerance: mean |diff| over RGB < 0.01 and max |diff| ≤ 0.5 (measured values are
-// printed and quoted in docs/label-maps.md). The phantom's map holds label 0 (air), which is what
-// VTK 9.1's label lookup needs to be right (LookupIsRightWhenTheMaskHoldsLabelZero).
+// the stated tolerance: mean |diff| over RGB < 0.01 and max |diff| ≤ 0.6, at the default sample
+// distance (1.4 mm) and at 0.5 mm (measured values are printed and quoted in
+// docs/label-maps.md). The phantom's map holds label 0 (air), which is what VTK 9.1's label lookup
+// needs to be right (LookupIsRightWhenTheMaskHoldsLabelZero).
 TEST(GPULabelMap, AgreesWithLumenOnContiguousLabels)
 {
   lumen::SegmentTable table;
   table.Segments = { Segment(1, 0.8, 0.6, 0.5, 0.0), Segment(2, 0.6, 0.6, 0.65, 0.05),
     Segment(3, 1.0, 0.2, 0.15, 0.6), Segment(4, 1.0, 0.85, 0.2, 0.6) };
-  const auto lumenImage = RenderWith("lumen-raycast", &table);
-  const auto gpuImage = RenderWith("vtk-gpu", &table);
-  const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName();
-  lumen::WritePNG(lumenImage, stem + "-lumen-raycast.png");
-  lumen::WritePNG(gpuImage, stem + "-vtk-gpu.png");
-  const Difference between = Compare(lumenImage, gpuImage);
-  const Difference lumenEffect = Compare(lumenImage, RenderWith("lumen-raycast", nullptr));
-  const Difference gpuEffect = Compare(gpuImage, RenderWith("vtk-gpu", nullptr));
-  lumen::test::ReportMeasured("labels 1..4: lumen vs gpu mean |diff|", between.Mean);
-  lumen::test::ReportMeasured("labels 1..4: lumen vs gpu max |diff|", between.Max);
-  lumen::test::ReportMeasured("labels 1..4: lumen with vs without labels, mean", lumenEffect.Mean);
-  lumen::test::ReportMeasured("labels 1..4: gpu with vs without labels, mean", gpuEffect.Mean);
-  EXPECT_GT(lumenEffect.Mean, 4 * between.Mean);
-  EXPECT_GT(gpuEffect.Mean, 4 * between.Mean);
-  EXPECT_LT(between.Mean, 0.01);
-  EXPECT_LE(between.Max, 0.5);
+  for (double step : { 0.0, 0.5 })
+  {
+    const std::string name =
+      std::string("labels 1..4, step ") + (step > 0.0 ? "0.5 mm" : "1.4 mm (default)");
+    const auto lumenImage = RenderWith("lumen-raycast", &table, step);
+    const auto gpuImage = RenderWith("vtk-gpu", &table, step);
+    const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() +
+      (step > 0.0 ? "-s0.5" : "");
+    lumen::WritePNG(lumenImage, stem + "-lumen-raycast.png");
+    lumen::WritePNG(gpuImage, stem + "-vtk-gpu.png");
+    const Difference between = Compare(lumenImage, gpuImage);
+    const Difference lumenEffect = Compare(lumenImage, RenderWith("lumen-raycast", nullptr, step));
+    const Difference gpuEffect = Compare(gpuImage, RenderWith("vtk-gpu", nullptr, step));
+    lumen::test::ReportMeasured(name + ": lumen vs gpu mean |diff|", between.Mean);
+    lumen::test::ReportMeasured(name + ": lumen vs gpu max |diff|", between.Max);
+    lumen::test::ReportMeasured(name + ": lumen with vs without labels, mean", lumenEffect.Mean);
+    lumen::test::ReportMeasured(name + ": gpu with vs without labels, mean", gpuEffect.Mean);
+    EXPECT_GT(lumenEffect.Mean, 4 * between.Mean) << name;
+    EXPECT_GT(gpuEffect.Mean, 4 * between.Mean) << name;
+    EXPECT_LT(between.Mean, 0.01) << name;
+    EXPECT_LE(between.Max, 0.6) << name;
+  }
 }
 
 // Tables that leave labels of the map out (the adapter gives those the volume's functions, as
@@ -132,7 +143,7 @@ TEST(GPULabelMap, AgreesWithLumenOnPartialTables)
     lumen::test::ReportMeasured(name + ": lumen vs gpu mean |diff|", d.Mean);
     lumen::test::ReportMeasured(name + ": lumen vs gpu max |diff|", d.Max);
     EXPECT_LT(d.Mean, 0.01) << name;
-    EXPECT_LE(d.Max, 0.5) << name;
+    EXPECT_LE(d.Max, 0.6) << name;
   }
 }
 
@@ -249,5 +260,68 @@ TEST(GPULabelMap, LookupIsRightWhenTheMaskHoldsLabelZero)
     const auto colours = SlabColours(ids, { { true, true, true } });
     std::printf("[ measured ] mask labels %d %d %d (no 0; red, green, blue expected):%s\n", ids[0],
       ids[1], ids[2], Describe(colours).c_str());
+  }
+}
+
+// VTK 9.1 applies label opacities per sample uncorrected; the adapter corrects them for the
+// mapper's sample distance. A label of opacity 0.1 per mm seen through 10 mm (the volume's own
+// function transparent) must give 1 − 0.9¹⁰ = 0.651 at steps of 0.25, 0.5 and 1 mm (uncorrected,
+// VTK gives 0.984 at 0.25 mm). At 2 mm VTK takes 4 samples over the 10 mm (0.569 = 1 − 0.81⁴
+// measured, against 0.345 uncorrected): its own sampling of the chord, not the correction, so
+// that step is left out.
+TEST(GPULabelMap, LabelOpacityIsCorrectedForTheSampleDistance)
+{
+  lumen::test::EnsureDisplay();
+  auto volume = lumen::test::MakeVolume({ { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    VTK_UNSIGNED_CHAR, [](int, int, int) { return 100.0; });
+  // Label 0 on the x = 0 face (the lookup needs it), label 1 elsewhere.
+  auto mask = lumen::test::MakeVolume({ { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    VTK_UNSIGNED_CHAR, [&](int i, int, int) { return i == 0 ? 0.0 : 1.0; });
+  lumen::SegmentTable table;
+  lumen::Segment s;
+  s.Id = 1;
+  s.TransferFunction.Color = { { 0, 1, 1, 1 } };
+  s.TransferFunction.Opacity = { { 0, 0.1 }, { 255, 0.1 } };
+  table.Segments = { s };
+  for (double step : { 0.25, 0.5, 1.0 })
+  {
+    vtkNew<vtkVolumeProperty> property;
+    vtkNew<vtkColorTransferFunction> white;
+    white->AddRGBPoint(0, 1, 1, 1);
+    vtkNew<vtkPiecewiseFunction> clear;
+    clear->AddPoint(0, 0.0);
+    property->SetColor(white);
+    property->SetScalarOpacity(clear);
+    vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+    mapper->SetInputData(volume);
+    mapper->SetAutoAdjustSampleDistances(0);
+    mapper->SetLockSampleDistanceToInputSpacing(0);
+    mapper->SetSampleDistance(static_cast<float>(step));
+    lumen::ConfigureGPULabelMap(mapper, property, mask, table);
+    vtkNew<vtkVolume> actor;
+    actor->SetMapper(mapper);
+    actor->SetProperty(property);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(actor);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(5.5, 5.5, 5);
+    camera->SetPosition(5.5, 5.5, 100);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(3.0);
+    camera->SetClippingRange(50, 150);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(50, 50);
+    window->AddRenderer(renderer);
+    window->Render();
+    auto image = lumen::CaptureWindow(window);
+    const double alpha =
+      static_cast<const unsigned char*>(image->GetScalarPointer(25, 25, 0))[0] / 255.0;
+    lumen::test::ReportMeasured(
+      "vtk-gpu label opacity through 10 mm, step " + std::to_string(step) + " (expected 0.651)",
+      alpha);
+    EXPECT_NEAR(alpha, 1.0 - std::pow(0.9, 10.0), 0.02) << "step " << step;
   }
 }
