@@ -97,4 +97,12 @@ TEST(Threshold, BadParametersAreErrors)
   EXPECT_THROW(lumen::Threshold(nullptr, 0, 1), lumen::Error);
   auto empty = vtkSmartPointer<vtkImageData>::New();
   EXPECT_THROW(lumen::Threshold(empty, 0, 1), lumen::Error);
+  // Colour images and a zero spacing are not volumes to segment.
+  auto rgb = vtkSmartPointer<vtkImageData>::New();
+  rgb->SetDimensions(4, 4, 4);
+  rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  EXPECT_THROW(lumen::Threshold(rgb, 0, 1), lumen::Error);
+  auto flat =
+    MakeVolume({ { 3, 3, 3 } }, { { 1, 0, 1 } }, VTK_SHORT, [](int, int, int) { return 0; });
+  EXPECT_THROW(lumen::Threshold(flat, 0, 1), lumen::Error);
 }
