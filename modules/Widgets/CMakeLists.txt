@@ -1,5 +1,6 @@
 lumen_add_module(Widgets
   SOURCES
+    lumenDICOMSeriesBrowser.cxx
     lumenPresetComboBox.cxx
     lumenRenderSettingsPanel.cxx
     lumenSliceCursor.cxx
@@ -7,7 +8,7 @@ lumen_add_module(Widgets
     lumenSliceViewWidget.cxx
     lumenVolumeViewWidget.cxx
   PUBLIC_LINK
-    lumen::Views Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
+    lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
   PRIVATE_LINK
     VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersSources)
 set_target_properties(lumenWidgets PROPERTIES AUTOMOC ON)

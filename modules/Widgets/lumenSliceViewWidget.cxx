@@ -85,6 +85,13 @@ void lumenSliceViewWidget::SetImage(vtkImageData* image)
   this->SetCursor(this->Scene.GetCursor());
 }
 
+void lumenSliceViewWidget::SetWindowLevel(double window, double level)
+{
+  this->Scene.SetWindowLevel(window, level);
+  this->UpdateOverlay();
+  this->Render();
+}
+
 void lumenSliceViewWidget::SetCursor(const std::array<double, 3>& world)
 {
   this->Scene.SetCursor(world);

@@ -34,6 +34,9 @@ public:
   /** Shows this image, fitted, with the cursor at its centre and its default window/level. */
   void SetImage(vtkImageData* image);
 
+  /** Sets the window/level (e.g. a DICOM series' WindowWidth/WindowCenter) and renders. */
+  void SetWindowLevel(double window, double level);
+
   /** Moves the plane through this world point (clamped to the image) and renders. */
   void SetCursor(const std::array<double, 3>& world);
   std::array<double, 3> GetCursor() const;
