@@ -118,6 +118,12 @@ lumen_add_test_executable(lumenIOTests SOURCES
   IO/TestDICOMStructureCheck.cxx
   LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
+
+# The DICOM series browser (Widgets) on synthetic scans, with Qt's offscreen platform.
+lumen_add_test_executable(lumenWidgetsTests SOURCES
+  Widgets/TestDICOMSeriesBrowser.cxx
+  LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
+  PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
 
 # The DICOM fuzz target (series assembly and decoding). With clang it is a libFuzzer binary
