@@ -4,5 +4,5 @@ lumen_add_executable(lumen
     lumenMainArguments.cxx
     lumenMainWindow.cxx
   LINK
-    lumen::Widgets)
+    lumen::Widgets lumen::IO)
 set_target_properties(lumen PROPERTIES AUTOMOC ON)

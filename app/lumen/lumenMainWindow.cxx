@@ -1,6 +1,9 @@
 #include "lumenMainWindow.h"
 
 #include "lumenBatchRender.h"
+#include "lumenDICOMScanner.h"
+#include "lumenDICOMSeriesBrowser.h"
+#include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
 #include "lumenPresetComboBox.h"
 #include "lumenPresetLibrary.h"
@@ -26,10 +29,12 @@
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QThread>
+#include <QTimer>
 #include <QToolBar>
 
 #include <vtkImageData.h>
 
+#include <atomic>
 #include <new>
 #include <utility>
 
@@ -39,6 +44,31 @@ struct lumenMainWindow::LoadResult
   bool ReportInDialog = true;
   vtkSmartPointer<vtkImageData> Image;
   QString Error;
+  bool HasWindow = false; // a DICOM series' WindowWidth/WindowCenter
+  double WindowCenter = 0.0;
+  double WindowWidth = 0.0;
+  lumen::DICOMScanResult Scan; // Open DICOM's scan
+  bool Cancelled = false;
+  std::atomic<bool> Cancel{ false };
+  std::atomic<int> Permille{ -1 }; // -1: no percentage known
+
+  /** The loader's progress callback: records the fraction, asks to stop once cancelled. */
+  lumen::DICOMProgress Reporter(double from, double to)
+  {
+    return [this, from, to](double fraction)
+    {
+      this->Permille = static_cast<int>(1000 * (from + (to - from) * fraction));
+      return !this->Cancel.load();
+    };
+  }
+
+  void TakeVolume(const lumen::DICOMVolume& volume)
+  {
+    this->Image = volume.Image;
+    this->HasWindow = volume.HasWindow && volume.WindowWidth > 0;
+    this->WindowCenter = volume.WindowCenter;
+    this->WindowWidth = volume.WindowWidth;
+  }
 };
 
 namespace
@@ -140,6 +170,8 @@ void lumenMainWindow::CreateActions()
   QMenu* file = this->menuBar()->addMenu(tr("&File"));
   this->OpenAction = file->addAction(tr("&Open volume…"), this, &lumenMainWindow::OpenVolume);
   this->OpenAction->setShortcut(QKeySequence::Open);
+  this->OpenDICOMAction = file->addAction(tr("Open &DICOM…"), this, [this] { this->OpenDICOM(); });
+  this->OpenDICOMAction->setShortcut(QKeySequence(tr("Ctrl+D")));
   QAction* screenshot =
     file->addAction(tr("&Save screenshot…"), this, &lumenMainWindow::SaveScreenshot);
   screenshot->setShortcut(QKeySequence::Save);
@@ -155,6 +187,7 @@ void lumenMainWindow::CreateActions()
   QToolBar* toolbar = this->addToolBar(tr("Scene"));
   toolbar->setObjectName("SceneToolBar");
   toolbar->addAction(this->OpenAction);
+  toolbar->addAction(this->OpenDICOMAction);
   toolbar->addSeparator();
   toolbar->addWidget(new QLabel(tr("Preset: "), toolbar));
   this->Presets = new lumenPresetComboBox(toolbar);
@@ -172,40 +205,147 @@ void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
   auto pending = std::make_shared<LoadResult>();
   pending->Path = path;
   pending->ReportInDialog = reportInDialog;
-  this->Pending = pending;
-
-  this->OpenAction->setEnabled(false);
-  this->statusBar()->showMessage(tr("Loading %1…").arg(what));
-  // No cancel button and no percentage: neither the readers nor the phantom report progress.
-  this->Progress = new QProgressDialog(tr("Loading %1…").arg(what), QString(), 0, 0, this);
-  this->Progress->setWindowModality(Qt::WindowModal);
-  this->Progress->setMinimumDuration(0);
-  this->Progress->show();
-
+  if (QFileInfo(path).isDir())
+  {
+    // A folder is DICOM: the one series in it (or an error naming them), with its window.
+    const std::string folder = path.toStdString();
+    this->StartWork(
+      pending, tr("Loading DICOM from %1…").arg(what), true,
+      [folder](LoadResult& r)
+      {
+        const lumen::DICOMScanResult scan = lumen::ScanDICOM(folder, r.Reporter(0, 0.2));
+        const lumen::DICOMSeries& series = lumen::SelectDICOMSeries(scan, "", folder);
+        r.TakeVolume(lumen::LoadDICOMSeries(series, {}, r.Reporter(0.2, 1)));
+      },
+      &lumenMainWindow::FinishLoad);
+    return;
+  }
   lumen::RenderSettings settings;
   settings.Input = path.toStdString();
   // The phantom and the readers touch no OpenGL and no widget, so they can run off the GUI
-  // thread; the image is handed over only once the thread has finished.
+  // thread; the image is handed over only once the thread has finished. They report no
+  // progress and cannot be stopped: no percentage, no Cancel.
+  this->StartWork(
+    pending, tr("Loading %1…").arg(what), false,
+    [settings](LoadResult& r) { r.Image = lumen::LoadSceneVolume(settings); },
+    &lumenMainWindow::FinishLoad);
+}
+
+void lumenMainWindow::OpenDICOM(const QString& chosen)
+{
+  if (this->Loader)
+  {
+    return;
+  }
+  const QString folder = chosen.isEmpty()
+    ? QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"), this->LastDirectory)
+    : chosen;
+  if (folder.isEmpty())
+  {
+    return;
+  }
+  auto pending = std::make_shared<LoadResult>();
+  pending->Path = folder;
+  const std::string path = folder.toStdString();
+  this->StartWork(
+    pending, tr("Scanning %1…").arg(folder), true,
+    [path](LoadResult& r) { r.Scan = lumen::ScanDICOM(path, r.Reporter(0, 1)); },
+    &lumenMainWindow::FinishScan);
+}
+
+void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label,
+  bool cancellable, Work work, void (lumenMainWindow::*finish)())
+{
+  this->Pending = pending;
+  this->OpenAction->setEnabled(false);
+  this->OpenDICOMAction->setEnabled(false);
+  this->statusBar()->showMessage(label);
+  // Busy (no range) until the work reports a fraction; Cancel only where the work can stop.
+  this->Progress = new QProgressDialog(label, cancellable ? tr("Cancel") : QString(), 0, 0, this);
+  this->Progress->setWindowModality(Qt::WindowModal);
+  this->Progress->setMinimumDuration(0);
+  this->Progress->setAutoClose(false);
+  this->Progress->setAutoReset(false);
+  connect(this->Progress, &QProgressDialog::canceled, this,
+    [this, pending]
+    {
+      pending->Cancel = true;
+      this->statusBar()->showMessage(tr("Cancelling…"));
+    });
+  auto* timer = new QTimer(this->Progress);
+  connect(timer, &QTimer::timeout, this->Progress,
+    [this, pending]
+    {
+      const int permille = pending->Permille;
+      if (this->Progress && permille >= 0)
+      {
+        this->Progress->setMaximum(1000);
+        this->Progress->setValue(permille);
+      }
+    });
+  timer->start(50);
+  this->Progress->show();
   this->Loader = QThread::create(
-    [pending, settings]
+    [pending, work]
     {
       try
       {
-        pending->Image = lumen::LoadSceneVolume(settings);
+        work(*pending);
+      }
+      catch (const lumen::Cancelled&)
+      {
+        pending->Cancelled = true;
       }
       catch (const std::bad_alloc&)
       {
         pending->Error =
-          (settings.Input.empty() ? QString("phantom") : QString::fromStdString(settings.Input)) +
-          ": out of memory";
+          (pending->Path.isEmpty() ? QString("phantom") : pending->Path) + ": out of memory";
       }
       catch (const std::exception& e)
       {
         pending->Error = QString::fromUtf8(e.what());
       }
     });
-  connect(this->Loader, &QThread::finished, this, &lumenMainWindow::FinishLoad);
+  connect(this->Loader, &QThread::finished, this, finish);
   this->Loader->start();
+}
+
+void lumenMainWindow::FinishScan()
+{
+  this->Loader->wait();
+  this->Loader->deleteLater();
+  this->Loader = nullptr;
+  this->Progress->deleteLater();
+  this->Progress = nullptr;
+  this->OpenAction->setEnabled(true);
+  this->OpenDICOMAction->setEnabled(true);
+  const std::shared_ptr<LoadResult> scan = std::move(this->Pending);
+  if (scan->Cancelled)
+  {
+    this->statusBar()->showMessage(tr("Scan of %1 cancelled").arg(scan->Path), 5000);
+    return;
+  }
+  if (!scan->Error.isEmpty())
+  {
+    this->ReportError(scan->Error, true);
+    return;
+  }
+  this->LastDirectory = scan->Path;
+  lumenDICOMSeriesBrowser browser(scan->Scan, scan->Path, this);
+  if (browser.exec() != QDialog::Accepted || browser.selectedSeries() < 0)
+  {
+    return;
+  }
+  const lumen::DICOMSeries series =
+    scan->Scan.Series[static_cast<std::size_t>(browser.selectedSeries())];
+  auto pending = std::make_shared<LoadResult>();
+  pending->Path = scan->Path;
+  const QString what = QString::fromStdString(
+    series.SeriesDescription.empty() ? series.SeriesNumber : series.SeriesDescription);
+  this->StartWork(
+    pending, tr("Loading series %1…").arg(what), true,
+    [series](LoadResult& r) { r.TakeVolume(lumen::LoadDICOMSeries(series, {}, r.Reporter(0, 1))); },
+    &lumenMainWindow::FinishLoad);
 }
 
 void lumenMainWindow::FinishLoad()
@@ -216,7 +356,16 @@ void lumenMainWindow::FinishLoad()
   this->Progress->deleteLater();
   this->Progress = nullptr;
   this->OpenAction->setEnabled(true);
+  this->OpenDICOMAction->setEnabled(true);
   const std::shared_ptr<LoadResult> result = std::move(this->Pending);
+  if (result->Cancelled)
+  {
+    const QString message =
+      tr("Loading %1 cancelled; the previous volume stays").arg(result->Path);
+    this->statusBar()->showMessage(message, 5000);
+    emit this->loadFinished(false, message);
+    return;
+  }
 
   QString error = result->Error;
   const QString source = result->Path.isEmpty() ? tr("phantom") : result->Path;
@@ -229,6 +378,13 @@ void lumenMainWindow::FinishLoad()
     this->ReportError(error, result->ReportInDialog);
     emit this->loadFinished(false, error);
     return;
+  }
+  if (result->HasWindow)
+  {
+    for (lumenSliceViewWidget* view : this->SliceViews)
+    {
+      view->SetWindowLevel(result->WindowWidth, result->WindowCenter);
+    }
   }
   if (!result->Path.isEmpty())
   {

@@ -5,6 +5,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -26,10 +27,15 @@ struct RenderSettings;
 /**
  * The workstation window: the 3D view and the linked axial, coronal and sagittal views in a 2x2
  * grid, a preset selector, the 3D view's rendering method and settings in a dock
- * (View > 3D rendering), and File > Open volume, Save screenshot and Quit.
+ * (View > 3D rendering), and File > Open volume, Open DICOM, Save screenshot and Quit.
  *
- * Volumes load on a worker thread behind a busy progress dialog; a new volume replaces the
- * previous one in all four views, and a failed load leaves what was shown. Rendering settings
+ * Volumes load on a worker thread behind a progress dialog; a new volume replaces the previous
+ * one in all four views, and a failed or cancelled load leaves what was shown. Open DICOM asks
+ * for a folder, scans it on the worker thread (progress bar, Cancel), shows the series browser
+ * (lumenDICOMSeriesBrowser) and loads the chosen series the same way, with a percentage and
+ * Cancel, which stops the loader (lumen::Cancelled). A folder given as PATH loads through the
+ * same DICOM loader without the browser (one series, or an error naming them). A DICOM series'
+ * WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings
  * that the 3D view cannot apply are reported in the status bar and the panel, which returns to
  * the last settings that worked; the view keeps showing them.
  */
@@ -49,6 +55,12 @@ public:
   void LoadVolume(const QString& path, bool reportInDialog);
 
   /**
+   * File > Open DICOM: scans `folder` (empty: asks for one) on the worker thread, then shows the
+   * series browser; the chosen series loads as LoadVolume does. loadFinished follows a load.
+   */
+  void OpenDICOM(const QString& folder = QString());
+
+  /**
    * Renders the 3D view with this rendering method (a name of lumen::BuiltinRenderingMethods()),
    * as if chosen in the settings panel. Throws lumen::Error, changing nothing, when the name is
    * unknown or the method cannot render the current settings and preset.
@@ -64,6 +76,7 @@ signals:
 
 private:
   struct LoadResult;
+  using Work = std::function<void(LoadResult&)>;
 
   void CreateSettingsPanel();
   void CreateActions();
@@ -72,6 +85,13 @@ private:
   void ChoosePreset(const QString& name);
   void SetCursor(double x, double y, double z);
   void FinishLoad();
+  /**
+   * Runs `work` on the worker thread behind a progress dialog (with Cancel when `cancellable`:
+   * the work's lumen::DICOMProgress callbacks then ask it to stop), then `finish` on this one.
+   */
+  void StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label, bool cancellable,
+    Work work, void (lumenMainWindow::*finish)());
+  void FinishScan();
   bool ShowVolume(vtkImageData* image, const QString& source, QString& error);
   void ReportError(const QString& message, bool inDialog);
   /** Applies the panel's settings to the 3D view; on failure puts the panel back. */
@@ -84,6 +104,7 @@ private:
   QDockWidget* SettingsDock = nullptr;
   QLabel* VolumeInfo = nullptr;
   QAction* OpenAction = nullptr;
+  QAction* OpenDICOMAction = nullptr;
   QProgressDialog* Progress = nullptr;
   QThread* Loader = nullptr;
   std::shared_ptr<LoadResult> Pending;
