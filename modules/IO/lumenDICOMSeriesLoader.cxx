@@ -46,25 +46,38 @@ struct FileJob
   long long PixelBytesInFile = -1;
 };
 
-std::uint32_t Sample(const char* p, int bytes)
+/**
+ * One frame's stored values (lumen::StoredValue for every sample, MONOCHROME1 inverted within the
+ * stored range) with their minimum and maximum. The same arithmetic as StoredValue with the
+ * format's constants taken out of the loop, so that the compiler can keep it tight.
+ */
+template <typename Raw, typename In>
+void StoredFrame(const char* src, In* dst, std::size_t n, const lumen::DICOMPixelFormat& f,
+  bool invert, std::int64_t& lo, std::int64_t& hi)
 {
-  switch (bytes)
+  const int shift = f.HighBit + 1 - f.BitsStored;
+  const std::int64_t mask = static_cast<std::int64_t>((std::uint64_t(1) << f.BitsStored) - 1);
+  const std::int64_t signBit = f.Signed ? std::int64_t(1) << (f.BitsStored - 1) : 0;
+  const std::int64_t wrap = std::int64_t(1) << f.BitsStored;
+  std::int64_t rangeLow, rangeHigh;
+  lumen::StoredRange(f, rangeLow, rangeHigh);
+  const std::int64_t flip = invert ? rangeLow + rangeHigh : 0;
+  const std::int64_t sign = invert ? -1 : 1;
+  std::int64_t low = std::numeric_limits<std::int64_t>::max();
+  std::int64_t high = std::numeric_limits<std::int64_t>::lowest();
+  for (std::size_t p = 0; p < n; ++p)
   {
-    case 1:
-      return static_cast<std::uint8_t>(*p);
-    case 2:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    default:
-    {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
+    Raw raw;
+    std::memcpy(&raw, src + p * sizeof(Raw), sizeof(Raw));
+    std::int64_t v = (static_cast<std::int64_t>(raw) >> shift) & mask;
+    v -= (v & signBit) ? wrap : 0;
+    v = flip + sign * v;
+    low = std::min(low, v);
+    high = std::max(high, v);
+    dst[p] = static_cast<In>(v);
   }
+  lo = low;
+  hi = high;
 }
 
 template <typename T>
@@ -127,8 +140,6 @@ struct Loader
     low.assign(slices, 0.0);
     high.assign(slices, 0.0);
     const lumen::DICOMPixelFormat& f = this->Series.Format;
-    std::int64_t rangeLow, rangeHigh;
-    lumen::StoredRange(f, rangeLow, rangeHigh);
     const bool invert = f.Photometric == "MONOCHROME1";
     lumen::ParallelFor(
       this->Jobs.size(), this->Options.Threads,
@@ -146,18 +157,13 @@ struct Loader
           }
           const char* src = pixels.Frame(frame.first);
           In* dst = values + frame.second * this->SliceSize;
-          std::int64_t lo = std::numeric_limits<std::int64_t>::max();
-          std::int64_t hi = std::numeric_limits<std::int64_t>::lowest();
-          for (std::size_t p = 0; p < this->SliceSize; ++p)
-          {
-            std::int64_t v =
-              lumen::StoredValue(Sample(src + p * pixels.BytesPerSample, pixels.BytesPerSample), f);
-            if (invert)
-              v = rangeLow + rangeHigh - v;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-            dst[p] = static_cast<In>(v);
-          }
+          std::int64_t lo = 0, hi = 0;
+          if (pixels.BytesPerSample == 1)
+            StoredFrame<std::uint8_t>(src, dst, this->SliceSize, f, invert, lo, hi);
+          else if (pixels.BytesPerSample == 2)
+            StoredFrame<std::uint16_t>(src, dst, this->SliceSize, f, invert, lo, hi);
+          else
+            StoredFrame<std::uint32_t>(src, dst, this->SliceSize, f, invert, lo, hi);
           low[frame.second] = static_cast<double>(lo);
           high[frame.second] = static_cast<double>(hi);
         }
