@@ -31,7 +31,8 @@ std::string lumen::MainUsage()
   return R"(usage: lumen [--mapper NAME] [--screenshot FILE.png] [PATH]
 
 Shows a volume in a 3D view and in linked axial, coronal and sagittal views. PATH is a .vti,
-.mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file; without it, the embedded CT-angiography phantom.
+.mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file, a DICOM file, or a folder holding one DICOM series
+(with several, File > Open DICOM lists them); without it, the embedded CT-angiography phantom.
 The 3D view's rendering method and its settings are chosen in View > 3D rendering settings.
 
   --mapper NAME          render the 3D view with this method instead of lumen-raycast, as if
