@@ -310,7 +310,7 @@ void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, cons
   this->Loader->start();
 }
 
-void lumenMainWindow::FinishScan()
+std::shared_ptr<lumenMainWindow::LoadResult> lumenMainWindow::EndWork()
 {
   this->Loader->wait();
   this->Loader->deleteLater();
@@ -319,7 +319,12 @@ void lumenMainWindow::FinishScan()
   this->Progress = nullptr;
   this->OpenAction->setEnabled(true);
   this->OpenDICOMAction->setEnabled(true);
-  const std::shared_ptr<LoadResult> scan = std::move(this->Pending);
+  return std::move(this->Pending);
+}
+
+void lumenMainWindow::FinishScan()
+{
+  const std::shared_ptr<LoadResult> scan = this->EndWork();
   if (scan->Cancelled)
   {
     this->statusBar()->showMessage(tr("Scan of %1 cancelled").arg(scan->Path), 5000);
@@ -350,18 +355,10 @@ void lumenMainWindow::FinishScan()
 
 void lumenMainWindow::FinishLoad()
 {
-  this->Loader->wait();
-  this->Loader->deleteLater();
-  this->Loader = nullptr;
-  this->Progress->deleteLater();
-  this->Progress = nullptr;
-  this->OpenAction->setEnabled(true);
-  this->OpenDICOMAction->setEnabled(true);
-  const std::shared_ptr<LoadResult> result = std::move(this->Pending);
+  const std::shared_ptr<LoadResult> result = this->EndWork();
   if (result->Cancelled)
   {
-    const QString message =
-      tr("Loading %1 cancelled; the previous volume stays").arg(result->Path);
+    const QString message = tr("Loading %1 cancelled; the previous volume stays").arg(result->Path);
     this->statusBar()->showMessage(message, 5000);
     emit this->loadFinished(false, message);
     return;

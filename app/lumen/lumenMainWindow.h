@@ -91,6 +91,8 @@ private:
    */
   void StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label, bool cancellable,
     Work work, void (lumenMainWindow::*finish)());
+  /** Joins the worker thread, closes the progress dialog; the work's result. */
+  std::shared_ptr<LoadResult> EndWork();
   void FinishScan();
   bool ShowVolume(vtkImageData* image, const QString& source, QString& error);
   void ReportError(const QString& message, bool inDialog);

@@ -301,20 +301,29 @@ TEST(DICOMStructureCheck, NotDICOM)
     HasProblem(Meta("1.2.840.10008.1.2.1"), "no data elements after the file meta information"));
 }
 
+/** Raw deflate (no zlib header), as the deflated transfer syntax stores the data set. */
+Bytes Deflate(const Bytes& in)
+{
+  Bytes out(compressBound(static_cast<uLong>(in.size())) + 64);
+  z_stream z;
+  std::memset(&z, 0, sizeof(z));
+  if (deflateInit2(&z, 9, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    return {};
+  z.next_in = const_cast<Bytef*>(in.data());
+  z.avail_in = static_cast<uInt>(in.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return rc == Z_STREAM_END ? out : Bytes{};
+}
+
 TEST(DICOMStructureCheck, DeflatedDataSetIsInflatedAndWalked)
 {
   const Bytes set = SoundDataSet(true, false);
-  Bytes deflated(compressBound(static_cast<uLong>(set.size())) + 64);
-  z_stream z;
-  std::memset(&z, 0, sizeof(z));
-  ASSERT_EQ(deflateInit2(&z, 9, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  z.next_in = const_cast<Bytef*>(set.data());
-  z.avail_in = static_cast<uInt>(set.size());
-  z.next_out = deflated.data();
-  z.avail_out = static_cast<uInt>(deflated.size());
-  ASSERT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  deflated.resize(z.total_out);
-  deflateEnd(&z);
+  const Bytes deflated = Deflate(set);
+  ASSERT_FALSE(deflated.empty());
   const Bytes meta = Meta("1.2.840.10008.1.2.1.99");
   EXPECT_EQ(Check(Join(meta, deflated)), "");
   // Corrupt stream, and a sound stream of a broken data set.
@@ -322,18 +331,9 @@ TEST(DICOMStructureCheck, DeflatedDataSetIsInflatedAndWalked)
   corrupt.resize(corrupt.size() - deflated.size() / 2);
   EXPECT_TRUE(HasProblem(corrupt, "the deflated data set cannot be inflated"));
   Bytes broken = set;
-  broken[5] = 'q'; // the first VR
-  z_stream y;
-  std::memset(&y, 0, sizeof(y));
-  Bytes out(deflated.size() + 256);
-  ASSERT_EQ(deflateInit2(&y, 9, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  y.next_in = broken.data();
-  y.avail_in = static_cast<uInt>(broken.size());
-  y.next_out = out.data();
-  y.avail_out = static_cast<uInt>(out.size());
-  ASSERT_EQ(deflate(&y, Z_FINISH), Z_STREAM_END);
-  out.resize(y.total_out);
-  deflateEnd(&y);
+  broken[5] = 'q'; // the first element's VR
+  const Bytes out = Deflate(broken);
+  ASSERT_FALSE(out.empty());
   EXPECT_TRUE(HasProblem(Join(meta, out), "has no valid VR"));
   EXPECT_TRUE(HasProblem(Join(meta, out), "of the inflated data set"));
 }
