@@ -8,6 +8,7 @@
 #include <gdcmTransferSyntax.h>
 
 #include <algorithm>
+#include <fstream>
 
 lumen::DecodedPixels lumen::DecodeDICOMPixels(
   const std::string& file, const DICOMSeries& series, long long pixelBytesInFile)
@@ -19,9 +20,35 @@ lumen::DecodedPixels lumen::DecodeDICOMPixels(
   attributes.BitsAllocated = series.Format.BitsAllocated;
   attributes.Frames = static_cast<int>(std::count_if(series.Frames.begin(), series.Frames.end(),
     [&file](const DICOMFrame& frame) { return frame.File == file; }));
-  const std::string problem = CheckDICOMFileStructure(file, &attributes);
+  DICOMNativePixels native;
+  const std::string problem = CheckDICOMFileStructure(file, &attributes, nullptr, &native);
   if (!problem.empty())
     throw Error(file + ": " + problem);
+  const DICOMPixelFormat& format = series.Format;
+  const int bytes = format.BitsAllocated / 8;
+  if (native.Offset >= 0 && format.SamplesPerPixel == 1 &&
+    (format.BitsAllocated == 8 || format.BitsAllocated == 16 || format.BitsAllocated == 32))
+  {
+    // Uncompressed little endian: the bytes are the samples (on this little-endian host); read
+    // them without GDCM, which would
+    // read the whole file into memory and copy the buffer once more.
+    DecodedPixels out;
+    out.BytesPerSample = bytes;
+    out.FrameSamples = static_cast<std::size_t>(series.Columns) * series.Rows;
+    const long long frameBytes = static_cast<long long>(out.FrameSamples) * bytes;
+    if (frameBytes <= 0 || native.Length < frameBytes)
+    {
+      throw Error(file + ": truncated: " + std::to_string(native.Length) +
+        " bytes of pixel data where a frame needs " + std::to_string(frameBytes));
+    }
+    out.Frames = static_cast<int>(std::min<long long>(native.Length / frameBytes, 1 << 30));
+    out.Buffer.resize(static_cast<std::size_t>(out.Frames) * static_cast<std::size_t>(frameBytes));
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(native.Offset);
+    if (!in.read(out.Buffer.data(), static_cast<std::streamsize>(out.Buffer.size())))
+      throw Error(file + ": the pixel data cannot be read");
+    return out;
+  }
   // PixmapReader, not ImageReader: the pixels are all Lumen takes from GDCM (geometry and rescale
   // come from its own scan), and ImageReader's geometry code asserts on corrupt enhanced objects.
   gdcm::PixmapReader reader;

@@ -127,7 +127,8 @@ public:
   std::string Problem;
   int TopLevelElements = 0;        // complete elements of the outermost data set
   long long NativePixelBytes = -1; // the outermost (7FE0,0010) of defined length
-  bool PixelDataSeen = false;      // the walk reached the outermost (7FE0,0010)
+  long long NativePixelOffset = -1;
+  bool PixelDataSeen = false; // the walk reached the outermost (7FE0,0010)
   std::vector<std::pair<std::size_t, std::size_t>> PixelFragments; // offset, length
 
   std::uint16_t U16(std::size_t at, const Syntax& s) const
@@ -274,7 +275,10 @@ public:
         return this->Fail("element " + TagText(tag) + " at " + this->Offset(at) + " is not " +
           (tag == 0x00200037u ? "6" : "3") + " decimal numbers");
       if (tag == PixelDataTag && depth == 0)
+      {
         this->NativePixelBytes = length;
+        this->NativePixelOffset = static_cast<long long>(value);
+      }
       const bool itemFirst = length >= 8 && this->Tag(value, s) == ItemTag;
       if (vr == "SQ" || (itemFirst && (!s.Explicit || vr == "UN")))
       {
@@ -611,9 +615,11 @@ std::string CheckRLE(const std::uint8_t* data,
 }
 }
 
-std::string lumen::CheckDICOMStructure(
-  const std::uint8_t* data, std::size_t size, const DICOMExpectedImage* image, bool* headerSound)
+std::string lumen::CheckDICOMStructure(const std::uint8_t* data, std::size_t size,
+  const DICOMExpectedImage* image, bool* headerSound, DICOMNativePixels* native)
 {
+  if (native)
+    *native = DICOMNativePixels();
   bool ignored = false;
   bool& sound = headerSound ? *headerSound : ignored;
   sound = false;
@@ -694,6 +700,12 @@ std::string lumen::CheckDICOMStructure(
   std::size_t start = at;
   const bool walked = walker.DataSet(start, size, syntax, 0, false);
   sound = walked || walker.PixelDataSeen;
+  if (walked && native && walker.NativePixelOffset >= 0 &&
+    (syntaxUID == "1.2.840.10008.1.2" || syntaxUID == "1.2.840.10008.1.2.1"))
+  {
+    native->Offset = walker.NativePixelOffset;
+    native->Length = walker.NativePixelBytes;
+  }
   if (walked)
   {
     if (!image)
@@ -722,9 +734,11 @@ std::string lumen::CheckDICOMStructure(
   return walker.Problem;
 }
 
-std::string lumen::CheckDICOMFileStructure(
-  const std::string& path, const DICOMExpectedImage* image, bool* headerSound)
+std::string lumen::CheckDICOMFileStructure(const std::string& path, const DICOMExpectedImage* image,
+  bool* headerSound, DICOMNativePixels* native)
 {
+  if (native)
+    *native = DICOMNativePixels();
   if (headerSound)
     *headerSound = false;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -747,7 +761,7 @@ std::string lumen::CheckDICOMFileStructure(
   if (map == MAP_FAILED)
     return "cannot be read (mmap failed)";
   const std::string problem =
-    CheckDICOMStructure(static_cast<const std::uint8_t*>(map), size, image, headerSound);
+    CheckDICOMStructure(static_cast<const std::uint8_t*>(map), size, image, headerSound, native);
   ::munmap(map, size);
   return problem;
 }

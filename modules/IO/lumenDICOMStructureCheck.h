@@ -19,6 +19,13 @@ struct DICOMExpectedImage
   int Frames = 1; // in this file
 };
 
+/** Where a file's uncompressed little-endian pixel data lies (-1: not such a file). */
+struct DICOMNativePixels
+{
+  long long Offset = -1; // of the outermost (7FE0,0010) value
+  long long Length = -1;
+};
+
 /**
  * Walks the encoding of a whole DICOM file without GDCM and returns "" when it is sound, else
  * one line naming the problem (without the file name).
@@ -62,19 +69,25 @@ struct DICOMExpectedImage
  * sound, so that GDCM may read the header up to it even when the problem lies in the pixel data
  * (a truncated file, say): its series can then name the file when it is loaded.
  *
+ * `native` (optional) receives where the outermost pixel data lies when the file is sound and
+ * its syntax is implicit or explicit VR little endian (uncompressed), so that the loader can
+ * read those bytes itself.
+ *
  * Not checked: other values themselves (a wrong number inside a sound element is left to the
  * loader), the group length elements, and padding of odd lengths.
  */
 std::string CheckDICOMStructure(const std::uint8_t* data, std::size_t size,
-  const DICOMExpectedImage* image = nullptr, bool* headerSound = nullptr);
+  const DICOMExpectedImage* image = nullptr, bool* headerSound = nullptr,
+  DICOMNativePixels* native = nullptr);
 
 /**
  * The same for a file, which is memory-mapped: only the pages holding element headers are read,
  * so pixel data and other long values cost nothing. Returns the problem, also when the file
  * cannot be opened.
  */
-std::string CheckDICOMFileStructure(
-  const std::string& path, const DICOMExpectedImage* image = nullptr, bool* headerSound = nullptr);
+std::string CheckDICOMFileStructure(const std::string& path,
+  const DICOMExpectedImage* image = nullptr, bool* headerSound = nullptr,
+  DICOMNativePixels* native = nullptr);
 }
 
 #endif
