@@ -1,8 +1,9 @@
 #ifndef lumenDICOMPixelDecoder_h
 #define lumenDICOMPixelDecoder_h
 
-// Private to the IO module: one file's pixel data through gdcm::PixmapReader, after the
-// structural check of lumenDICOMStructureCheck.h.
+// Private to the IO module: one file's pixel data, after the structural check of
+// lumenDICOMStructureCheck.h: uncompressed little-endian data read straight from the file,
+// everything else through gdcm::PixmapReader.
 
 #include "lumenDICOMSeries.h"
 
@@ -29,7 +30,8 @@ struct DecodedPixels
 };
 
 /**
- * Decodes a file of `series`. Throws lumen::Error naming the file when GDCM cannot read it,
+ * Decodes a file of `series`. Throws lumen::Error naming the file when its structure check
+ * fails, when its uncompressed pixel data is shorter than one frame, when GDCM cannot read it,
  * cannot decode its transfer syntax, or when its size, frame count or pixel format differ from
  * the series', or when `pixelBytesInFile` (DICOMFrame::PixelBytesInFile; -1: unknown) is
  * less than the uncompressed frames need.

@@ -30,15 +30,16 @@ struct DICOMVolume
  * (columns: IOP row, IOP column, normal) set on the image; uneven spacing and gantry tilt are
  * resampled by default (options).
  *
- * Pixels: every file is checked structurally (lumenDICOMStructureCheck.h), then decoded by
- * gdcm::PixmapReader (every transfer syntax GDCM decodes:
- * implicit/explicit little endian, explicit big endian, RLE, JPEG baseline/extended/lossless,
- * JPEG-LS, JPEG 2000), on options.Threads threads. Stored values are taken from BitsStored bits
- * ending at HighBit and sign-extended when PixelRepresentation is 1; MONOCHROME1 is inverted
- * within the stored range (s -> min + max - s) so that higher means brighter. Each frame's
- * RescaleSlope/Intercept is applied: the output keeps the stored type when no rescale is given,
- * an integer type that holds the rescaled values when slopes and intercepts are integral (int16,
- * else int32), float otherwise. The window is the middle slice's WindowCenter/Width, if any.
+ * Pixels: every file is checked structurally (lumenDICOMStructureCheck.h), then read directly
+ * (uncompressed little endian) or decoded by gdcm::PixmapReader (every transfer syntax GDCM
+ * decodes: implicit/explicit little endian, explicit big endian, RLE, JPEG
+ * baseline/extended/lossless, JPEG-LS, JPEG 2000), on options.Threads threads. Stored values are
+ * taken from BitsStored bits ending at HighBit and sign-extended when PixelRepresentation is 1;
+ * MONOCHROME1 is inverted within the stored range (s -> min + max - s) so that higher means
+ * brighter. Each frame's RescaleSlope/Intercept is applied: the output keeps the stored type when
+ * no rescale is given, an integer type that holds the rescaled values when slopes and intercepts
+ * are integral (int16, else int32), float otherwise. The window is the middle slice's
+ * WindowCenter/Width, if any.
  *
  * Throws lumen::Error naming the file and the problem on a file that cannot be read or decoded,
  * a frame whose size or pixel format differs from the series, or a series that is not loadable;
