@@ -53,6 +53,7 @@ add_dependencies(lumenCommandLineTests lumen-render)
 lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/lumenRayCastTestScene.cxx
   Rendering/TestOpacityCorrection.cxx
+  Rendering/TestPreIntegration.cxx
   Rendering/TestRayCastIntegral.cxx
   Rendering/TestRayCastInvariance.cxx
   Rendering/TestRayCastProjection.cxx
@@ -79,6 +80,17 @@ lumen_add_test_executable(lumenLabelRenderingTests SOURCES
   LabelMap/TestGPULabelMap.cxx
   LINK lumen::Rendering lumen::LabelMap
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
+
+# The main window's label editing, headless (Logic): the edit model (apply, undo/redo, seeds)
+# and the segmentation tools run through it; no display needed.
+# It links only Logic (not lumenTestSupport's Views), so it builds without OpenGL modules.
+add_executable(lumenLabelEditTests
+  Imaging/lumenSyntheticVolumes.cxx
+  Logic/TestLabelEditModel.cxx
+  Logic/TestSegmentationTool.cxx)
+target_include_directories(lumenLabelEditTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
+target_link_libraries(lumenLabelEditTests PRIVATE lumen::Logic GTest::gtest_main lumen::warnings)
+gtest_discover_tests(lumenLabelEditTests DISCOVERY_TIMEOUT 60)
 
 # Image metrics and the benchmark's plot writer (OpenCV inside lumen::Imaging); no display needed.
 lumen_add_test_executable(lumenImagingTests SOURCES

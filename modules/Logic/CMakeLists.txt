@@ -1,12 +1,15 @@
 lumen_add_module(Logic
   SOURCES
+    lumenLabelEditModel.cxx
     lumenOptionParsing.cxx
     lumenPresetLibrary.cxx
     lumenRenderArguments.cxx
     lumenRenderSettings.cxx
     lumenRenderingMethodRegistry.cxx
+    lumenSegmentTransferFunction.cxx
+    lumenSegmentationTool.cxx
   PUBLIC_LINK
-    lumen::Core lumen::IO lumen::LabelMap VTK::RenderingVolume
+    lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
   PRIVATE_LINK
     VTK::vtksys)
 target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}"
