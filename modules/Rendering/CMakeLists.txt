@@ -2,6 +2,7 @@ lumen_add_module(Rendering
   SOURCES
     lumenClassifier.cxx
     lumenEmptySpaceMap.cxx
+    lumenPreIntegration.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
     lumenVolumeGrid.cxx

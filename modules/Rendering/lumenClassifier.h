@@ -126,6 +126,12 @@ public:
     }
   }
 
+  /** True once Build has run (the tables exist). */
+  bool IsBuilt() const { return !this->Alpha.empty(); }
+  /** Entries of the 1D tables: the nodes of their linear interpolation, evenly over the range. */
+  int GetTableSize() const { return static_cast<int>(this->Alpha.size()); }
+  /** The uncorrected opacity of table entry `entry` (in [0, GetTableSize())). */
+  float OpacityEntry(int entry) const { return this->Alpha[entry]; }
   bool UsesGradientOpacity() const { return this->UseGradientOpacity && !this->Has2D; }
   double GetUnitDistance() const { return this->UnitDistance; }
   const std::array<double, 2>& GetRange() const { return this->Range; }
