@@ -132,10 +132,14 @@ lumen_add_test_executable(lumenIOTests SOURCES
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 
 # The DICOM series browser (Widgets) on synthetic scans, with Qt's offscreen platform.
+# The segment panel and segmentation tools (offscreen Qt) and the MPR label overlay (a display).
 lumen_add_test_executable(lumenWidgetsTests SOURCES
   Widgets/TestDICOMSeriesBrowser.cxx
+  Widgets/TestSegmentPanels.cxx
+  Imaging/lumenSyntheticVolumes.cxx
   LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
   PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+target_include_directories(lumenWidgetsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
 
 # The DICOM fuzz target (series assembly and decoding). With clang it is a libFuzzer binary

@@ -5,9 +5,12 @@
 #include "lumenDICOMSeriesBrowser.h"
 #include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
+#include "lumenLabelEditModel.h"
 #include "lumenPresetComboBox.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRenderSettingsPanel.h"
+#include "lumenSegmentPanel.h"
+#include "lumenSegmentationToolPanel.h"
 #include "lumenSliceViewWidget.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeViewWidget.h"
@@ -94,6 +97,7 @@ QString DescribeVolume(vtkImageData* image)
 
 lumenMainWindow::lumenMainWindow(QWidget* parent)
   : QMainWindow(parent)
+  , LabelModel(std::make_unique<lumen::LabelEditModel>())
 {
   this->setWindowTitle(tr("Lumen"));
 
@@ -124,6 +128,7 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
   this->VolumeInfo = new QLabel(this);
   this->statusBar()->addPermanentWidget(this->VolumeInfo);
   this->CreateSettingsPanel();
+  this->CreateSegmentationDocks();
   this->CreateActions();
 
   this->ChoosePreset("ct-angio");
@@ -144,6 +149,10 @@ lumenMainWindow::~lumenMainWindow()
     this->Loader->wait();
     delete this->Loader;
   }
+  // The docks observe the label model, a member that goes before the window's children do.
+  this->LabelModel->RemoveObserver(this->LabelObserver);
+  delete this->SegmentDock;
+  delete this->ToolDock;
 }
 
 void lumenMainWindow::CreateSettingsPanel()
@@ -165,6 +174,84 @@ void lumenMainWindow::CreateSettingsPanel()
     &lumenMainWindow::ApplyRenderSettings);
 }
 
+void lumenMainWindow::CreateSegmentationDocks()
+{
+  const auto makeDock = [this](const QString& title, const char* name, QWidget* panel)
+  {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);
+    dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    panel->setParent(scroll);
+    scroll->setWidget(panel);
+    dock->setWidget(scroll);
+    this->addDockWidget(Qt::RightDockWidgetArea, dock);
+    this->tabifyDockWidget(this->SettingsDock, dock);
+    return dock;
+  };
+  this->SegmentPanel = new lumenSegmentPanel(*this->LabelModel);
+  this->ToolPanel = new lumenSegmentationToolPanel(*this->LabelModel);
+  this->SegmentDock = makeDock(tr("Segments"), "SegmentDock", this->SegmentPanel);
+  this->ToolDock = makeDock(tr("Segmentation tools"), "SegmentationToolDock", this->ToolPanel);
+  this->SettingsDock->raise();
+  for (lumenSliceViewWidget* view : this->SliceViews)
+  {
+    connect(view, &lumenSliceViewWidget::seedPicked, this->ToolPanel,
+      &lumenSegmentationToolPanel::addSeed);
+  }
+  connect(this->SegmentPanel, &lumenSegmentPanel::overlayOpacityChanged, this,
+    [this](double opacity)
+    {
+      for (lumenSliceViewWidget* view : this->SliceViews)
+      {
+        view->SetLabelOpacity(opacity);
+      }
+    });
+  connect(this->SegmentPanel, &lumenSegmentPanel::errorOccurred, this,
+    [this](const QString& message) { this->ReportError(message, false); });
+  connect(this->ToolPanel, &lumenSegmentationToolPanel::toolFinished, this,
+    [this](bool, const QString& message) { this->statusBar()->showMessage(message, 8000); });
+  this->LabelObserver =
+    this->LabelModel->AddObserver([this](unsigned changes) { this->ShowLabels(changes); });
+}
+
+void lumenMainWindow::ShowLabels(unsigned changes)
+{
+  using Model = lumen::LabelEditModel;
+  const lumen::LabelEditModel& model = *this->LabelModel;
+  if (changes & (Model::SeedsChanged | Model::TableChanged))
+  {
+    for (lumenSliceViewWidget* view : this->SliceViews)
+    {
+      view->SetSeeds(model.GetSeeds(), model.GetTable());
+    }
+  }
+  if (!(changes & (Model::LabelsChanged | Model::TableChanged)))
+  {
+    return;
+  }
+  for (lumenSliceViewWidget* view : this->SliceViews)
+  {
+    view->SetLabels(model.GetLabels(), model.GetTable());
+  }
+  // The 3D view takes the labels once there are segments to render them with; an empty table
+  // would give the image without labels at the label lookup's cost.
+  const bool render = !model.GetTable().Segments.empty();
+  try
+  {
+    this->VolumeView->SetLabels(render ? model.GetLabels() : nullptr, model.GetTable());
+  }
+  catch (const lumen::Error& e)
+  {
+    const QString message = tr("3D view without the labels: %1").arg(QString::fromUtf8(e.what()));
+    this->SettingsPanel->setError(message);
+    this->ReportError(message, false);
+  }
+}
+
 void lumenMainWindow::CreateActions()
 {
   QMenu* file = this->menuBar()->addMenu(tr("&File"));
@@ -179,10 +266,16 @@ void lumenMainWindow::CreateActions()
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
+  QMenu* edit = this->menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(this->SegmentPanel->undoAction());
+  edit->addAction(this->SegmentPanel->redoAction());
+
   QMenu* view = this->menuBar()->addMenu(tr("&View"));
   QAction* settings = this->SettingsDock->toggleViewAction();
   settings->setText(tr("3D &rendering settings"));
   view->addAction(settings);
+  view->addAction(this->SegmentDock->toggleViewAction());
+  view->addAction(this->ToolDock->toggleViewAction());
 
   QToolBar* toolbar = this->addToolBar(tr("Scene"));
   toolbar->setObjectName("SceneToolBar");
@@ -394,11 +487,14 @@ bool lumenMainWindow::ShowVolume(vtkImageData* image, const QString& source, QSt
 {
   try
   {
+    // The previous label map lies on the previous volume's grid.
+    this->VolumeView->SetLabels(nullptr, this->LabelModel->GetTable());
     this->VolumeView->SetImage(image);
   }
   catch (const lumen::Error& e)
   {
     error = QString::fromUtf8(e.what());
+    this->ShowLabels(lumen::LabelEditModel::LabelsChanged);
     return false;
   }
   for (lumenSliceViewWidget* view : this->SliceViews)
@@ -406,6 +502,8 @@ bool lumenMainWindow::ShowVolume(vtkImageData* image, const QString& source, QSt
     view->SetImage(image);
   }
   this->SettingsPanel->setImage(image);
+  // A new label map, all 0, with the table kept (a new undo history).
+  this->LabelModel->Reset(image, nullptr, this->LabelModel->GetTable(), source.toStdString());
   this->VolumeInfo->setText(DescribeVolume(image));
   this->setWindowTitle(tr("Lumen — %1").arg(QFileInfo(source).fileName()));
   this->statusBar()->showMessage(tr("Loaded %1").arg(source), 5000);

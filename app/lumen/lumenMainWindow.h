@@ -15,12 +15,15 @@ class QProgressDialog;
 class QThread;
 class lumenPresetComboBox;
 class lumenRenderSettingsPanel;
+class lumenSegmentPanel;
+class lumenSegmentationToolPanel;
 class lumenSliceViewWidget;
 class lumenVolumeViewWidget;
 class vtkImageData;
 
 namespace lumen
 {
+class LabelEditModel;
 struct RenderSettings;
 }
 
@@ -38,6 +41,15 @@ struct RenderSettings;
  * WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings
  * that the 3D view cannot apply are reported in the status bar and the panel, which returns to
  * the last settings that worked; the view keeps showing them.
+ *
+ * Label maps (docs/segmentation.md, "In the main window"): a lumen::LabelEditModel holds the
+ * label map being edited and its segment table; the "Segments" dock (lumenSegmentPanel) and the
+ * "Segmentation tools" dock (lumenSegmentationToolPanel) drive it, Edit > Undo/Redo walk its
+ * history, ctrl + click in an MPR view adds a seed. Every change of the model is shown at once:
+ * as a coloured overlay in the MPR views and, once the table has segments, in the 3D view
+ * (lumen-raycast, or vtk-gpu for what its adapter supports). A method that cannot render the
+ * labels is reported in the status bar and the settings panel, and the 3D view keeps what it
+ * showed. A new volume starts a new label map (all 0) with the same table.
  */
 class lumenMainWindow : public QMainWindow
 {
@@ -67,6 +79,9 @@ public:
    */
   void SetMapper(const QString& name);
 
+  /** The label map being edited and its segments (the docks drive it). */
+  lumen::LabelEditModel& GetLabelModel() const { return *this->LabelModel; }
+
   /** The whole window with the rendered pixels of every view. */
   QImage GrabWindow();
 
@@ -79,6 +94,9 @@ private:
   using Work = std::function<void(LoadResult&)>;
 
   void CreateSettingsPanel();
+  void CreateSegmentationDocks();
+  /** Shows the model's labels, table and seeds in the views after a change. */
+  void ShowLabels(unsigned changes);
   void CreateActions();
   void OpenVolume();
   void SaveScreenshot();
@@ -104,6 +122,12 @@ private:
   lumenPresetComboBox* Presets = nullptr;
   lumenRenderSettingsPanel* SettingsPanel = nullptr;
   QDockWidget* SettingsDock = nullptr;
+  std::unique_ptr<lumen::LabelEditModel> LabelModel;
+  int LabelObserver = 0;
+  lumenSegmentPanel* SegmentPanel = nullptr;
+  lumenSegmentationToolPanel* ToolPanel = nullptr;
+  QDockWidget* SegmentDock = nullptr;
+  QDockWidget* ToolDock = nullptr;
   QLabel* VolumeInfo = nullptr;
   QAction* OpenAction = nullptr;
   QAction* OpenDICOMAction = nullptr;

@@ -2,6 +2,7 @@
 
 #include "lumenError.h"
 #include "lumenLabelMap.h"
+#include "lumenSegmentTransferFunction.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -66,30 +67,6 @@ void CheckTable(const lumen::SegmentTable& table)
     {
       throw lumen::Error("segment table: duplicate id " + std::to_string(s.Id));
     }
-  }
-}
-
-std::array<double, 3> HueColor(double hue)
-{
-  // A saturated colour of this hue (0..1), value 0.95.
-  const double h = 6.0 * (hue - std::floor(hue));
-  const int sector = static_cast<int>(h) % 6;
-  const double f = h - std::floor(h);
-  const double v = 0.95, p = 0.25, q = v - (v - p) * f, t = p + (v - p) * f;
-  switch (sector)
-  {
-    case 0:
-      return { { v, t, p } };
-    case 1:
-      return { { q, v, p } };
-    case 2:
-      return { { p, v, t } };
-    case 3:
-      return { { p, q, v } };
-    case 4:
-      return { { t, p, v } };
-    default:
-      return { { v, p, q } };
   }
 }
 }
@@ -488,7 +465,7 @@ std::vector<std::uint16_t> lumen::LabelEditModel::SplitComponents(
     Segment segment = base;
     segment.Id = this->Impl->NextFreeId(table);
     segment.Name = base.Name + " " + std::to_string(rank);
-    segment.Color = HueColor(0.13 * rank);
+    segment.Color = DefaultSegmentColor(segment.Id);
     table.Segments.push_back(segment);
     ids.push_back(segment.Id);
   }

@@ -81,3 +81,41 @@ void lumen::SetUniformColor(Preset& preset, const std::array<double, 3>& color)
   preset.Color = { { lower, color[0], color[1], color[2] },
     { upper, color[0], color[1], color[2] } };
 }
+
+lumen::Preset lumen::DefaultSegmentFunction(
+  double low, double high, const std::array<double, 3>& color)
+{
+  if (!(high > low))
+  {
+    high = low + 1.0;
+  }
+  Preset preset;
+  preset.Color = { { low, color[0], color[1], color[2] }, { high, color[0], color[1], color[2] } };
+  SetOpacityRamp(preset, { low + 0.2 * (high - low), high, 0.8 });
+  preset.Shade = true;
+  return preset;
+}
+
+std::array<double, 3> lumen::DefaultSegmentColor(int n)
+{
+  // HSV with s = 0.75, v = 0.95 at hue n * 0.618 (mod 1).
+  const double hue = std::fmod(0.618034 * n, 1.0) * 6.0;
+  const int sector = static_cast<int>(hue) % 6;
+  const double f = hue - std::floor(hue);
+  const double v = 0.95, p = v * 0.25, q = v * (1 - 0.75 * f), t = v * (1 - 0.75 * (1 - f));
+  switch (sector)
+  {
+    case 0:
+      return { { v, t, p } };
+    case 1:
+      return { { q, v, p } };
+    case 2:
+      return { { p, v, t } };
+    case 3:
+      return { { p, q, v } };
+    case 4:
+      return { { t, p, v } };
+    default:
+      return { { v, p, q } };
+  }
+}

@@ -38,6 +38,15 @@ void SetOpacityRamp(Preset& preset, const OpacityRamp& ramp);
  */
 void SetPeakOpacity(Preset& preset, double peak);
 
+/**
+ * A new segment's function: `color` for every value, opacity rising from 0 at a fifth of the
+ * way up the value range [low, high] to 0.8 at high, shading on.
+ */
+Preset DefaultSegmentFunction(double low, double high, const std::array<double, 3>& color);
+
+/** The display colour of the n-th segment made without one: hues a golden angle apart. */
+std::array<double, 3> DefaultSegmentColor(int n);
+
 /** Replaces the colour points with one colour for every value. */
 void SetUniformColor(Preset& preset, const std::array<double, 3>& color);
 }

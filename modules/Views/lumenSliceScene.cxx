@@ -5,6 +5,7 @@
 #include <vtkImageProperty.h>
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>
+#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
@@ -19,6 +20,12 @@ struct lumen::SliceScene::Internals
   vtkNew<vtkImageSlice> Slice;
   vtkSmartPointer<vtkImageData> Image;
   std::array<double, 3> Cursor{ { 0, 0, 0 } };
+  // The label overlay, in its own renderer over the image.
+  vtkNew<vtkRenderer> Overlay;
+  vtkNew<vtkImageResliceMapper> LabelMapper;
+  vtkNew<vtkImageSlice> LabelSlice;
+  vtkNew<vtkLookupTable> LabelColors;
+  vtkSmartPointer<vtkImageData> Labels;
 };
 
 const char* lumen::ToString(SliceOrientation orientation)
@@ -46,6 +53,20 @@ lumen::SliceScene::SliceScene(SliceOrientation orientation)
   this->Impl->Slice->GetProperty()->SetInterpolationTypeToLinear();
   this->Impl->Renderer->GetActiveCamera()->ParallelProjectionOn();
   this->Impl->Renderer->SetBackground(0, 0, 0);
+
+  this->Impl->Overlay->SetLayer(1);
+  this->Impl->Overlay->InteractiveOff();
+  this->Impl->Overlay->SetActiveCamera(this->Impl->Renderer->GetActiveCamera());
+  this->Impl->LabelMapper->SliceFacesCameraOn();
+  this->Impl->LabelMapper->SliceAtFocalPointOn();
+  this->Impl->LabelMapper->SetResampleToScreenPixels(1);
+  this->Impl->LabelSlice->SetMapper(this->Impl->LabelMapper);
+  vtkImageProperty* property = this->Impl->LabelSlice->GetProperty();
+  property->SetInterpolationTypeToNearest();
+  property->SetLookupTable(this->Impl->LabelColors);
+  property->UseLookupTableScalarRangeOn();
+  property->SetOpacity(0.5);
+  this->Impl->LabelSlice->PickableOff();
 }
 
 lumen::SliceScene::~SliceScene() = default;
@@ -82,6 +103,7 @@ std::array<double, 2> lumen::SliceScene::DefaultWindowLevel(vtkImageData* image)
 
 void lumen::SliceScene::SetImage(vtkImageData* image)
 {
+  this->SetLabels(nullptr, SegmentTable());
   this->Impl->Image = image;
   this->Impl->Renderer->RemoveViewProp(this->Impl->Slice);
   if (!image)
@@ -214,6 +236,66 @@ lumen::SliceOrientation lumen::SliceScene::GetOrientation() const
 vtkRenderer* lumen::SliceScene::GetRenderer() const
 {
   return this->Impl->Renderer;
+}
+
+vtkRenderer* lumen::SliceScene::GetOverlayRenderer() const
+{
+  return this->Impl->Overlay;
+}
+
+void lumen::SliceScene::SetLabels(vtkImageData* labels, const SegmentTable& table)
+{
+  this->Impl->Labels = labels;
+  this->Impl->Overlay->RemoveViewProp(this->Impl->LabelSlice);
+  if (!labels)
+  {
+    return;
+  }
+  // One table entry per label value 0..highest; value v falls in entry v over [-0.5, n - 0.5].
+  double range[2];
+  labels->GetScalarRange(range);
+  int highest = std::max(0, static_cast<int>(range[1]));
+  for (const Segment& s : table.Segments)
+  {
+    highest = std::max<int>(highest, s.Id);
+  }
+  vtkLookupTable* colors = this->Impl->LabelColors;
+  colors->SetNumberOfTableValues(highest + 1);
+  colors->SetTableRange(-0.5, highest + 0.5);
+  for (int v = 0; v <= highest; ++v)
+  {
+    colors->SetTableValue(v, 0, 0, 0, 0);
+  }
+  for (const Segment& s : table.Segments)
+  {
+    if (s.Visible)
+    {
+      colors->SetTableValue(s.Id, s.Color[0], s.Color[1], s.Color[2], 1.0);
+    }
+  }
+  colors->Modified();
+  this->Impl->LabelMapper->SetInputData(labels);
+  this->Impl->Overlay->AddViewProp(this->Impl->LabelSlice);
+}
+
+void lumen::SliceScene::SetLabelOpacity(double opacity)
+{
+  this->Impl->LabelSlice->GetProperty()->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+}
+
+double lumen::SliceScene::GetLabelOpacity() const
+{
+  return this->Impl->LabelSlice->GetProperty()->GetOpacity();
+}
+
+std::array<double, 4> lumen::SliceScene::GetLabelColor(int label) const
+{
+  std::array<double, 4> rgba{ { 0, 0, 0, 0 } };
+  if (this->Impl->Labels && label >= 0 && label < this->Impl->LabelColors->GetNumberOfTableValues())
+  {
+    this->Impl->LabelColors->GetTableValue(label, rgba.data());
+  }
+  return rgba;
 }
 
 vtkImageSlice* lumen::SliceScene::GetSlice() const

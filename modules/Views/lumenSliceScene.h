@@ -1,6 +1,8 @@
 #ifndef lumenSliceScene_h
 #define lumenSliceScene_h
 
+#include "lumenSegmentTable.h"
+
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -29,6 +31,13 @@ const char* ToString(SliceOrientation orientation);
  * Three of these with a shared cursor make the linked axial, coronal and sagittal views. The
  * cursor is in world (patient) coordinates; the plane follows the image's direction matrix
  * through the resliced world geometry. Without an image, the renderer is empty.
+ *
+ * A label map on the image's grid can be shown over the image (SetLabels): resliced like the
+ * image but with nearest-neighbour sampling, each label in its segment's display colour,
+ * label 0, hidden segments and labels without a segment transparent, at one overlay opacity.
+ * The overlay and anything else drawn over the slice (the cursor, seeds) live in a second
+ * renderer, GetOverlayRenderer(), layer 1 of the render window, sharing the camera; the owner
+ * adds both renderers to a window with two layers.
  */
 class SliceScene
 {
@@ -57,8 +66,21 @@ public:
   /** A window/level suited to the data: an angiography window for CT, else the full range. */
   static std::array<double, 2> DefaultWindowLevel(vtkImageData* image);
 
+  /**
+   * Shows `labels` (uint8 or uint16 on the image's grid; nullptr removes the overlay) coloured
+   * by `table`. Call again after the labels or the table changed.
+   */
+  void SetLabels(vtkImageData* labels, const SegmentTable& table);
+  /** The overlay's opacity in [0, 1] (clamped); default 0.5. */
+  void SetLabelOpacity(double opacity);
+  double GetLabelOpacity() const;
+  /** The RGBA the overlay gives a label (alpha 0 where it shows nothing), before the opacity. */
+  std::array<double, 4> GetLabelColor(int label) const;
+
   SliceOrientation GetOrientation() const;
   vtkRenderer* GetRenderer() const;
+  /** Layer 1: the label overlay; the owner's cursor and markers go here too. */
+  vtkRenderer* GetOverlayRenderer() const;
   vtkImageSlice* GetSlice() const;
 
 private:

@@ -1,8 +1,12 @@
 lumen_add_module(Widgets
   SOURCES
+    lumenBackgroundTask.cxx
     lumenDICOMSeriesBrowser.cxx
     lumenPresetComboBox.cxx
     lumenRenderSettingsPanel.cxx
+    lumenSeedMarkers.cxx
+    lumenSegmentPanel.cxx
+    lumenSegmentationToolPanel.cxx
     lumenSliceCursor.cxx
     lumenSliceInteractorStyle.cxx
     lumenSliceViewWidget.cxx

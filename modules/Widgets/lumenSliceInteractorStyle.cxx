@@ -50,6 +50,12 @@ void lumenSliceInteractorStyle::SetCursorMovedCallback(
   this->CursorMoved = std::move(callback);
 }
 
+void lumenSliceInteractorStyle::SetSeedPickedCallback(
+  std::function<void(const std::array<double, 3>&)> callback)
+{
+  this->SeedPicked = std::move(callback);
+}
+
 void lumenSliceInteractorStyle::SetWindowLevelChangedCallback(std::function<void()> callback)
 {
   this->WindowLevelChanged = std::move(callback);
@@ -61,6 +67,15 @@ void lumenSliceInteractorStyle::OnLeftButtonDown()
   this->FindPokedRenderer(position[0], position[1]);
   if (!this->CurrentRenderer || !this->Scene || this->State != VTKIS_NONE)
   {
+    return;
+  }
+  if (this->Interactor->GetControlKey() && !this->Interactor->GetShiftKey())
+  {
+    std::array<double, 3> world;
+    if (this->SeedPicked && this->PickSlicePoint(position[0], position[1], world))
+    {
+      this->SeedPicked(world);
+    }
     return;
   }
   this->GrabFocus(this->EventCallbackCommand);
@@ -191,10 +206,20 @@ void lumenSliceInteractorStyle::WindowLevel()
 
 void lumenSliceInteractorStyle::PickCursor(int x, int y)
 {
+  std::array<double, 3> world;
+  if (this->PickSlicePoint(x, y, world))
+  {
+    this->Scene->SetCursor(world);
+    this->NotifyCursorMoved();
+  }
+}
+
+bool lumenSliceInteractorStyle::PickSlicePoint(int x, int y, std::array<double, 3>& world)
+{
   if (!this->Scene || !this->CurrentRenderer ||
     !this->Picker->Pick(x, y, 0.0, this->CurrentRenderer))
   {
-    return;
+    return false;
   }
   const double* picked = this->Picker->GetPickPosition();
   const auto cursor = this->Scene->GetCursor();
@@ -205,13 +230,11 @@ void lumenSliceInteractorStyle::PickCursor(int x, int y)
   {
     along += (cursor[i] - picked[i]) * n[i];
   }
-  std::array<double, 3> world;
   for (int i = 0; i < 3; ++i)
   {
     world[i] = picked[i] + along * n[i];
   }
-  this->Scene->SetCursor(world);
-  this->NotifyCursorMoved();
+  return true;
 }
 
 void lumenSliceInteractorStyle::StepAwayFromViewer(int steps)

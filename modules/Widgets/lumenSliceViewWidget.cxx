@@ -1,5 +1,6 @@
 #include "lumenSliceViewWidget.h"
 
+#include "lumenSeedMarkers.h"
 #include "lumenSliceCursor.h"
 #include "lumenSliceInteractorStyle.h"
 
@@ -40,9 +41,12 @@ lumenSliceViewWidget::lumenSliceViewWidget(lumen::SliceOrientation orientation, 
   : QVTKOpenGLNativeWidget(parent)
   , Scene(orientation)
   , Cursor(std::make_unique<lumenSliceCursor>())
+  , Seeds(std::make_unique<lumenSeedMarkers>())
 {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
+  window->SetNumberOfLayers(2);
   window->AddRenderer(this->Scene.GetRenderer());
+  window->AddRenderer(this->Scene.GetOverlayRenderer());
   this->setRenderWindow(window);
 
   this->Annotation->SetMaximumFontSize(14);
@@ -54,6 +58,8 @@ lumenSliceViewWidget::lumenSliceViewWidget(lumen::SliceOrientation orientation, 
   this->Style->SetScene(&this->Scene);
   this->Style->SetCursorMovedCallback([this](const std::array<double, 3>& world)
     { emit this->cursorMoved(world[0], world[1], world[2]); });
+  this->Style->SetSeedPickedCallback([this](const std::array<double, 3>& world)
+    { emit this->seedPicked(world[0], world[1], world[2]); });
   this->Style->SetWindowLevelChangedCallback(
     [this]
     {
@@ -69,6 +75,7 @@ lumenSliceViewWidget::~lumenSliceViewWidget()
   // The interactor, and with it the style, outlives these members: leave it nothing to call.
   this->Style->SetScene(nullptr);
   this->Style->SetCursorMovedCallback(nullptr);
+  this->Style->SetSeedPickedCallback(nullptr);
   this->Style->SetWindowLevelChangedCallback(nullptr);
 }
 
@@ -76,11 +83,14 @@ void lumenSliceViewWidget::SetImage(vtkImageData* image)
 {
   this->Image = image;
   this->Scene.SetImage(image);
-  vtkRenderer* renderer = this->Scene.GetRenderer();
+  vtkRenderer* renderer = this->Scene.GetOverlayRenderer();
   renderer->RemoveActor(this->Cursor->GetActor());
+  renderer->RemoveActor(this->Seeds->GetActor());
+  this->Seeds->SetSeeds({}, {});
   if (image)
   {
     renderer->AddActor(this->Cursor->GetActor());
+    renderer->AddActor(this->Seeds->GetActor());
   }
   this->SetCursor(this->Scene.GetCursor());
 }
@@ -101,6 +111,7 @@ void lumenSliceViewWidget::SetCursor(const std::array<double, 3>& world)
     this->Image->GetBounds(bounds);
     this->Cursor->Update(this->Scene.GetCursor(), this->Scene.GetNormal(), bounds,
       this->Scene.GetRenderer()->GetActiveCamera());
+    this->UpdateSeeds();
     this->Scene.GetRenderer()->ResetCameraClippingRange();
   }
   this->UpdateOverlay();
@@ -110,6 +121,45 @@ void lumenSliceViewWidget::SetCursor(const std::array<double, 3>& world)
 std::array<double, 3> lumenSliceViewWidget::GetCursor() const
 {
   return this->Scene.GetCursor();
+}
+
+void lumenSliceViewWidget::SetLabels(vtkImageData* labels, const lumen::SegmentTable& table)
+{
+  this->Scene.SetLabels(this->Image ? labels : nullptr, table);
+  this->Render();
+}
+
+void lumenSliceViewWidget::SetLabelOpacity(double opacity)
+{
+  this->Scene.SetLabelOpacity(opacity);
+  this->Render();
+}
+
+void lumenSliceViewWidget::SetSeeds(
+  const std::vector<lumen::EditSeed>& seeds, const lumen::SegmentTable& table)
+{
+  this->Seeds->SetSeeds(seeds, table);
+  this->UpdateSeeds();
+  this->Render();
+}
+
+int lumenSliceViewWidget::GetShownSeedCount() const
+{
+  return this->ShownSeeds;
+}
+
+void lumenSliceViewWidget::UpdateSeeds()
+{
+  if (!this->Image)
+  {
+    this->ShownSeeds = 0;
+    return;
+  }
+  const auto n = this->Scene.GetNormal();
+  const double* s = this->Image->GetSpacing();
+  const double half = 0.5 * (std::abs(n[0]) * s[0] + std::abs(n[1]) * s[1] + std::abs(n[2]) * s[2]);
+  this->ShownSeeds = this->Seeds->Update(
+    this->Scene.GetCursor(), n, half, this->Scene.GetRenderer()->GetActiveCamera());
 }
 
 QImage lumenSliceViewWidget::GrabImage()

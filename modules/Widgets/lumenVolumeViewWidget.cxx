@@ -120,6 +120,42 @@ void lumenVolumeViewWidget::ApplyAndRender(
   throw lumen::Error("mapper " + settings.Mapper + ": " + error);
 }
 
+void lumenVolumeViewWidget::SetLabels(vtkImageData* labels, const lumen::SegmentTable& table)
+{
+  const vtkSmartPointer<vtkImageData> previousLabels = this->Scene->GetLabels();
+  const lumen::SegmentTable previousTable = this->Table;
+  this->Scene->SetLabels(labels, table);
+  this->Table = table;
+  if (!this->Scene->GetImage() || !this->CurrentPreset)
+  {
+    return;
+  }
+  try
+  {
+    this->ApplyAndRender(*this->CurrentPreset, this->Settings);
+  }
+  catch (...)
+  {
+    this->Scene->SetLabels(previousLabels, previousTable);
+    this->Table = previousTable;
+    try
+    {
+      this->Scene->Apply(*this->CurrentPreset, this->Settings);
+    }
+    catch (const lumen::Error&)
+    {
+      // The previous labels were rendered with these settings before; nothing else to restore.
+    }
+    this->renderWindow()->Render();
+    throw;
+  }
+}
+
+vtkImageData* lumenVolumeViewWidget::GetLabels() const
+{
+  return this->Scene->GetLabels();
+}
+
 void lumenVolumeViewWidget::ResetCamera()
 {
   // ApplyCamera turns the camera from where it is; start from VTK's default, as lumen-render's

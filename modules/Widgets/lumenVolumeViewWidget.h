@@ -3,6 +3,7 @@
 
 #include "lumenPreset.h"
 #include "lumenRenderSettings.h"
+#include "lumenSegmentTable.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -52,6 +53,15 @@ public:
   /** The settings in force, initially lumen-raycast with the preset's choices. */
   const lumen::RenderSettings& GetRenderSettings() const;
 
+  /**
+   * Renders with this label map (on the image's grid; nullptr: none) and segment table from
+   * now on. Throws lumen::Error, and keeps the previous labels and what was shown, when the
+   * current method cannot render labels (lumen-raycast can; vtk-gpu uint8 maps within the
+   * limits of docs/label-maps.md; the others cannot).
+   */
+  void SetLabels(vtkImageData* labels, const lumen::SegmentTable& table);
+  vtkImageData* GetLabels() const;
+
   /** The anterior view, head up, fitted to the volume. */
   void ResetCamera();
 
@@ -69,6 +79,7 @@ private:
   std::unique_ptr<lumen::VolumeScene> Scene;
   lumen::RenderSettings Settings;
   std::optional<lumen::Preset> CurrentPreset;
+  lumen::SegmentTable Table;
 };
 
 #endif

@@ -1,0 +1,553 @@
+#include "lumenSegmentPanel.h"
+
+#include "lumenError.h"
+#include "lumenLabelEditModel.h"
+#include "lumenLabelMap.h"
+#include "lumenSegmentTransferFunction.h"
+#include "lumenVolumeFileReader.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QKeySequence>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include <map>
+#include <set>
+
+namespace
+{
+enum Column
+{
+  VisibleColumn,
+  ColorColumn,
+  IdColumn,
+  NameColumn,
+  VoxelsColumn,
+  ColumnCount
+};
+
+enum Field
+{
+  PeakField,
+  RampField,
+  ShadeField
+};
+
+QColor ToQColor(const std::array<double, 3>& c)
+{
+  return QColor::fromRgbF(c[0], c[1], c[2]);
+}
+
+// Voxels per label value.
+std::map<std::uint16_t, std::size_t> Histogram(vtkImageData* labels)
+{
+  std::map<std::uint16_t, std::size_t> counts;
+  if (!labels)
+  {
+    return counts;
+  }
+  std::vector<std::size_t> bins(65536, 0);
+  const vtkIdType n = labels->GetNumberOfPoints();
+  if (labels->GetScalarType() == VTK_UNSIGNED_CHAR)
+  {
+    const auto* p = static_cast<const std::uint8_t*>(labels->GetScalarPointer());
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      ++bins[p[i]];
+    }
+  }
+  else
+  {
+    const auto* p = static_cast<const std::uint16_t*>(labels->GetScalarPointer());
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      ++bins[p[i]];
+    }
+  }
+  for (std::size_t v = 0; v < bins.size(); ++v)
+  {
+    if (bins[v])
+    {
+      counts[static_cast<std::uint16_t>(v)] = bins[v];
+    }
+  }
+  return counts;
+}
+
+QDoubleSpinBox* ValueBox(QWidget* parent, double low, double high, int decimals, double step)
+{
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  box->setKeyboardTracking(false);
+  return box;
+}
+}
+
+lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* parent)
+  : QWidget(parent)
+  , Model(model)
+{
+  auto* layout = new QVBoxLayout(this);
+  this->Table = new QTableWidget(0, ColumnCount, this);
+  this->Table->setObjectName("SegmentTable");
+  this->Table->setHorizontalHeaderLabels(
+    { tr("Show"), tr("Colour"), tr("Id"), tr("Name"), tr("Voxels") });
+  this->Table->verticalHeader()->hide();
+  this->Table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  this->Table->setSelectionMode(QAbstractItemView::SingleSelection);
+  this->Table->horizontalHeader()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+  this->Table->setMinimumHeight(150);
+  layout->addWidget(this->Table);
+
+  auto* buttons = new QHBoxLayout;
+  this->AddButton = new QPushButton(tr("Add"), this);
+  this->RemoveButton = new QPushButton(tr("Remove"), this);
+  this->AddButton->setToolTip(tr("A new segment with the next free id"));
+  this->RemoveButton->setToolTip(tr("Removes the selected segment and clears its voxels"));
+  buttons->addWidget(this->AddButton);
+  buttons->addWidget(this->RemoveButton);
+  auto* undo = new QPushButton(tr("Undo"), this);
+  auto* redo = new QPushButton(tr("Redo"), this);
+  buttons->addWidget(undo);
+  buttons->addWidget(redo);
+  layout->addLayout(buttons);
+
+  auto* tf = new QGroupBox(tr("Transfer function of the selected segment"), this);
+  auto* form = new QFormLayout(tf);
+  this->Peak = ValueBox(tf, 0.0, 1.0, 3, 0.05);
+  this->Peak->setObjectName("PeakOpacity");
+  this->Peak->setToolTip(tr("Scales the segment's opacity points so that the largest is this"));
+  this->Lower = ValueBox(tf, -1e7, 1e7, 1, 10.0);
+  this->Lower->setObjectName("RampLower");
+  this->Upper = ValueBox(tf, -1e7, 1e7, 1, 10.0);
+  this->Upper->setObjectName("RampUpper");
+  const QString rampTip =
+    tr("Opacity 0 up to Lower, rising to the peak at Upper; editing replaces the opacity points");
+  this->Lower->setToolTip(rampTip);
+  this->Upper->setToolTip(rampTip);
+  this->Shade = new QCheckBox(tr("Shading"), tf);
+  this->Shade->setObjectName("Shade");
+  form->addRow(tr("Opacity"), this->Peak);
+  form->addRow(tr("Ramp lower"), this->Lower);
+  form->addRow(tr("Ramp upper"), this->Upper);
+  form->addRow(QString(), this->Shade);
+  layout->addWidget(tf);
+
+  auto* overlayRow = new QHBoxLayout;
+  overlayRow->addWidget(new QLabel(tr("Slice overlay opacity"), this));
+  this->Overlay = new QSlider(Qt::Horizontal, this);
+  this->Overlay->setObjectName("OverlayOpacity");
+  this->Overlay->setRange(0, 100);
+  this->Overlay->setValue(50);
+  overlayRow->addWidget(this->Overlay);
+  layout->addLayout(overlayRow);
+
+  auto* files = new QGridLayout;
+  auto* loadTable = new QPushButton(tr("Load table…"), this);
+  auto* saveTable = new QPushButton(tr("Save table…"), this);
+  auto* loadLabels = new QPushButton(tr("Load labels…"), this);
+  auto* saveLabels = new QPushButton(tr("Save labels…"), this);
+  files->addWidget(loadTable, 0, 0);
+  files->addWidget(saveTable, 0, 1);
+  files->addWidget(loadLabels, 1, 0);
+  files->addWidget(saveLabels, 1, 1);
+  layout->addLayout(files);
+  this->Status = new QLabel(this);
+  this->Status->setWordWrap(true);
+  layout->addWidget(this->Status);
+  layout->addStretch(1);
+
+  this->UndoAction = new QAction(tr("&Undo"), this);
+  this->UndoAction->setShortcut(QKeySequence::Undo);
+  this->RedoAction = new QAction(tr("&Redo"), this);
+  this->RedoAction->setShortcut(QKeySequence::Redo);
+  connect(this->UndoAction, &QAction::triggered, this, [this] { this->Model.Undo(); });
+  connect(this->RedoAction, &QAction::triggered, this, [this] { this->Model.Redo(); });
+  connect(undo, &QPushButton::clicked, this->UndoAction, &QAction::trigger);
+  connect(redo, &QPushButton::clicked, this->RedoAction, &QAction::trigger);
+  connect(this->UndoAction, &QAction::changed, undo,
+    [this, undo] { undo->setEnabled(this->UndoAction->isEnabled()); });
+  connect(this->RedoAction, &QAction::changed, redo,
+    [this, redo] { redo->setEnabled(this->RedoAction->isEnabled()); });
+
+  connect(this->Table, &QTableWidget::cellChanged, this, &lumenSegmentPanel::CellChanged);
+  connect(this->Table, &QTableWidget::cellClicked, this, &lumenSegmentPanel::CellClicked);
+  connect(
+    this->Table, &QTableWidget::itemSelectionChanged, this, &lumenSegmentPanel::RefreshEditor);
+  connect(this->AddButton, &QPushButton::clicked, this,
+    [this]
+    {
+      try
+      {
+        double range[2] = { 0, 1 };
+        if (vtkImageData* image = this->Model.GetImage())
+        {
+          image->GetScalarRange(range);
+        }
+        const int n = static_cast<int>(this->Model.GetTable().Segments.size()) + 1;
+        const auto color = lumen::DefaultSegmentColor(n);
+        const std::uint16_t id = this->Model.AddSegment("segment " + std::to_string(n), color,
+          lumen::DefaultSegmentFunction(range[0], range[1], color));
+        this->selectSegment(id);
+      }
+      catch (const lumen::Error& e)
+      {
+        emit this->errorOccurred(QString::fromUtf8(e.what()));
+      }
+    });
+  connect(this->RemoveButton, &QPushButton::clicked, this,
+    [this]
+    {
+      if (const std::uint16_t id = this->selectedSegment())
+      {
+        this->Model.RemoveSegment(id);
+      }
+    });
+  connect(this->Peak, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this] { this->EditSelected("opacity", PeakField); });
+  connect(this->Lower, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this] { this->EditSelected("opacity ramp", RampField); });
+  connect(this->Upper, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this] { this->EditSelected("opacity ramp", RampField); });
+  connect(
+    this->Shade, &QCheckBox::toggled, this, [this] { this->EditSelected("shading", ShadeField); });
+  connect(this->Overlay, &QSlider::valueChanged, this,
+    [this](int value) { emit this->overlayOpacityChanged(value / 100.0); });
+  connect(loadTable, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
+  connect(loadLabels, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(false); });
+  connect(saveTable, &QPushButton::clicked, this, [this] { this->ChooseAndSave(true); });
+  connect(saveLabels, &QPushButton::clicked, this, [this] { this->ChooseAndSave(false); });
+
+  this->Observer = this->Model.AddObserver([this](unsigned changes) { this->Refresh(changes); });
+  this->Refresh(~0u);
+}
+
+lumenSegmentPanel::~lumenSegmentPanel()
+{
+  this->Model.RemoveObserver(this->Observer);
+}
+
+std::uint16_t lumenSegmentPanel::selectedSegment() const
+{
+  const QList<QTableWidgetItem*> items = this->Table->selectedItems();
+  if (items.isEmpty())
+  {
+    return 0;
+  }
+  const QTableWidgetItem* id = this->Table->item(items.first()->row(), IdColumn);
+  return id ? static_cast<std::uint16_t>(id->data(Qt::UserRole).toUInt()) : 0;
+}
+
+void lumenSegmentPanel::selectSegment(std::uint16_t id)
+{
+  for (int row = 0; row < this->Table->rowCount(); ++row)
+  {
+    if (this->Table->item(row, IdColumn)->data(Qt::UserRole).toUInt() == id)
+    {
+      this->Table->selectRow(row);
+      return;
+    }
+  }
+}
+
+double lumenSegmentPanel::overlayOpacity() const
+{
+  return this->Overlay->value() / 100.0;
+}
+
+void lumenSegmentPanel::Refresh(unsigned changes)
+{
+  using Model = lumen::LabelEditModel;
+  this->UndoAction->setEnabled(this->Model.CanUndo());
+  this->RedoAction->setEnabled(this->Model.CanRedo());
+  this->UndoAction->setText(this->Model.CanUndo()
+      ? tr("&Undo %1").arg(QString::fromStdString(this->Model.UndoText()))
+      : tr("&Undo"));
+  this->RedoAction->setText(this->Model.CanRedo()
+      ? tr("&Redo %1").arg(QString::fromStdString(this->Model.RedoText()))
+      : tr("&Redo"));
+  this->setEnabled(this->Model.GetImage() != nullptr);
+  if (!(changes & (Model::TableChanged | Model::LabelsChanged)))
+  {
+    return;
+  }
+  const std::uint16_t selected = this->selectedSegment();
+  const std::map<std::uint16_t, std::size_t> counts = Histogram(this->Model.GetLabels());
+  const lumen::SegmentTable& table = this->Model.GetTable();
+  this->Updating = true;
+  this->Table->setRowCount(static_cast<int>(table.Segments.size()));
+  for (int row = 0; row < this->Table->rowCount(); ++row)
+  {
+    const lumen::Segment& s = table.Segments[static_cast<std::size_t>(row)];
+    auto* visible = new QTableWidgetItem;
+    visible->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+    visible->setCheckState(s.Visible ? Qt::Checked : Qt::Unchecked);
+    auto* color = new QTableWidgetItem;
+    color->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    color->setBackground(ToQColor(s.Color));
+    color->setToolTip(tr("Click to choose the colour"));
+    auto* id = new QTableWidgetItem(QString::number(s.Id));
+    id->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    id->setData(Qt::UserRole, static_cast<unsigned>(s.Id));
+    auto* name = new QTableWidgetItem(QString::fromStdString(s.Name));
+    name->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable);
+    const auto count = counts.find(s.Id);
+    auto* voxels = new QTableWidgetItem(
+      QString::number(count == counts.end() ? 0 : static_cast<qulonglong>(count->second)));
+    voxels->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    this->Table->setItem(row, VisibleColumn, visible);
+    this->Table->setItem(row, ColorColumn, color);
+    this->Table->setItem(row, IdColumn, id);
+    this->Table->setItem(row, NameColumn, name);
+    this->Table->setItem(row, VoxelsColumn, voxels);
+  }
+  this->Updating = false;
+  this->selectSegment(selected);
+  this->RefreshEditor();
+}
+
+void lumenSegmentPanel::RefreshEditor()
+{
+  const lumen::Segment* s = this->Model.GetTable().Find(this->selectedSegment());
+  this->RemoveButton->setEnabled(s != nullptr);
+  for (QWidget* w :
+    std::initializer_list<QWidget*>{ this->Peak, this->Lower, this->Upper, this->Shade })
+  {
+    w->setEnabled(s != nullptr);
+  }
+  if (!s)
+  {
+    return;
+  }
+  const lumen::OpacityRamp ramp = lumen::OpacityRampOf(s->TransferFunction);
+  this->Updating = true;
+  this->Peak->setValue(ramp.Peak);
+  this->Lower->setValue(ramp.Lower);
+  this->Upper->setValue(ramp.Upper);
+  this->Shade->setChecked(s->TransferFunction.Shade);
+  this->Updating = false;
+}
+
+void lumenSegmentPanel::CellChanged(int row, int column)
+{
+  if (this->Updating || row < 0 || row >= this->Table->rowCount())
+  {
+    return;
+  }
+  lumen::SegmentTable table = this->Model.GetTable();
+  lumen::Segment& s = table.Segments[static_cast<std::size_t>(row)];
+  if (column == VisibleColumn)
+  {
+    const bool visible = this->Table->item(row, column)->checkState() == Qt::Checked;
+    if (visible == s.Visible)
+    {
+      return;
+    }
+    s.Visible = visible;
+    this->Model.SetTable(table, (visible ? "show " : "hide ") + s.Name);
+  }
+  else if (column == NameColumn)
+  {
+    const std::string name = this->Table->item(row, column)->text().toStdString();
+    if (name == s.Name)
+    {
+      return;
+    }
+    s.Name = name;
+    this->Model.SetTable(table, "rename segment " + std::to_string(s.Id));
+  }
+}
+
+void lumenSegmentPanel::CellClicked(int row, int column)
+{
+  if (column != ColorColumn || row < 0 || row >= this->Table->rowCount())
+  {
+    return;
+  }
+  const lumen::Segment& s = this->Model.GetTable().Segments[static_cast<std::size_t>(row)];
+  const std::uint16_t id = s.Id;
+  const QColor color =
+    QColorDialog::getColor(ToQColor(s.Color), this, tr("Colour of %1").arg(s.Name.c_str()));
+  if (color.isValid())
+  {
+    this->setSegmentColor(id, color);
+  }
+}
+
+void lumenSegmentPanel::setSegmentColor(std::uint16_t id, const QColor& color)
+{
+  lumen::SegmentTable table = this->Model.GetTable();
+  lumen::Segment* s = table.Find(id);
+  if (!s)
+  {
+    return;
+  }
+  s->Color = { { color.redF(), color.greenF(), color.blueF() } };
+  lumen::SetUniformColor(s->TransferFunction, s->Color);
+  this->Model.SetTable(table, "colour of " + s->Name);
+}
+
+void lumenSegmentPanel::EditSelected(const char* what, int field)
+{
+  if (this->Updating)
+  {
+    return;
+  }
+  lumen::SegmentTable table = this->Model.GetTable();
+  lumen::Segment* s = table.Find(this->selectedSegment());
+  if (!s)
+  {
+    return;
+  }
+  lumen::Preset& tf = s->TransferFunction;
+  switch (field)
+  {
+    case PeakField:
+      lumen::SetPeakOpacity(tf, this->Peak->value());
+      break;
+    case RampField:
+      lumen::SetOpacityRamp(
+        tf, { this->Lower->value(), this->Upper->value(), this->Peak->value() });
+      break;
+    case ShadeField:
+      tf.Shade = this->Shade->isChecked();
+      break;
+  }
+  this->Model.SetTable(table, std::string(what) + " of " + s->Name);
+}
+
+QString lumenSegmentPanel::loadTable(const QString& path)
+{
+  try
+  {
+    this->Model.SetTable(
+      lumen::ReadSegmentTableFile(path.toStdString()), "load " + path.toStdString());
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  this->Status->setText(tr("Segments from %1").arg(path));
+  return QString();
+}
+
+QString lumenSegmentPanel::saveTable(const QString& path) const
+{
+  try
+  {
+    lumen::WriteSegmentTableFile(this->Model.GetTable(), path.toStdString());
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  return QString();
+}
+
+QString lumenSegmentPanel::loadLabels(const QString& path)
+{
+  vtkImageData* image = this->Model.GetImage();
+  if (!image)
+  {
+    return tr("%1: no volume to label").arg(path);
+  }
+  try
+  {
+    const vtkSmartPointer<vtkImageData> labels = lumen::ReadLabelMap(path.toStdString(), image);
+    lumen::SegmentTable table = this->Model.GetTable();
+    double range[2];
+    image->GetScalarRange(range);
+    int n = static_cast<int>(table.Segments.size());
+    for (const auto& entry : Histogram(labels))
+    {
+      if (entry.first != 0 && !table.Find(entry.first))
+      {
+        lumen::Segment s;
+        s.Id = entry.first;
+        s.Name = "label " + std::to_string(entry.first);
+        s.Color = lumen::DefaultSegmentColor(++n);
+        s.TransferFunction = lumen::DefaultSegmentFunction(range[0], range[1], s.Color);
+        table.Segments.push_back(s);
+      }
+    }
+    this->Model.Reset(image, labels, table, path.toStdString());
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  this->Status->setText(tr("Labels from %1 (a new undo history)").arg(path));
+  return QString();
+}
+
+QString lumenSegmentPanel::saveLabels(const QString& path) const
+{
+  try
+  {
+    if (!this->Model.GetLabels())
+    {
+      throw lumen::Error(path.toStdString() + ": no label map to save");
+    }
+    lumen::WriteLabelMap(this->Model.GetLabels(), path.toStdString());
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  return QString();
+}
+
+void lumenSegmentPanel::ChooseAndLoad(bool table)
+{
+  const QString path = table
+    ? QFileDialog::getOpenFileName(
+        this, tr("Load segment table"), QString(), tr("Segment tables (*.json)"))
+    : QFileDialog::getOpenFileName(this, tr("Load label map"), QString(),
+        tr("Label maps (%1)").arg(QString::fromUtf8(lumen::VolumeFilePatterns())));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  const QString error = table ? this->loadTable(path) : this->loadLabels(path);
+  if (!error.isEmpty())
+  {
+    this->Status->setText(error);
+    emit this->errorOccurred(error);
+  }
+}
+
+void lumenSegmentPanel::ChooseAndSave(bool table)
+{
+  const QString path = table ? QFileDialog::getSaveFileName(this, tr("Save segment table"),
+                                 QString(), tr("Segment tables (*.json)"))
+                             : QFileDialog::getSaveFileName(this, tr("Save label map"), QString(),
+                                 tr("Label maps (*.mha *.vti *.nii *.nii.gz)"));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  const QString error = table ? this->saveTable(path) : this->saveLabels(path);
+  this->Status->setText(error.isEmpty() ? tr("Saved %1").arg(path) : error);
+  if (!error.isEmpty())
+  {
+    emit this->errorOccurred(error);
+  }
+}

@@ -1,0 +1,93 @@
+#ifndef lumenSegmentPanel_h
+#define lumenSegmentPanel_h
+
+#include <QWidget>
+
+#include <cstdint>
+
+class QAction;
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+
+namespace lumen
+{
+class LabelEditModel;
+}
+
+/**
+ * The segment panel: the segments of a lumen::LabelEditModel and their per-segment transfer
+ * functions. It only drives the model (every edit is one of the model's undo steps) and shows
+ * what the model holds; the owner renders the model's labels and table.
+ *
+ * - The list: one row per segment with visibility (check box), display colour (click: a colour
+ *   dialog; it also becomes the transfer function's one colour), id, name (editable) and voxel
+ *   count. Add makes a segment with the next free id; Remove deletes it and clears its voxels.
+ * - For the selected segment: its peak opacity (lumen::SetPeakOpacity), its opacity ramp from
+ *   Lower to Upper (lumen::SetOpacityRamp: editing it replaces the opacity points by the ramp),
+ *   and shading on or off.
+ * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
+ *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
+ *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
+ *   the table lacks).
+ */
+class lumenSegmentPanel : public QWidget
+{
+  Q_OBJECT
+
+public:
+  explicit lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* parent = nullptr);
+  ~lumenSegmentPanel() override;
+
+  /** The selected segment's id, 0 when none. */
+  std::uint16_t selectedSegment() const;
+  /** Selects the row of this segment (no change when the id is not listed). */
+  void selectSegment(std::uint16_t id);
+
+  /** What the colour dialog does for a row: the display colour and the function's colour. */
+  void setSegmentColor(std::uint16_t id, const QColor& color);
+
+  /** Load/Save without the file dialogs; each returns "" or the one-line error. */
+  QString loadTable(const QString& path);
+  QString saveTable(const QString& path) const;
+  QString loadLabels(const QString& path);
+  QString saveLabels(const QString& path) const;
+
+  QAction* undoAction() const { return this->UndoAction; }
+  QAction* redoAction() const { return this->RedoAction; }
+  double overlayOpacity() const;
+
+signals:
+  void overlayOpacityChanged(double opacity);
+  /** An edit was refused (a message for the status bar). */
+  void errorOccurred(const QString& message);
+
+private:
+  void Refresh(unsigned changes);
+  void RefreshEditor();
+  void CellChanged(int row, int column);
+  void CellClicked(int row, int column);
+  void EditSelected(const char* what, int field);
+  void ChooseAndLoad(bool table);
+  void ChooseAndSave(bool table);
+
+  lumen::LabelEditModel& Model;
+  int Observer = 0;
+  bool Updating = false;
+  QTableWidget* Table = nullptr;
+  QPushButton* AddButton = nullptr;
+  QPushButton* RemoveButton = nullptr;
+  QDoubleSpinBox* Peak = nullptr;
+  QDoubleSpinBox* Lower = nullptr;
+  QDoubleSpinBox* Upper = nullptr;
+  QCheckBox* Shade = nullptr;
+  QSlider* Overlay = nullptr;
+  QLabel* Status = nullptr;
+  QAction* UndoAction = nullptr;
+  QAction* RedoAction = nullptr;
+};
+
+#endif

@@ -1,0 +1,498 @@
+// The main window's segment panel and segmentation tools on a synthetic volume, offscreen Qt:
+// the widgets drive lumen::LabelEditModel, and a tool run through the panel gives the label map
+// the headless call gives. Also the MPR label overlay's colours and rendering, and ctrl + click
+// seeds in a slice view (these two need a display).
+#include "lumenLabelEditModel.h"
+#include "lumenSegmentPanel.h"
+#include "lumenSegmentationTool.h"
+#include "lumenSegmentationToolPanel.h"
+#include "lumenSliceInteractorStyle.h"
+#include "lumenSliceScene.h"
+#include "lumenSyntheticVolumes.h"
+#include "lumenTestSupport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QTableWidget>
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace
+{
+using lumen::test::Hash01;
+using lumen::test::MakeVolume;
+using lumen::test::Values;
+
+QApplication& App()
+{
+  static int argc = 1;
+  static char name[] = "TestSegmentPanels";
+  static char* argv[] = { name, nullptr };
+  static QApplication* app = qobject_cast<QApplication*>(QCoreApplication::instance())
+    ? qobject_cast<QApplication*>(QCoreApplication::instance())
+    : new QApplication(argc, argv);
+  return *app;
+}
+
+const std::array<int, 3> Dims{ { 40, 36, 30 } };
+const std::array<double, 3> Spacing{ { 0.7, 0.8, 1.25 } };
+const std::array<double, 3> Origin{ { -20, 12, -40 } };
+
+bool InTube(int i, int j, int)
+{
+  return std::pow(i - 12, 2) + std::pow(j - 18, 2) <= 16; // a tube along k, radius 4 voxels
+}
+bool InSlab(int i, int, int)
+{
+  return i >= 28 && i < 34;
+}
+
+// A tube at 350 and a slab at 900 over a background near 0.
+vtkSmartPointer<vtkImageData> Image()
+{
+  return MakeVolume(
+    Dims, Spacing, VTK_SHORT,
+    [](int i, int j, int k)
+    {
+      return (InTube(i, j, k)      ? 350
+                 : InSlab(i, j, k) ? 900
+                                   : 0) +
+        std::floor(30 * Hash01(i, j, k, 9));
+    },
+    Origin);
+}
+
+lumen::SegmentTable Table()
+{
+  lumen::SegmentTable table;
+  const char* names[] = { "vessel", "bone", "other" };
+  for (std::uint16_t id = 1; id <= 3; ++id)
+  {
+    lumen::Segment s;
+    s.Id = id;
+    s.Name = names[id - 1];
+    s.Color = { { id == 1 ? 1.0 : 0.2, id == 2 ? 1.0 : 0.2, id == 3 ? 1.0 : 0.2 } };
+    s.TransferFunction.Color = { { -1000, 1, 1, 1 }, { 3000, 1, 1, 1 } };
+    s.TransferFunction.Opacity = { { 0, 0 }, { 120, 0 }, { 250, 0.5 }, { 3000, 0.9 } };
+    table.Segments.push_back(s);
+  }
+  return table;
+}
+
+std::string Folder()
+{
+  const std::string dir =
+    std::string(LUMEN_TEST_OUTPUT_DIR) + "/widgets/" + lumen::test::CurrentTestName();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+bool WaitForTool(lumenSegmentationToolPanel& panel, bool& ok, QString& message)
+{
+  bool done = false;
+  const auto connection = QObject::connect(&panel, &lumenSegmentationToolPanel::toolFinished,
+    [&](bool success, const QString& text)
+    {
+      done = true;
+      ok = success;
+      message = text;
+    });
+  QElapsedTimer timer;
+  timer.start();
+  while (!done && timer.elapsed() < 60000)
+  {
+    App().processEvents(QEventLoop::AllEvents, 20);
+  }
+  QObject::disconnect(connection);
+  return done;
+}
+
+std::array<double, 3> World(int i, int j, int k)
+{
+  return { { Origin[0] + Spacing[0] * i, Origin[1] + Spacing[1] * j, Origin[2] + Spacing[2] * k } };
+}
+}
+
+TEST(SegmentPanel, VisibilityNameAndUndoEditTheTable)
+{
+  App();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentPanel panel(model);
+  auto* table = panel.findChild<QTableWidget*>("SegmentTable");
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(table->rowCount(), 3);
+  EXPECT_EQ(table->item(1, 3)->text(), "bone");
+  EXPECT_EQ(table->item(1, 0)->checkState(), Qt::Checked);
+
+  table->item(1, 0)->setCheckState(Qt::Unchecked);
+  EXPECT_FALSE(model.GetTable().Find(2)->Visible);
+  EXPECT_TRUE(model.GetTable().Find(1)->Visible);
+  EXPECT_EQ(model.UndoText(), "hide bone");
+  EXPECT_TRUE(panel.undoAction()->isEnabled());
+  EXPECT_EQ(panel.undoAction()->text(), "&Undo hide bone");
+
+  table->item(2, 3)->setText("calcium");
+  EXPECT_EQ(model.GetTable().Find(3)->Name, "calcium");
+
+  panel.undoAction()->trigger();
+  EXPECT_EQ(model.GetTable().Find(3)->Name, "other");
+  panel.undoAction()->trigger();
+  EXPECT_TRUE(model.GetTable().Find(2)->Visible);
+  EXPECT_EQ(table->item(1, 0)->checkState(), Qt::Checked);
+  EXPECT_FALSE(panel.undoAction()->isEnabled());
+  panel.redoAction()->trigger();
+  EXPECT_FALSE(model.GetTable().Find(2)->Visible);
+  EXPECT_EQ(table->item(1, 0)->checkState(), Qt::Unchecked);
+}
+
+TEST(SegmentPanel, TransferFunctionControlsEditTheSelectedSegment)
+{
+  App();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentPanel panel(model);
+  auto* peak = panel.findChild<QDoubleSpinBox*>("PeakOpacity");
+  auto* lower = panel.findChild<QDoubleSpinBox*>("RampLower");
+  auto* upper = panel.findChild<QDoubleSpinBox*>("RampUpper");
+  auto* shade = panel.findChild<QCheckBox*>("Shade");
+  ASSERT_TRUE(peak && lower && upper && shade);
+  EXPECT_EQ(panel.selectedSegment(), 0);
+  EXPECT_FALSE(peak->isEnabled());
+  panel.selectSegment(2);
+  EXPECT_EQ(panel.selectedSegment(), 2);
+  // The ramp read from the points: 0 up to 120, the peak 0.9 at 3000.
+  EXPECT_DOUBLE_EQ(peak->value(), 0.9);
+  EXPECT_DOUBLE_EQ(lower->value(), 120);
+  EXPECT_DOUBLE_EQ(upper->value(), 3000);
+
+  peak->setValue(0.45);
+  const auto& bone = model.GetTable().Find(2)->TransferFunction;
+  ASSERT_EQ(bone.Opacity.size(), 4u);
+  EXPECT_DOUBLE_EQ(bone.Opacity[2].Alpha, 0.25);
+  EXPECT_DOUBLE_EQ(bone.Opacity[3].Alpha, 0.45);
+  lower->setValue(300);
+  upper->setValue(1200);
+  const auto& ramp = model.GetTable().Find(2)->TransferFunction.Opacity;
+  ASSERT_EQ(ramp.size(), 2u);
+  EXPECT_EQ(ramp[0].Value, 300);
+  EXPECT_EQ(ramp[0].Alpha, 0);
+  EXPECT_EQ(ramp[1].Value, 1200);
+  EXPECT_DOUBLE_EQ(ramp[1].Alpha, 0.45);
+  shade->setChecked(true);
+  EXPECT_TRUE(model.GetTable().Find(2)->TransferFunction.Shade);
+  // Other segments untouched.
+  EXPECT_EQ(model.GetTable().Find(1)->TransferFunction.Opacity.size(), 4u);
+  EXPECT_FALSE(model.GetTable().Find(1)->TransferFunction.Shade);
+
+  panel.setSegmentColor(3, QColor::fromRgbF(0.25, 0.5, 0.75));
+  const lumen::Segment& other = *model.GetTable().Find(3);
+  EXPECT_NEAR(other.Color[1], 0.5, 1e-4); // QColor keeps 16 bits a channel
+  ASSERT_EQ(other.TransferFunction.Color.size(), 2u);
+  EXPECT_NEAR(other.TransferFunction.Color[0].B, 0.75, 1e-4);
+  EXPECT_EQ(model.UndoCount(), 5u); // opacity, lower, upper, shading, colour
+}
+
+TEST(SegmentPanel, AddRemoveAndFiles)
+{
+  App();
+  const std::string dir = Folder();
+  auto image = Image();
+  lumen::LabelEditModel model;
+  model.Reset(image, nullptr, Table());
+  lumenSegmentPanel panel(model);
+  QPushButton *add = nullptr, *remove = nullptr;
+  for (QPushButton* b : panel.findChildren<QPushButton*>())
+  {
+    add = b->text() == "Add" ? b : add;
+    remove = b->text() == "Remove" ? b : remove;
+  }
+  ASSERT_TRUE(add && remove);
+  add->click();
+  ASSERT_NE(model.GetTable().Find(4), nullptr);
+  EXPECT_EQ(panel.selectedSegment(), 4);
+  EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
+  // Give segment 4 some voxels, then remove it: the voxels go back to 0.
+  auto slab = MakeVolume(
+    Dims, Spacing, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InSlab(i, j, k) ? 1.0 : 0.0; }, Origin);
+  model.ApplyMask(slab, 4, lumen::ApplyMode::Replace, "slab");
+  EXPECT_GT(model.CountVoxels(4), 0u);
+  auto* table = panel.findChild<QTableWidget*>("SegmentTable");
+  EXPECT_EQ(table->item(3, 4)->text().toULongLong(), model.CountVoxels(4));
+  panel.selectSegment(4);
+  remove->click();
+  EXPECT_EQ(model.GetTable().Find(4), nullptr);
+  EXPECT_EQ(model.CountVoxels(4), 0u);
+  model.Undo();
+
+  // Save and load: the table and the labels come back; a label without a segment gets one.
+  EXPECT_EQ(panel.saveTable(QString::fromStdString(dir + "/table.json")), "");
+  EXPECT_EQ(panel.saveLabels(QString::fromStdString(dir + "/labels.mha")), "");
+  const std::vector<double> saved = Values(model.GetLabels());
+  lumen::SegmentTable smaller = Table();
+  smaller.Segments.resize(2);
+  model.SetTable(smaller, "smaller");
+  EXPECT_EQ(panel.loadLabels(QString::fromStdString(dir + "/labels.mha")), "");
+  EXPECT_EQ(Values(model.GetLabels()), saved);
+  EXPECT_FALSE(model.CanUndo()); // a new history
+  ASSERT_NE(model.GetTable().Find(4), nullptr);
+  EXPECT_EQ(model.GetTable().Find(4)->Name, "label 4");
+  EXPECT_EQ(model.GetTable().Find(3), nullptr); // no voxels of 3: no segment made for it
+  EXPECT_EQ(panel.loadTable(QString::fromStdString(dir + "/table.json")), "");
+  ASSERT_EQ(model.GetTable().Segments.size(), 4u);
+  EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
+  EXPECT_NE(panel.loadTable(QString::fromStdString(dir + "/missing.json")), "");
+  EXPECT_NE(panel.loadLabels(QString::fromStdString(dir + "/table.json")), "");
+}
+
+TEST(SegmentationToolPanel, ThresholdAndGrowThroughThePanelEqualTheHeadlessCalls)
+{
+  App();
+  auto image = Image();
+  auto labels = MakeVolume(
+    Dims, Spacing, VTK_UNSIGNED_CHAR, [](int, int, int k) { return k < 5 ? 3.0 : 0.0; }, Origin);
+  lumen::LabelEditModel model;
+  model.Reset(image, labels, Table());
+  lumenSegmentationToolPanel panel(model);
+  lumen::LabelEditModel headless;
+  headless.Reset(image, labels, Table());
+
+  lumen::SegmentationToolParameters p;
+  p.Operation = lumen::SegmentationOperation::Threshold;
+  p.Lower = 800;
+  p.Upper = 1000;
+  panel.setParameters(p);
+  panel.setTargetSegment(2);
+  panel.setMode(lumen::ApplyMode::Add);
+  EXPECT_EQ(panel.parameters().Lower, 800);
+  EXPECT_EQ(panel.parameters().Operation, lumen::SegmentationOperation::Threshold);
+  ASSERT_TRUE(panel.run());
+  EXPECT_TRUE(panel.isRunning());
+  bool ok = false;
+  QString message;
+  ASSERT_TRUE(WaitForTool(panel, ok, message));
+  EXPECT_TRUE(ok) << message.toStdString();
+  auto result = lumen::RunSegmentationTool(p, lumen::MakeToolInput(headless, p.Operation, 0));
+  lumen::ApplyToolResult(headless, p, result, 2, 0, lumen::ApplyMode::Add);
+  EXPECT_EQ(Values(model.GetLabels()), Values(headless.GetLabels()));
+  EXPECT_EQ(model.CountVoxels(2), headless.CountVoxels(2));
+  EXPECT_GT(model.CountVoxels(2), 0u);
+
+  // Grow from a seed picked for segment 1 (as ctrl + click does), replace mode.
+  panel.setTargetSegment(1);
+  const auto seed = World(12, 18, 15);
+  panel.addSeed(seed[0] + 0.2, seed[1], seed[2] - 0.3);
+  ASSERT_EQ(model.GetSeeds().size(), 1u);
+  EXPECT_EQ(model.GetSeeds()[0].Segment, 1);
+  EXPECT_EQ(model.GetSeeds()[0].Voxel, (std::array<int, 3>{ { 12, 18, 15 } }));
+  p.Operation = lumen::SegmentationOperation::Grow;
+  p.Lower = 300;
+  p.Upper = 420;
+  panel.setParameters(p);
+  panel.setMode(lumen::ApplyMode::Replace);
+  ASSERT_TRUE(panel.run());
+  ASSERT_TRUE(WaitForTool(panel, ok, message));
+  EXPECT_TRUE(ok) << message.toStdString();
+  headless.AddSeed({ { seed[0] + 0.2, seed[1], seed[2] - 0.3 } }, 1);
+  result = lumen::RunSegmentationTool(p, lumen::MakeToolInput(headless, p.Operation, 0));
+  lumen::ApplyToolResult(headless, p, result, 1, 0, lumen::ApplyMode::Replace);
+  EXPECT_EQ(Values(model.GetLabels()), Values(headless.GetLabels()));
+  // Replace: segment 1 is the tube, taken from segment 3 in the first five slices too.
+  std::size_t tube = 0;
+  for (int k = 0; k < Dims[2]; ++k)
+    for (int j = 0; j < Dims[1]; ++j)
+      for (int i = 0; i < Dims[0]; ++i)
+        tube += InTube(i, j, k);
+  EXPECT_EQ(model.CountVoxels(1), tube);
+  EXPECT_EQ(model.UndoCount(), 2u);
+}
+
+TEST(SegmentationToolPanel, ErrorsAndCancelChangeNothing)
+{
+  App();
+  lumen::LabelEditModel model;
+  model.Reset(MakeVolume({ { 96, 96, 96 } }, { { 1, 1, 1 } }, VTK_SHORT,
+                [](int i, int j, int k) { return 1000 * Hash01(i, j, k, 1); }),
+    nullptr, Table());
+  lumenSegmentationToolPanel panel(model);
+  bool ok = true;
+  QString message;
+  QObject::connect(&panel, &lumenSegmentationToolPanel::toolFinished,
+    [&](bool success, const QString& text)
+    {
+      ok = success;
+      message = text;
+    });
+  lumen::SegmentationToolParameters p;
+  p.Operation = lumen::SegmentationOperation::Grow;
+  panel.setParameters(p);
+  EXPECT_FALSE(panel.run()); // no seeds
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(message.contains("no seeds")) << message.toStdString();
+
+  p.Operation = lumen::SegmentationOperation::Vesselness;
+  p.Scales = { 1, 2, 3, 4 };
+  p.Lower = 0;
+  p.Upper = 1000;
+  panel.setParameters(p);
+  panel.setTargetSegment(1);
+  ASSERT_TRUE(panel.run());
+  EXPECT_FALSE(panel.run()); // one at a time
+  panel.cancel();
+  ASSERT_TRUE(WaitForTool(panel, ok, message));
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(message.contains("cancelled")) << message.toStdString();
+  EXPECT_FALSE(model.CanUndo());
+  EXPECT_EQ(model.CountVoxels(0), 96u * 96 * 96);
+}
+
+TEST(SegmentationToolPanel, ShowsTheRowsOfTheOperation)
+{
+  App();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentationToolPanel panel(model);
+  const auto visible = [&panel](const char* name)
+  { return panel.findChild<QWidget*>(name)->isVisibleTo(&panel); };
+  lumen::SegmentationToolParameters p;
+  p.Operation = lumen::SegmentationOperation::Threshold;
+  panel.setParameters(p);
+  EXPECT_TRUE(visible("Lower"));
+  EXPECT_FALSE(visible("Radius"));
+  EXPECT_FALSE(visible("Source"));
+  EXPECT_TRUE(visible("Target"));
+  p.Operation = lumen::SegmentationOperation::Dilate;
+  panel.setParameters(p);
+  EXPECT_FALSE(visible("Lower"));
+  EXPECT_TRUE(visible("Radius"));
+  EXPECT_TRUE(visible("Source"));
+  p.Operation = lumen::SegmentationOperation::Split;
+  panel.setParameters(p);
+  EXPECT_FALSE(visible("Target"));
+  EXPECT_TRUE(visible("GradientScale"));
+  p.Operation = lumen::SegmentationOperation::Grow;
+  p.Confidence = true;
+  panel.setParameters(p);
+  EXPECT_FALSE(visible("Lower"));
+  EXPECT_TRUE(visible("Multiplier"));
+}
+
+TEST(SliceOverlay, LabelColoursFollowTheTable)
+{
+  lumen::SliceScene scene(lumen::SliceOrientation::Axial);
+  auto image = Image();
+  auto labels = MakeVolume(
+    Dims, Spacing, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InTube(i, j, k) ? 1.0
+                                : InSlab(i, j, k)    ? 2.0
+                                                     : 7.0; },
+    Origin);
+  scene.SetImage(image);
+  lumen::SegmentTable table = Table();
+  table.Segments[1].Visible = false;
+  scene.SetLabels(labels, table);
+  EXPECT_EQ(scene.GetLabelColor(0)[3], 0.0);
+  EXPECT_EQ(scene.GetLabelColor(1), (std::array<double, 4>{ { 1.0, 0.2, 0.2, 1.0 } }));
+  EXPECT_EQ(scene.GetLabelColor(2)[3], 0.0); // hidden
+  EXPECT_EQ(scene.GetLabelColor(3)[3], 1.0);
+  EXPECT_EQ(scene.GetLabelColor(7)[3], 0.0); // no segment
+  scene.SetLabelOpacity(1.7);
+  EXPECT_EQ(scene.GetLabelOpacity(), 1.0);
+}
+
+TEST(SliceOverlay, RendersSegmentsOverTheSliceAndCtrlClickPicksSeeds)
+{
+  lumen::test::EnsureDisplay();
+  lumen::SliceScene scene(lumen::SliceOrientation::Axial);
+  auto image = Image();
+  auto labels = MakeVolume(
+    Dims, Spacing, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InTube(i, j, k) ? 1.0
+                                : InSlab(i, j, k)    ? 2.0
+                                                     : 0.0; },
+    Origin);
+  scene.SetImage(image);
+  lumen::SegmentTable table = Table();
+  table.Segments[1].Visible = false; // the slab (bone) hidden
+  scene.SetLabels(labels, table);
+  scene.SetLabelOpacity(0.5);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(300, 300);
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(scene.GetRenderer());
+  window->AddRenderer(scene.GetOverlayRenderer());
+  window->Render();
+  // The display position of a voxel centre on the cursor's plane.
+  const auto displayOf = [&scene](int i, int j)
+  {
+    const auto c = scene.GetCursor();
+    vtkRenderer* r = scene.GetRenderer();
+    r->SetWorldPoint(Origin[0] + Spacing[0] * i, Origin[1] + Spacing[1] * j, c[2], 1.0);
+    r->WorldToDisplay();
+    const double* d = r->GetDisplayPoint();
+    return std::array<int, 2>{ { static_cast<int>(std::lround(d[0])),
+      static_cast<int>(std::lround(d[1])) } };
+  };
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, 299, 299, 0, pixels, 0);
+  const auto rgb = [&pixels](const std::array<int, 2>& p)
+  {
+    const vtkIdType at = 3 * (static_cast<vtkIdType>(p[1]) * 300 + p[0]);
+    return std::array<int, 3>{ { pixels->GetValue(at), pixels->GetValue(at + 1),
+      pixels->GetValue(at + 2) } };
+  };
+  const auto tube = rgb(displayOf(12, 18));  // vessel, red overlay over grey
+  const auto slab = rgb(displayOf(31, 18));  // hidden bone: grey only
+  const auto empty = rgb(displayOf(20, 30)); // unlabelled: grey only
+  EXPECT_GT(tube[0], tube[1] + 60) << tube[0] << " " << tube[1];
+  EXPECT_LE(std::abs(slab[0] - slab[1]), 2) << slab[0] << " " << slab[1];
+  EXPECT_LE(std::abs(empty[0] - empty[1]), 2);
+  EXPECT_GT(slab[0], empty[0] + 60); // the slab's 900 HU shows brighter than the background
+
+  // Ctrl + click gives a seed at the picked point without moving the cursor; a plain click
+  // moves the cursor.
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(window);
+  vtkNew<lumenSliceInteractorStyle> style;
+  style->SetScene(&scene);
+  interactor->SetInteractorStyle(style);
+  std::vector<std::array<double, 3>> seeds;
+  int cursorMoves = 0;
+  style->SetSeedPickedCallback([&seeds](const std::array<double, 3>& w) { seeds.push_back(w); });
+  style->SetCursorMovedCallback([&cursorMoves](const std::array<double, 3>&) { ++cursorMoves; });
+  const auto cursor = scene.GetCursor();
+  const auto at = displayOf(12, 18);
+  interactor->SetEventInformation(at[0], at[1], 1, 0);
+  style->OnLeftButtonDown();
+  style->OnLeftButtonUp();
+  ASSERT_EQ(seeds.size(), 1u);
+  EXPECT_EQ(cursorMoves, 0);
+  EXPECT_EQ(scene.GetCursor(), cursor);
+  EXPECT_NEAR(seeds[0][0], Origin[0] + Spacing[0] * 12, 0.3);
+  EXPECT_NEAR(seeds[0][1], Origin[1] + Spacing[1] * 18, 0.3);
+  EXPECT_NEAR(seeds[0][2], cursor[2], 1e-9);
+  interactor->SetEventInformation(at[0], at[1], 0, 0);
+  style->OnLeftButtonDown();
+  style->OnLeftButtonUp();
+  EXPECT_EQ(seeds.size(), 1u);
+  EXPECT_EQ(cursorMoves, 1);
+  style->SetScene(nullptr);
+}
