@@ -6,7 +6,7 @@
 
 namespace
 {
-const std::vector<std::string> ImageInput = { "--input", "--series", "--out" };
+const std::vector<std::string> ImageInput = { "--input", "--phantom", "--series", "--out" };
 const std::vector<std::string> LabelInput = { "--labels", "--select", "--out", "--label" };
 }
 
@@ -72,6 +72,10 @@ std::vector<std::string> lumen::SegmentOptionsOf(const std::string& op)
     add(ImageInput);
     add({ "--labels", "--select", "--seed", "--seed-mm", "--gradient-scale", "--connectivity" });
   }
+  if (std::find(o.begin(), o.end(), "--label") != o.end())
+  {
+    add({ "--into", "--mode" }); // the result applied into a label map (LabelEditModel)
+  }
   return o;
 }
 
@@ -118,6 +122,14 @@ lumen::SegmentArguments lumen::ParseSegmentArguments(int argc, char* argv[])
       a.Operation = arg;
       continue;
     }
+    if (arg == "--phantom")
+    {
+      // A flag: the embedded phantom (lumen::MakePhantom) instead of --input.
+      if (a.Options.count(arg))
+        throw Error(arg + ": given more than once");
+      a.Options[arg].push_back("");
+      continue;
+    }
     if (i + 1 >= argc || std::string(argv[i + 1]).empty())
       throw Error(arg + ": missing value");
     if (a.Options.count(arg) && !IsRepeatableSegmentOption(arg))
@@ -138,16 +150,19 @@ lumen::SegmentArguments lumen::ParseSegmentArguments(int argc, char* argv[])
   for (const std::string input : { "--input", "--labels", "--out" })
   {
     const bool takes = std::find(allowed.begin(), allowed.end(), input) != allowed.end();
-    if (takes && !a.Has(input))
+    if (takes && !a.Has(input) && !(input == "--input" && a.Has("--phantom")))
       throw Error(a.Operation + ": " + input + " is required");
   }
+  if (a.Has("--phantom") && (a.Has("--input") || a.Has("--series")))
+    throw Error("--phantom: not with --input or --series");
   return a;
 }
 
 const char* lumen::SegmentUsage()
 {
   return "usage: lumen-segment OPERATION [options] --out FILE.(mha|vti)\n"
-         "Image operations (--input PATH [--series UID|INDEX]: a volume file or DICOM):\n"
+         "Image operations (--input PATH [--series UID|INDEX]: a volume file or DICOM;\n"
+         "or --phantom: the embedded CT-angiography phantom):\n"
          "  threshold   --lower V --upper V            label where lower <= value <= upper\n"
          "  window      --center V --width V           the same for [center -+ width/2],\n"
          "                                             clipped to the data range\n"
@@ -170,5 +185,9 @@ const char* lumen::SegmentUsage()
          "  remove-islands              --min-voxels N | --min-volume MM3 [--connectivity 6|26]\n"
          "Every operation but vesselness, components and split takes [--label N] (1..255,\n"
          "default 1), the value written; components and split write their own labels.\n"
+         "Those operations also take --into LABELS [--mode add|replace|remove] (default\n"
+         "add): the result goes into segment N of that label map (its other labels kept;\n"
+         "add takes the voxels, replace also clears N's other voxels, remove clears N's\n"
+         "voxels in the result), and --out gets the whole map.\n"
          "Errors: one line on stderr; exit 2 for a bad command line, 1 for other failures.\n";
 }

@@ -2,8 +2,10 @@
 // volume (file or DICOM, through lumen::LoadVolume) or a label map, written through IO's writer.
 #include "lumenConnectedComponents.h"
 #include "lumenError.h"
+#include "lumenLabelEditModel.h"
 #include "lumenMorphology.h"
 #include "lumenOptionParsing.h"
+#include "lumenPhantom.h"
 #include "lumenRegionGrowing.h"
 #include "lumenSegmentArguments.h"
 #include "lumenSplit.h"
@@ -142,6 +144,10 @@ std::vector<lumen::SeedPoint> Seeds(const lumen::SegmentArguments& a, bool label
 
 vtkSmartPointer<vtkImageData> Image(const lumen::SegmentArguments& a)
 {
+  if (a.Has("--phantom"))
+  {
+    return lumen::MakePhantom().Image;
+  }
   return lumen::LoadVolume(a.Required("--input"), a.Optional("--series", "")).Image;
 }
 
@@ -298,6 +304,27 @@ int Run(const lumen::SegmentArguments& a)
     if (!(p.GradientScale > 0.0))
       throw UsageError("--gradient-scale: " + a.Required("--gradient-scale") + " is not positive");
     result = lumen::SplitBySeeds(image, Labels(a), p, select);
+  }
+  if (a.Has("--into"))
+  {
+    // The GUI's "apply into a segment", headless: lumen::LabelEditModel::ApplyMask.
+    const std::string mode = a.Optional("--mode", "add");
+    const auto applyMode = mode == "add" ? lumen::ApplyMode::Add
+      : mode == "replace"                ? lumen::ApplyMode::Replace
+      : mode == "remove"                 ? lumen::ApplyMode::Remove
+                         : throw UsageError("--mode: '" + mode + "' is not add, replace or remove");
+    lumen::SegmentTable table;
+    table.Segments.resize(1);
+    table.Segments[0].Id = static_cast<std::uint16_t>(label);
+    lumen::LabelEditModel model;
+    model.Reset(result, lumen::ReadVolumeFile(a.Required("--into")), table, a.Required("--into"));
+    model.ApplyMask(result, static_cast<std::uint16_t>(label), applyMode, op);
+    result = model.GetLabels();
+    summary << " (into " << a.Required("--into") << ", " << mode << " label " << label << ")";
+  }
+  else if (a.Has("--mode"))
+  {
+    throw UsageError("--mode: goes with --into");
   }
   lumen::WriteVolumeFile(result, out);
   if (op != "vesselness")

@@ -28,7 +28,8 @@ std::string CheckedMapper(const std::string& name)
 
 std::string lumen::MainUsage()
 {
-  return R"(usage: lumen [--mapper NAME] [--screenshot FILE.png] [PATH]
+  return R"(usage: lumen [--mapper NAME] [--labels PATH [--resample-labels]]
+             [--segments FILE.json|NAME] [--screenshot FILE.png] [PATH]
 
 Shows a volume in a 3D view and in linked axial, coronal and sagittal views. PATH is a .vti,
 .mha/.mhd, .nrrd/.nhdr or .nii/.nii.gz file, a DICOM file, or a folder holding one DICOM series
@@ -39,13 +40,19 @@ The 3D view's rendering method and its settings are chosen in View > 3D renderin
                          chosen in the settings panel; NAME is one of
                          )" +
     MapperNames() + R"(
+  --labels PATH          a label map on the volume's grid (NRRD, MHA, NIfTI, VTI) to edit in the
+                         Segments dock; labels the table lacks get segments of their own
+  --resample-labels      take --labels on another grid by nearest label (else an error)
+  --segments FILE|NAME   a segment table (JSON, or a shipped name such as phantom-vessels);
+                         with the phantom and no --labels, its ground-truth labels
   --screenshot FILE.png  after the first render of all views, save the whole window as PNG
                          and exit
   -h, --help             show this help and exit
 
 Qt takes its settings from the environment (QT_QPA_PLATFORM, QT_SCALE_FACTOR, ...), not from
 options. Exit status: 0 on success, 1 when PATH cannot be loaded, the mapper cannot render the
-default preset or FILE.png cannot be written, 2 on a bad command line (an unknown NAME included).
+default preset, the labels or segments cannot be read, or FILE.png cannot be written, 2 on a bad
+command line (an unknown NAME included).
 )";
 }
 
@@ -85,6 +92,18 @@ lumen::MainArguments lumen::ParseMainArguments(const std::vector<std::string>& a
       }
       parsed.Screenshot = arguments[++i];
     }
+    else if (argument == "--resample-labels")
+    {
+      parsed.ResampleLabels = true;
+    }
+    else if (argument == "--labels" || argument == "--segments")
+    {
+      if (i + 1 >= arguments.size() || arguments[i + 1].empty())
+      {
+        throw lumen::Error(argument + " needs a file name");
+      }
+      (argument == "--labels" ? parsed.Labels : parsed.Segments) = arguments[++i];
+    }
     else if (argument == "--mapper")
     {
       parsed.Mapper = CheckedMapper(i + 1 < arguments.size() ? arguments[++i] : std::string());
@@ -105,6 +124,10 @@ lumen::MainArguments lumen::ParseMainArguments(const std::vector<std::string>& a
     {
       throw lumen::Error("unknown option '" + argument + "' (see lumen --help)");
     }
+  }
+  if (parsed.ResampleLabels && parsed.Labels.empty())
+  {
+    throw lumen::Error("--resample-labels needs --labels");
   }
   if (havePath && parsed.Path.empty())
   {

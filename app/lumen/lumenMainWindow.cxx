@@ -6,6 +6,7 @@
 #include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
 #include "lumenLabelEditModel.h"
+#include "lumenPhantom.h"
 #include "lumenPresetComboBox.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRenderSettingsPanel.h"
@@ -216,6 +217,43 @@ void lumenMainWindow::CreateSegmentationDocks()
     [this](bool, const QString& message) { this->statusBar()->showMessage(message, 8000); });
   this->LabelObserver =
     this->LabelModel->AddObserver([this](unsigned changes) { this->ShowLabels(changes); });
+}
+
+QString lumenMainWindow::LoadLabels(const QString& labels, const QString& segments, bool resample)
+{
+  vtkImageData* image = this->LabelModel->GetImage();
+  if (!image)
+  {
+    return tr("no volume to label");
+  }
+  try
+  {
+    lumen::SegmentTable table = this->LabelModel->GetTable();
+    if (!segments.isEmpty())
+    {
+      table = lumen::ReadSegmentTableFile(lumen::SegmentTablePath(segments.toStdString()));
+    }
+    if (labels.isEmpty() && this->ShowingPhantom)
+    {
+      this->LabelModel->Reset(image, lumen::MakePhantom().Labels, table, "phantom labels");
+      return QString();
+    }
+    if (!segments.isEmpty())
+    {
+      this->LabelModel->SetTable(table, "load " + segments.toStdString());
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  const QString error =
+    labels.isEmpty() ? QString() : this->SegmentPanel->loadLabels(labels, resample);
+  if (!error.isEmpty() && !segments.isEmpty())
+  {
+    this->LabelModel->Undo(); // the table loaded above
+  }
+  return error;
 }
 
 void lumenMainWindow::ShowLabels(unsigned changes)
@@ -504,6 +542,7 @@ bool lumenMainWindow::ShowVolume(vtkImageData* image, const QString& source, QSt
   this->SettingsPanel->setImage(image);
   // A new label map, all 0, with the table kept (a new undo history).
   this->LabelModel->Reset(image, nullptr, this->LabelModel->GetTable(), source.toStdString());
+  this->ShowingPhantom = source == tr("phantom");
   this->VolumeInfo->setText(DescribeVolume(image));
   this->setWindowTitle(tr("Lumen — %1").arg(QFileInfo(source).fileName()));
   this->statusBar()->showMessage(tr("Loaded %1").arg(source), 5000);
@@ -585,6 +624,15 @@ void lumenMainWindow::ApplyRenderSettings(const lumen::RenderSettings& settings)
     return;
   }
   this->SettingsPanel->setError(QString());
+  if (!this->VolumeView->GetLabels() && !this->LabelModel->GetTable().Segments.empty())
+  {
+    // A method that refused the labels before may take them now.
+    this->ShowLabels(lumen::LabelEditModel::LabelsChanged);
+    if (!this->VolumeView->GetLabels())
+    {
+      return;
+    }
+  }
   this->statusBar()->showMessage(
     tr("3D view: %1").arg(QString::fromStdString(this->VolumeView->GetRenderSettings().Mapper)),
     3000);

@@ -79,6 +79,15 @@ public:
    */
   void SetMapper(const QString& name);
 
+  /**
+   * Starts editing these labels and segments of the shown volume (lumen --labels, --segments):
+   * `segments` a table file or shipped name (lumen::SegmentTablePath), `labels` a label map file
+   * (labels the table lacks get segments); with the phantom shown and no `labels`, its
+   * ground-truth labels; `resample` takes a map on another grid by nearest label. Returns "" or
+   * the one-line error, changing nothing.
+   */
+  QString LoadLabels(const QString& labels, const QString& segments, bool resample = false);
+
   /** The label map being edited and its segments (the docks drive it). */
   lumen::LabelEditModel& GetLabelModel() const { return *this->LabelModel; }
 
@@ -135,6 +144,7 @@ private:
   QThread* Loader = nullptr;
   std::shared_ptr<LoadResult> Pending;
   QString CurrentPreset;
+  bool ShowingPhantom = false;
   QString LastDirectory;
 };
 

@@ -88,10 +88,17 @@ int main(int argc, char* argv[])
   // Only the first load comes from the command line; later ones are the user's, from the menu.
   QMetaObject::Connection first;
   first = QObject::connect(&window, &lumenMainWindow::loadFinished, &window,
-    [&window, &first, screenshot](bool ok, const QString& error)
+    [&window, &first, screenshot, &arguments](bool ok, const QString& error)
     {
       QObject::disconnect(first);
-      FinishCommandLineLoad(window, screenshot, ok, error);
+      QString failure = error;
+      if (ok && !(arguments.Labels.empty() && arguments.Segments.empty()))
+      {
+        failure = window.LoadLabels(
+          QString::fromStdString(arguments.Labels), QString::fromStdString(arguments.Segments));
+        ok = failure.isEmpty();
+      }
+      FinishCommandLineLoad(window, screenshot, ok, failure);
     });
   window.show();
   window.LoadVolume(QString::fromStdString(arguments.Path), false);

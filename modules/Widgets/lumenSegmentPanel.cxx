@@ -169,6 +169,9 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   files->addWidget(saveTable, 0, 1);
   files->addWidget(loadLabels, 1, 0);
   files->addWidget(saveLabels, 1, 1);
+  this->Resample = new QCheckBox(tr("Resample labels of another grid (nearest label)"), this);
+  this->Resample->setObjectName("ResampleLabels");
+  files->addWidget(this->Resample, 2, 0, 1, 2);
   layout->addLayout(files);
   this->Status = new QLabel(this);
   this->Status->setWordWrap(true);
@@ -462,7 +465,7 @@ QString lumenSegmentPanel::saveTable(const QString& path) const
   return QString();
 }
 
-QString lumenSegmentPanel::loadLabels(const QString& path)
+QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
 {
   vtkImageData* image = this->Model.GetImage();
   if (!image)
@@ -471,7 +474,10 @@ QString lumenSegmentPanel::loadLabels(const QString& path)
   }
   try
   {
-    const vtkSmartPointer<vtkImageData> labels = lumen::ReadLabelMap(path.toStdString(), image);
+    lumen::LabelMapOptions options;
+    options.Resample = resample;
+    const vtkSmartPointer<vtkImageData> labels =
+      lumen::ReadLabelMap(path.toStdString(), image, options);
     lumen::SegmentTable table = this->Model.GetTable();
     double range[2];
     image->GetScalarRange(range);
@@ -526,7 +532,8 @@ void lumenSegmentPanel::ChooseAndLoad(bool table)
   {
     return;
   }
-  const QString error = table ? this->loadTable(path) : this->loadLabels(path);
+  const QString error =
+    table ? this->loadTable(path) : this->loadLabels(path, this->Resample->isChecked());
   if (!error.isEmpty())
   {
     this->Status->setText(error);

@@ -32,7 +32,8 @@ class LabelEditModel;
  * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
  *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
  *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
- *   the table lacks).
+ *   the table lacks; "resample" takes a map on another grid by nearest label, such as
+ *   TotalSegmentator's NIfTI with its flipped rows and slices).
  */
 class lumenSegmentPanel : public QWidget
 {
@@ -53,7 +54,8 @@ public:
   /** Load/Save without the file dialogs; each returns "" or the one-line error. */
   QString loadTable(const QString& path);
   QString saveTable(const QString& path) const;
-  QString loadLabels(const QString& path);
+  /** `resample`: nearest-label resampling of a map on another grid (else that is an error). */
+  QString loadLabels(const QString& path, bool resample = false);
   QString saveLabels(const QString& path) const;
 
   QAction* undoAction() const { return this->UndoAction; }
@@ -85,6 +87,7 @@ private:
   QDoubleSpinBox* Upper = nullptr;
   QCheckBox* Shade = nullptr;
   QSlider* Overlay = nullptr;
+  QCheckBox* Resample = nullptr;
   QLabel* Status = nullptr;
   QAction* UndoAction = nullptr;
   QAction* RedoAction = nullptr;

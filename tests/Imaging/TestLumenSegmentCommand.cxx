@@ -274,3 +274,82 @@ TEST(LumenSegmentCommand, FailuresExitOneNamingTheProblem)
   EXPECT_NE(r.Err.find("mask.png"), std::string::npos) << r.Err;
   EXPECT_EQ(Lines(r.Err), 1) << r.Err;
 }
+
+TEST(LumenSegmentCommand, IntoAppliesTheResultIntoALabelMap)
+{
+  const std::string dir = Folder();
+  const std::string in = WriteRamp(dir);
+  // A map with label 5 on slices k = 0..2 and label 3 on k = 9.
+  const std::string base = dir + "/base.mha";
+  lumen::WriteVolumeFile(MakeVolume({ { 10, 10, 10 } }, { { 0.5, 0.5, 2.0 } }, VTK_UNSIGNED_CHAR,
+                           [](int, int, int k) { return k <= 2 ? 5.0 : (k == 9 ? 3.0 : 0.0); }),
+    base);
+  // Threshold [150, 449] (slices 1.5 .. 4) added into label 3: it takes those voxels from 5.
+  auto r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "150", "--upper", "449", "--label", "3", "--into",
+      base, "--out", dir + "/added.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  auto v = Values(lumen::ReadVolumeFile(dir + "/added.mha"));
+  for (std::size_t n = 0; n < v.size(); ++n)
+  {
+    const double before = n < 300 ? 5.0 : (n >= 900 ? 3.0 : 0.0);
+    ASSERT_EQ(v[n], (n >= 150 && n <= 449) ? 3.0 : before) << n;
+  }
+  // Replace: label 3 becomes exactly the result, its slice k = 9 cleared.
+  r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "150", "--upper", "449", "--label", "3", "--into",
+      base, "--mode", "replace", "--out", dir + "/replaced.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  v = Values(lumen::ReadVolumeFile(dir + "/replaced.mha"));
+  for (std::size_t n = 0; n < v.size(); ++n)
+  {
+    const double before = n < 300 ? 5.0 : 0.0;
+    ASSERT_EQ(v[n], (n >= 150 && n <= 449) ? 3.0 : before) << n;
+  }
+  // Remove: label 5's voxels in [0, 199] become 0.
+  r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "0", "--upper", "199", "--label", "5", "--into", base,
+      "--mode", "remove", "--out", dir + "/removed.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  v = Values(lumen::ReadVolumeFile(dir + "/removed.mha"));
+  for (std::size_t n = 0; n < v.size(); ++n)
+  {
+    const double expected = n < 200 ? 0.0 : n < 300 ? 5.0 : (n >= 900 ? 3.0 : 0.0);
+    ASSERT_EQ(v[n], expected) << n;
+  }
+  ExpectUsageError({ "threshold", "--input", in, "--lower", "0", "--upper", "1", "--into", base,
+                     "--mode", "merge", "--out", dir + "/x.mha" },
+    "--mode");
+  ExpectUsageError({ "threshold", "--input", in, "--lower", "0", "--upper", "1", "--mode", "add",
+                     "--out", dir + "/x.mha" },
+    "--into");
+  ExpectUsageError(
+    { "vesselness", "--input", in, "--into", base, "--out", dir + "/x.mha" }, "--into");
+  // A map on another grid: exit 1 naming it.
+  const std::string small = dir + "/small.mha";
+  lumen::WriteVolumeFile(MakeVolume({ { 4, 4, 4 } }, { { 0.5, 0.5, 2.0 } }, VTK_UNSIGNED_CHAR,
+                           [](int, int, int) { return 0.0; }),
+    small);
+  r = RunProgram("lumen-segment",
+    { "threshold", "--input", in, "--lower", "0", "--upper", "1", "--into", small, "--out",
+      dir + "/x.mha" });
+  EXPECT_EQ(r.ExitCode, 1);
+  EXPECT_NE(r.Err.find("small.mha"), std::string::npos) << r.Err;
+}
+
+TEST(LumenSegmentCommand, PhantomInput)
+{
+  const std::string dir = Folder();
+  // The phantom's vessel pipeline's first step (docs/segmentation.md): 122822 voxels.
+  auto r = RunProgram("lumen-segment",
+    { "grow", "--phantom", "--seed", "128,130,136", "--lower", "250", "--upper", "600", "--out",
+      dir + "/grown.mha" });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Out.find("122822 voxels"), std::string::npos) << r.Out;
+  ExpectUsageError({ "threshold", "--phantom", "--input", dir + "/grown.mha", "--lower", "0",
+                     "--upper", "1", "--out", dir + "/x.mha" },
+    "--phantom");
+  ExpectUsageError(
+    { "fill-holes", "--phantom", "--labels", dir + "/grown.mha", "--out", dir + "/x.mha" },
+    "--phantom");
+}

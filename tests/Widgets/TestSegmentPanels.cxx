@@ -3,6 +3,7 @@
 // the headless call gives. Also the MPR label overlay's colours and rendering, and ctrl + click
 // seeds in a slice view (these two need a display).
 #include "lumenLabelEditModel.h"
+#include "lumenLabelMap.h"
 #include "lumenSegmentPanel.h"
 #include "lumenSegmentationTool.h"
 #include "lumenSegmentationToolPanel.h"
@@ -258,6 +259,18 @@ TEST(SegmentPanel, AddRemoveAndFiles)
   EXPECT_EQ(panel.loadTable(QString::fromStdString(dir + "/table.json")), "");
   ASSERT_EQ(model.GetTable().Segments.size(), 4u);
   EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
+  // A map one voxel off in x is refused, or resampled by nearest label when asked.
+  auto shifted =
+    MakeVolume(Dims, Spacing, VTK_UNSIGNED_CHAR, [](int i, int, int) { return i == 5 ? 1.0 : 0.0; },
+      { { Origin[0] + Spacing[0], Origin[1], Origin[2] } });
+  lumen::WriteLabelMap(shifted, dir + "/shifted.mha");
+  const QString shiftedPath = QString::fromStdString(dir + "/shifted.mha");
+  EXPECT_TRUE(panel.loadLabels(shiftedPath).contains("grid"))
+    << panel.loadLabels(shiftedPath).toStdString();
+  EXPECT_EQ(panel.loadLabels(shiftedPath, true), "");
+  EXPECT_EQ(model.LabelAt(6, 3, 3), 1);
+  EXPECT_EQ(model.LabelAt(5, 3, 3), 0);
+  EXPECT_EQ(model.CountVoxels(1), static_cast<std::size_t>(Dims[1] * Dims[2]));
   EXPECT_NE(panel.loadTable(QString::fromStdString(dir + "/missing.json")), "");
   EXPECT_NE(panel.loadLabels(QString::fromStdString(dir + "/table.json")), "");
 }
