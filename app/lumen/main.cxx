@@ -94,8 +94,8 @@ int main(int argc, char* argv[])
       QString failure = error;
       if (ok && !(arguments.Labels.empty() && arguments.Segments.empty()))
       {
-        failure = window.LoadLabels(
-          QString::fromStdString(arguments.Labels), QString::fromStdString(arguments.Segments));
+        failure = window.LoadLabels(QString::fromStdString(arguments.Labels),
+          QString::fromStdString(arguments.Segments), arguments.ResampleLabels);
         ok = failure.isEmpty();
       }
       FinishCommandLineLoad(window, screenshot, ok, failure);

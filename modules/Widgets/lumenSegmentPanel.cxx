@@ -481,6 +481,9 @@ QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
     lumen::SegmentTable table = this->Model.GetTable();
     double range[2];
     image->GetScalarRange(range);
+    // Labels the table lacks get segments: shown when there was no table, hidden when there
+    // was one (the table says what to show; the list lets the user show them).
+    const bool show = table.Segments.empty();
     int n = static_cast<int>(table.Segments.size());
     for (const auto& entry : Histogram(labels))
     {
@@ -491,6 +494,7 @@ QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
         s.Name = "label " + std::to_string(entry.first);
         s.Color = lumen::DefaultSegmentColor(++n);
         s.TransferFunction = lumen::DefaultSegmentFunction(range[0], range[1], s.Color);
+        s.Visible = show;
         table.Segments.push_back(s);
       }
     }

@@ -32,7 +32,7 @@ class LabelEditModel;
  * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
  *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
  *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
- *   the table lacks; "resample" takes a map on another grid by nearest label, such as
+ *   the table lacks, shown when the table was empty, else hidden; "resample" takes a map on another grid by nearest label, such as
  *   TotalSegmentator's NIfTI with its flipped rows and slices).
  */
 class lumenSegmentPanel : public QWidget

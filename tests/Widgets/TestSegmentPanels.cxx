@@ -4,6 +4,8 @@
 // seeds in a slice view (these two need a display).
 #include "lumenLabelEditModel.h"
 #include "lumenLabelMap.h"
+#include "lumenPhantom.h"
+#include "lumenPresetLibrary.h"
 #include "lumenSegmentPanel.h"
 #include "lumenSegmentationTool.h"
 #include "lumenSegmentationToolPanel.h"
@@ -255,7 +257,8 @@ TEST(SegmentPanel, AddRemoveAndFiles)
   EXPECT_FALSE(model.CanUndo()); // a new history
   ASSERT_NE(model.GetTable().Find(4), nullptr);
   EXPECT_EQ(model.GetTable().Find(4)->Name, "label 4");
-  EXPECT_EQ(model.GetTable().Find(3), nullptr); // no voxels of 3: no segment made for it
+  EXPECT_FALSE(model.GetTable().Find(4)->Visible); // the table had segments: added hidden
+  EXPECT_EQ(model.GetTable().Find(3), nullptr);    // no voxels of 3: no segment made for it
   EXPECT_EQ(panel.loadTable(QString::fromStdString(dir + "/table.json")), "");
   ASSERT_EQ(model.GetTable().Segments.size(), 4u);
   EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
@@ -508,4 +511,66 @@ TEST(SliceOverlay, RendersSegmentsOverTheSliceAndCtrlClickPicksSeeds)
   EXPECT_EQ(seeds.size(), 1u);
   EXPECT_EQ(cursorMoves, 1);
   style->SetScene(nullptr);
+}
+
+TEST(SegmentationToolPanel, PhantomVesselWorkflowOfTheReadme)
+{
+  // README "Vessel workflow", GUI steps 1-4 through the panels, on the phantom.
+  App();
+  const lumen::Phantom phantom = lumen::MakePhantom();
+  lumen::LabelEditModel model;
+  model.Reset(phantom.Image, nullptr, lumen::SegmentTable());
+  lumenSegmentPanel segments(model);
+  lumenSegmentationToolPanel tools(model);
+  ASSERT_EQ(
+    segments.loadTable(QString::fromStdString(lumen::SegmentTablePath("vessels-over-bone"))), "");
+  bool ok = false;
+  QString message;
+  const auto run = [&](const lumen::SegmentationToolParameters& p, std::uint16_t target,
+                     std::uint16_t source, lumen::ApplyMode mode)
+  {
+    tools.setParameters(p);
+    tools.setTargetSegment(target);
+    tools.setSourceSegment(source);
+    tools.setMode(mode);
+    ASSERT_TRUE(tools.run());
+    ASSERT_TRUE(WaitForTool(tools, ok, message));
+    ASSERT_TRUE(ok) << message.toStdString();
+  };
+  lumen::SegmentationToolParameters p;
+  p.Operation = lumen::SegmentationOperation::Threshold;
+  p.Lower = 200;
+  p.Upper = 3071;
+  run(p, 2, 0, lumen::ApplyMode::Replace);
+  const std::size_t bright = model.CountVoxels(2);
+  tools.setTargetSegment(3);
+  double world[3];
+  phantom.Image->TransformIndexToPhysicalPoint(128, 130, 136, world);
+  tools.addSeed(world[0], world[1], world[2]);
+  p.Operation = lumen::SegmentationOperation::Grow;
+  p.Lower = 250;
+  p.Upper = 600;
+  run(p, 3, 0, lumen::ApplyMode::Add);
+  p.Operation = lumen::SegmentationOperation::FillHoles;
+  run(p, 3, 3, lumen::ApplyMode::Add);
+  p.Operation = lumen::SegmentationOperation::KeepLargest;
+  run(p, 3, 3, lumen::ApplyMode::Replace);
+  EXPECT_EQ(model.UndoCount(), 5u); // the table, four tools
+
+  // The vessels against the phantom's ground truth (3 vessel, 4 aneurysm): docs/segmentation.md
+  // measured Dice 0.982 for this pipeline; bone keeps the rest of the bright voxels.
+  const std::vector<double> truth = Values(phantom.Labels);
+  const std::vector<double> ours = Values(model.GetLabels());
+  std::size_t both = 0, inTruth = 0, inOurs = 0;
+  for (std::size_t n = 0; n < truth.size(); ++n)
+  {
+    const bool t = truth[n] == 3 || truth[n] == 4, o = ours[n] == 3;
+    both += t && o;
+    inTruth += t;
+    inOurs += o;
+  }
+  const double dice = 2.0 * both / (inTruth + inOurs);
+  EXPECT_GT(dice, 0.98);
+  EXPECT_EQ(model.CountVoxels(2) + model.CountVoxels(3), bright);
+  EXPECT_GT(model.CountVoxels(2), 0u);
 }
