@@ -68,6 +68,18 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
+# The texture-slicing mapper: its proxy geometry (no display), its physics and limits on
+# synthetic volumes, agreement with lumen-raycast, the 2D stacks' 45-degree jump, pre-integration
+# and baselines, through OpenGL (a display).
+lumen_add_test_executable(lumenSliceTests SOURCES
+  Rendering/lumenRayCastTestScene.cxx
+  Rendering/lumenSliceTestSupport.cxx
+  Rendering/TestSliceGeometry.cxx
+  Rendering/TestSliceMapper.cxx
+  Rendering/TestSliceAgreement.cxx
+  LINK lumen::Rendering
+  PROPERTIES TIMEOUT 300 ${gl_test_environment})
+
 # Label maps: the segment table and label files (no display), and rendering with segments
 # through the ray caster's RenderToImage and against vtk-gpu's label maps (a display).
 lumen_add_test_executable(lumenLabelMapTests SOURCES

@@ -51,6 +51,11 @@ Lumen extensions (refused by mappers that lack them)
   --jitter                deterministic per-pixel offset of the ray start, against wood grain
   --early-termination A   front-to-back compositing stops at opacity A (0.5..1)
   --back-to-front         composite back to front instead of front to back (to verify)
+  --slices N              texture slicing (3D): N slices across the volume's depth
+                          (1..16384), instead of --sample-distance
+  --pre-integration       texture slicing: pre-integrated classification per slab
+  --no-opacity-correction texture slicing: no opacity correction for the slab length (shows
+                          the textbook's brightness artifacts)
 Camera (applied to VTK's default camera after ResetCamera)
   --azimuth DEG --elevation DEG --zoom F
   --parallel              parallel projection
@@ -262,6 +267,18 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
     else if (option == "--back-to-front")
     {
       s.BackToFront = true;
+    }
+    else if (option == "--slices")
+    {
+      s.Slices = ParseInteger("--slices", value(), 1, 16384);
+    }
+    else if (option == "--pre-integration")
+    {
+      s.PreIntegration = true;
+    }
+    else if (option == "--no-opacity-correction")
+    {
+      s.OpacityCorrection = false;
     }
     else if (option == "--frames")
     {

@@ -54,6 +54,9 @@ struct RenderSettings
   bool Jitter = false;                    // per-pixel offset of the ray start
   std::optional<double> EarlyTermination; // front-to-back stops at this opacity, 0.5..1
   bool BackToFront = false;               // composite back to front (to verify)
+  std::optional<int> Slices;              // slices across the volume (texture slicing), 1..16384
+  bool PreIntegration = false;            // pre-integrated classification (texture slicing)
+  bool OpacityCorrection = true;          // false: no correction for the slab length (slicing)
   int Frames = 0;                         // > 0: a turntable of that many frames, timed
   bool Interactive = false;               // the mapper may coarsen sampling while the camera moves
   std::string Output;                     // PNG path

@@ -127,6 +127,44 @@ void lumen::RenderingMethodRegistry::Validate(
   {
     fail("--back-to-front");
   }
+  if (settings.Slices && !c.Slices)
+  {
+    fail("--slices");
+  }
+  if (settings.PreIntegration && !c.PreIntegration)
+  {
+    fail("--pre-integration");
+  }
+  if (!settings.OpacityCorrection && !c.OpacityCorrectionSwitch)
+  {
+    fail("--no-opacity-correction");
+  }
+  if (settings.PreIntegration)
+  {
+    if (blend != BlendMode::Composite && blend != BlendMode::Additive)
+    {
+      throw lumen::Error("--pre-integration applies to --blend composite and additive only");
+    }
+    if (settings.ClassificationMode == Classification::Pre)
+    {
+      throw lumen::Error("--pre-integration and --classification pre exclude each other");
+    }
+    if (!settings.OpacityCorrection)
+    {
+      throw lumen::Error("--pre-integration needs opacity correction (drop "
+                         "--no-opacity-correction)");
+    }
+    if (!effective.GradientOpacity.empty())
+    {
+      throw lumen::Error("--pre-integration does not implement gradient opacity (preset " +
+        effective.Name + " has gradient_opacity)");
+    }
+  }
+  if (settings.Slices && settings.SampleDistance)
+  {
+    throw lumen::Error("--slices and --sample-distance exclude each other (both set the slice "
+                       "distance)");
+  }
   if (settings.BackToFront && blend != BlendMode::Composite)
   {
     throw lumen::Error("--back-to-front applies to --blend composite only");

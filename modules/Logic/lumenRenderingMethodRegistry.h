@@ -35,6 +35,9 @@ struct RenderingCapabilities
   bool Jitter = false;
   bool EarlyTermination = false; // a configurable early-ray-termination opacity
   bool BackToFront = false;
+  bool Slices = false;                  // --slices N: a slice count instead of a sample distance
+  bool PreIntegration = false;          // --pre-integration
+  bool OpacityCorrectionSwitch = false; // --no-opacity-correction
   /** Label maps with per-segment transfer functions, in these blends (empty: no labels). */
   std::set<BlendMode> LabelBlends;
   bool WideLabels = false; // uint16 label maps (else uint8 only)

@@ -1,3 +1,4 @@
+find_package(OpenGL REQUIRED) # glDrawArrays is OpenGL 1.1, called directly (not through glew)
 lumen_add_module(Rendering
   SOURCES
     lumenClassifier.cxx
@@ -5,11 +6,19 @@ lumen_add_module(Rendering
     lumenPreIntegration.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
+    lumenSceneLights.cxx
+    lumenSliceGeometry.cxx
+    lumenSliceMapper.cxx
+    lumenSliceTextures.cxx
     lumenVolumeGrid.cxx
   PUBLIC_LINK
     lumen::Core lumen::LabelMap VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK
-    VTK::CommonMath VTK::CommonSystem VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+    VTK::CommonMath VTK::CommonSystem VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
+    VTK::glew OpenGL::GL)
+include(LumenShaders)
+lumen_embed_shaders(lumenRendering shaders/lumenSliceVS.glsl shaders/lumenSliceFS.glsl
+  shaders/lumenSliceResolveFS.glsl)
 include(LumenCpu)
 lumen_cpu_flags(lumen_rendering_cpu_flags)
 target_compile_options(lumenRendering PRIVATE ${lumen_rendering_cpu_flags})

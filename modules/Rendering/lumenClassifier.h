@@ -133,6 +133,9 @@ public:
   /** The uncorrected opacity of table entry `entry` (in [0, GetTableSize())). */
   float OpacityEntry(int entry) const { return this->Alpha[entry]; }
   bool UsesGradientOpacity() const { return this->UseGradientOpacity && !this->Has2D; }
+  /** Entries of the gradient-opacity table; entry i holds magnitude i / GetGradientScale(). */
+  int GetGradientEntries() const { return this->GradientLastEntry + 1; }
+  float GetGradientScale() const { return this->GradientScale; }
   double GetUnitDistance() const { return this->UnitDistance; }
   const std::array<double, 2>& GetRange() const { return this->Range; }
 

@@ -4,6 +4,7 @@
 #include "lumenEmptySpaceMap.h"
 #include "lumenLabelField.h"
 #include "lumenRayIntegrator.h"
+#include "lumenSceneLights.h"
 #include "lumenSegmentTable.h"
 #include "lumenVolumePropertyBuilder.h"
 
@@ -441,36 +442,6 @@ void CoveredPixels(const double indexToClip[16], const double box[3][2], int wid
   f.J0 = first[1];
   f.J1 = last[1];
 }
-
-// Float voxels from any scalar type. NaN reads as the lowest finite value and ±Inf as the
-// extreme finite values, so no sample is ever NaN; the range is that of the finite values.
-template <typename T>
-void ConvertVoxels(const T* in, vtkIdType count, std::vector<float>& out, double range[2])
-{
-  out.resize(count);
-  double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    const double v = static_cast<double>(in[i]);
-    if (std::isfinite(v))
-    {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  if (lo > hi)
-  {
-    lo = hi = 0.0;
-  }
-  const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    const double v = static_cast<double>(in[i]);
-    out[i] = std::isfinite(v) ? static_cast<float>(v) : (v > 0 ? fhi : flo);
-  }
-  range[0] = lo;
-  range[1] = hi;
-}
 }
 
 bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height,
@@ -529,14 +500,10 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
   if (impl.VoxelSource != input || impl.VoxelTime != dataTime)
   {
-    const vtkIdType count = scalars->GetNumberOfTuples();
-    switch (scalars->GetDataType())
+    if (!lumen::ConvertScalars(scalars, impl.Voxels, impl.Range))
     {
-      vtkTemplateMacro(ConvertVoxels(
-        static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), count, impl.Voxels, impl.Range));
-      default:
-        vtkErrorMacro("unsupported scalar type " << scalars->GetDataTypeAsString());
-        return false;
+      vtkErrorMacro("unsupported scalar type " << scalars->GetDataTypeAsString());
+      return false;
     }
     impl.IntegerData = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
     int dims[3];
@@ -711,49 +678,12 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   }
 
   // Lights: the renderer's, else a headlight.
-  setup.Lights.clear();
-  vtkLightCollection* lights = ren->GetLights();
-  lights->InitTraversal();
-  while (vtkLight* light = lights->GetNextItem())
+  const size_t lightsOn =
+    lumen::CollectLights(ren, lumen::IntegrationSetup::MaximumLights, setup.Lights);
+  if (lightsOn > setup.Lights.size())
   {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
-    {
-      continue;
-    }
-    lumen::ShadingLight l;
-    double position[3], focal[3];
-    light->GetTransformedPosition(position);
-    light->GetTransformedFocalPoint(focal);
-    for (int a = 0; a < 3; ++a)
-    {
-      l.Direction[a] = position[a] - focal[a];
-      l.Diffuse[a] = light->GetIntensity() * light->GetDiffuseColor()[a];
-      l.Specular[a] = light->GetIntensity() * light->GetSpecularColor()[a];
-    }
-    if (vtkMath::Normalize(l.Direction) > 0.0)
-    {
-      setup.Lights.push_back(l);
-    }
-  }
-  if (setup.Lights.size() > lumen::IntegrationSetup::MaximumLights)
-  {
-    vtkWarningMacro("the renderer has " << setup.Lights.size() << " lights on; only the first "
-                                        << lumen::IntegrationSetup::MaximumLights << " shade");
-    setup.Lights.resize(lumen::IntegrationSetup::MaximumLights);
-  }
-  if (setup.Lights.empty() && lights->GetNumberOfItems() == 0)
-  {
-    lumen::ShadingLight l;
-    double position[3], focal[3];
-    camera->GetPosition(position);
-    camera->GetFocalPoint(focal);
-    for (int a = 0; a < 3; ++a)
-    {
-      l.Direction[a] = position[a] - focal[a];
-      l.Diffuse[a] = l.Specular[a] = 1.0;
-    }
-    vtkMath::Normalize(l.Direction);
-    setup.Lights.push_back(l);
+    vtkWarningMacro("the renderer has " << lightsOn << " lights on; only the first "
+                                        << setup.Lights.size() << " shade");
   }
 
   setup.Grid = &impl.Grid;

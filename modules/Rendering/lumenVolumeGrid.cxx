@@ -1,6 +1,55 @@
 #include "lumenVolumeGrid.h"
 
+#include <vtkDataArray.h>
 #include <vtkSMPTools.h>
+
+#include <limits>
+
+namespace
+{
+template <typename T>
+void ConvertVoxels(
+  const T* in, vtkIdType count, int components, std::vector<float>& out, double range[2])
+{
+  out.resize(count);
+  double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double v = static_cast<double>(in[i * components]);
+    if (std::isfinite(v))
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (lo > hi)
+  {
+    lo = hi = 0.0;
+  }
+  const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double v = static_cast<double>(in[i * components]);
+    out[i] = std::isfinite(v) ? static_cast<float>(v) : (v > 0 ? fhi : flo);
+  }
+  range[0] = lo;
+  range[1] = hi;
+}
+}
+
+bool lumen::ConvertScalars(vtkDataArray* scalars, std::vector<float>& out, double range[2])
+{
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  const int components = scalars->GetNumberOfComponents();
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(ConvertVoxels(
+      static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), count, components, out, range));
+    default:
+      return false;
+  }
+  return true;
+}
 
 void lumen::ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out)
 {

@@ -3,6 +3,8 @@
 
 #include <vtkType.h>
 
+class vtkDataArray;
+
 // The sampling functions sit in the innermost loop of every ray; make sure they are inlined.
 #if defined(__GNUC__)
 #define LUMEN_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -218,6 +220,14 @@ struct VolumeGrid
  * grid as on-the-fly sampling does.
  */
 void ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out);
+
+/**
+ * The first component of `scalars` as float voxels, for every mapper of the core. NaN reads as
+ * the lowest finite value and ±Inf as the extreme finite values, so no sample is ever NaN;
+ * `range` is that of the finite values ([0, 0] when there are none). False for a scalar type
+ * VTK's template macro does not cover.
+ */
+bool ConvertScalars(vtkDataArray* scalars, std::vector<float>& out, double range[2]);
 }
 
 #endif

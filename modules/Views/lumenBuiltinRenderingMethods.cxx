@@ -4,6 +4,7 @@
 #include "lumenGPULabelMapAdapter.h"
 #include "lumenRayCastMapper.h"
 #include "lumenSegmentTable.h"
+#include "lumenSliceMapper.h"
 
 #include <vtkContourValues.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
@@ -216,6 +217,46 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
     }
   };
   registry.Register(raycast);
+
+  // Texture slicing (lumenSliceMapper, docs/slice-mapper.md): 2D object-aligned stacks and 3D
+  // view-aligned slices.
+  for (const bool threeD : { false, true })
+  {
+    RenderingMethod slice;
+    slice.Name = threeD ? "lumen-slice3d" : "lumen-slice2d";
+    slice.Description = threeD
+      ? "Lumen's OpenGL texture slicer, view-aligned slices of a 3D texture (lumenSliceMapper)"
+      : "Lumen's OpenGL texture slicer, object-aligned stacks of 2D textures (lumenSliceMapper)";
+    slice.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
+      BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive };
+    slice.Capabilities.Classifications = { Classification::Pre, Classification::Post };
+    slice.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
+    slice.Capabilities.SampleDistance = threeD; // 2D: the slices are the voxel planes
+    slice.Capabilities.Slices = threeD;
+    slice.Capabilities.PreIntegration = true;
+    slice.Capabilities.OpacityCorrectionSwitch = true;
+    slice.Create = []
+    { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenSliceMapper>::New()); };
+    slice.Configure = [threeD](vtkVolumeMapper* m, vtkVolumeProperty* property,
+                        const Preset& preset, const RenderSettings& settings)
+    {
+      auto* mapper = As<lumenSliceMapper>(m);
+      ConfigureBlend(mapper, property, preset, settings);
+      mapper->SetSliceMode(threeD ? lumenSliceMapper::SLICES_3D : lumenSliceMapper::SLICES_2D);
+      if (settings.SampleDistance)
+      {
+        mapper->SetSampleDistance(*settings.SampleDistance);
+      }
+      mapper->SetNumberOfSlices(settings.Slices.value_or(0));
+      mapper->SetPreClassification(settings.ClassificationMode == Classification::Pre);
+      mapper->SetPreIntegration(settings.PreIntegration);
+      mapper->SetOpacityCorrection(settings.OpacityCorrection);
+      mapper->SetGradientMode(settings.Gradient == GradientMode::Forward
+          ? lumenSliceMapper::FORWARD_DIFFERENCES
+          : lumenSliceMapper::CENTRAL_DIFFERENCES);
+    };
+    registry.Register(slice);
+  }
 }
 
 const lumen::RenderingMethodRegistry& lumen::BuiltinRenderingMethods()

@@ -41,7 +41,8 @@ TEST(RenderingMethodRegistry, BuiltinMethodsCreateTheirVTKMappers)
 {
   const auto& registry = lumen::BuiltinRenderingMethods();
   EXPECT_EQ(registry.Names(),
-    (std::vector<std::string>{ "lumen-raycast", "vtk-gpu", "vtk-fixed", "vtk-smart" }));
+    (std::vector<std::string>{
+      "lumen-raycast", "lumen-slice2d", "lumen-slice3d", "vtk-gpu", "vtk-fixed", "vtk-smart" }));
   EXPECT_TRUE(vtkGPUVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-gpu").Create()));
   EXPECT_TRUE(vtkFixedPointVolumeRayCastMapper::SafeDownCast(registry.Get("vtk-fixed").Create()));
   EXPECT_TRUE(vtkSmartVolumeMapper::SafeDownCast(registry.Get("vtk-smart").Create()));

@@ -123,23 +123,6 @@ TEST(RayCastAgreement, PhantomSoftTissueMatchesGPU)
   ExpectAgreesWithGPU("ct-soft-tissue", lumen::test::BaselineSettings(""), 0.005, 0.35, 0.01);
 }
 
-namespace
-{
-// Transfer functions for the projections the shipped presets leave blank on this phantom (its
-// minimum along any anterior ray is air, its mean is far below the mip window, and ct-angio's
-// opacities saturate an additive sum).
-const char* MinIPPreset = R"({ "name": "minip-test",
-  "color": [[-200, 0, 0, 0], [120, 1, 1, 1]], "opacity": [[-600, 0], [-400, 1]],
-  "interpolation": "linear", "blend": "minip" })";
-const char* AveragePreset = R"({ "name": "average-test",
-  "color": [[-700, 0, 0, 0], [-100, 1, 1, 1]], "opacity": [[-950, 0], [-800, 1]],
-  "interpolation": "linear", "blend": "average" })";
-const char* AdditivePreset = R"({ "name": "additive-test",
-  "color": [[150, 0.8, 0.2, 0.1], [400, 1, 0.9, 0.8], [3071, 1, 1, 1]],
-  "opacity": [[150, 0], [350, 0.03], [1000, 0.015], [3071, 0.02]],
-  "interpolation": "linear", "blend": "additive" })";
-}
-
 TEST(RayCastBaseline, TestRayCastPhantomComposite)
 {
   EXPECT_EQ(
@@ -157,21 +140,20 @@ TEST(RayCastBaseline, TestRayCastPhantomMinIP)
 {
   auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.Camera.Elevation = 0;
-  EXPECT_EQ(
-    CompareWithBaseline(Render(lumen::ParsePreset(MinIPPreset, "minip-test"), settings)), "");
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::test::MinIPTestPreset(), settings)), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomAverage)
 {
-  EXPECT_EQ(CompareWithBaseline(Render(lumen::ParsePreset(AveragePreset, "average-test"),
-              lumen::test::BaselineSettings("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(
+              lumen::test::AverageTestPreset(), lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomAdditive)
 {
-  EXPECT_EQ(CompareWithBaseline(Render(lumen::ParsePreset(AdditivePreset, "additive-test"),
-              lumen::test::BaselineSettings("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(
+              lumen::test::AdditiveTestPreset(), lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 

@@ -201,3 +201,28 @@ void lumen::test::ReportMeasured(const std::string& what, double value)
   std::printf("[ measured ] %s = %.6g\n", what.c_str(), value);
   std::fflush(stdout);
 }
+
+lumen::Preset lumen::test::MinIPTestPreset()
+{
+  return ParsePreset(R"({ "name": "minip-test",
+    "color": [[-200, 0, 0, 0], [120, 1, 1, 1]], "opacity": [[-600, 0], [-400, 1]],
+    "interpolation": "linear", "blend": "minip" })",
+    "minip-test");
+}
+
+lumen::Preset lumen::test::AverageTestPreset()
+{
+  return ParsePreset(R"({ "name": "average-test",
+    "color": [[-700, 0, 0, 0], [-100, 1, 1, 1]], "opacity": [[-950, 0], [-800, 1]],
+    "interpolation": "linear", "blend": "average" })",
+    "average-test");
+}
+
+lumen::Preset lumen::test::AdditiveTestPreset()
+{
+  return ParsePreset(R"({ "name": "additive-test",
+    "color": [[150, 0.8, 0.2, 0.1], [400, 1, 0.9, 0.8], [3071, 1, 1, 1]],
+    "opacity": [[150, 0], [350, 0.03], [1000, 0.015], [3071, 0.02]],
+    "interpolation": "linear", "blend": "additive" })",
+    "additive-test");
+}

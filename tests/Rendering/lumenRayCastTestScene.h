@@ -1,6 +1,7 @@
 #ifndef lumenRayCastTestScene_h
 #define lumenRayCastTestScene_h
 
+#include "lumenPreset.h"
 #include "lumenRayCastMapper.h"
 
 #include <vtkColorTransferFunction.h>
@@ -78,6 +79,15 @@ struct ImageDifference
   double Mean = 0.0;
 };
 ImageDifference Compare(const RGBAImage& a, const RGBAImage& b);
+
+/**
+ * Transfer functions for the projections the shipped presets leave blank on the default
+ * phantom (its minimum along any anterior ray is air, its mean is far below the mip window, and
+ * ct-angio's opacities saturate an additive sum); linear interpolation, each with its blend.
+ */
+Preset MinIPTestPreset();
+Preset AverageTestPreset();
+Preset AdditiveTestPreset();
 
 /**
  * "" when every channel of every pixel is finite and within [0, 1] and no colour channel

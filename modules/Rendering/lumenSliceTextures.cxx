@@ -1,0 +1,121 @@
+#include "lumenSliceTextures.h"
+
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkTextureObject.h>
+
+#include <sstream>
+
+namespace
+{
+void Clamp(vtkTextureObject* t)
+{
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetWrapR(vtkTextureObject::ClampToEdge);
+}
+}
+
+std::string lumen::UploadBricks(vtkOpenGLRenderWindow* context, const float* voxels, int components,
+  const int dims[3], const std::vector<SliceBrick>& bricks, TextureList& out)
+{
+  out.clear();
+  std::vector<float> block;
+  const size_t c = static_cast<size_t>(components);
+  for (const SliceBrick& b : bricks)
+  {
+    const int w = b.Size(0), h = b.Size(1), d = b.Size(2);
+    const float* source = voxels;
+    if (bricks.size() > 1)
+    {
+      block.resize(c * w * h * d);
+      for (int k = 0; k < d; ++k)
+      {
+        for (int j = 0; j < h; ++j)
+        {
+          const size_t from =
+            ((static_cast<size_t>(b.Lo[2] + k) * dims[1] + (b.Lo[1] + j)) * dims[0] + b.Lo[0]) * c;
+          std::copy(voxels + from, voxels + from + c * w,
+            block.begin() + ((static_cast<size_t>(k) * h + j) * w) * c);
+        }
+      }
+      source = block.data();
+    }
+    auto texture = vtkSmartPointer<vtkTextureObject>::New();
+    texture->SetContext(context);
+    Clamp(texture);
+    if (!texture->Create3DFromRaw(w, h, d, components, VTK_FLOAT, const_cast<float*>(source)))
+    {
+      std::ostringstream message;
+      message << "cannot create a " << w << "x" << h << "x" << d << " float 3D texture of "
+              << components << " components in this OpenGL context";
+      out.clear();
+      return message.str();
+    }
+    out.push_back(texture);
+  }
+  return {};
+}
+
+std::string lumen::UploadStack(vtkOpenGLRenderWindow* context, const float* voxels, int components,
+  const int dims[3], int axis, TextureList& out)
+{
+  out.clear();
+  const int p = axis == 0 ? 1 : 0, q = axis == 2 ? 1 : 2;
+  const size_t c = static_cast<size_t>(components);
+  const size_t stride[3] = { c, c * dims[0], c * dims[0] * dims[1] };
+  std::vector<float> plane(c * dims[p] * dims[q]);
+  for (int k = 0; k < dims[axis]; ++k)
+  {
+    for (int j = 0; j < dims[q]; ++j)
+    {
+      for (int i = 0; i < dims[p]; ++i)
+      {
+        const float* from = voxels + k * stride[axis] + j * stride[q] + i * stride[p];
+        std::copy(from, from + c, plane.begin() + (static_cast<size_t>(j) * dims[p] + i) * c);
+      }
+    }
+    auto texture = vtkSmartPointer<vtkTextureObject>::New();
+    texture->SetContext(context);
+    Clamp(texture);
+    if (!texture->Create2DFromRaw(dims[p], dims[q], components, VTK_FLOAT, plane.data()))
+    {
+      std::ostringstream message;
+      message << "cannot create a " << dims[p] << "x" << dims[q]
+              << " float 2D texture (a slice of the stack along axis " << axis
+              << ") in this OpenGL context";
+      out.clear();
+      return message.str();
+    }
+    out.push_back(texture);
+  }
+  return {};
+}
+
+std::string lumen::UploadTable(vtkOpenGLRenderWindow* context, const std::vector<float>& texels,
+  int components, int entries, int width, vtkTextureObject* out)
+{
+  const int rows = (entries + width - 1) / width;
+  std::vector<float> padded(static_cast<size_t>(components) * width * rows, 0.f);
+  std::copy(
+    texels.begin(), texels.begin() + static_cast<size_t>(components) * entries, padded.begin());
+  out->SetContext(context);
+  if (!out->Create2DFromRaw(width, rows, components, VTK_FLOAT, padded.data()))
+  {
+    std::ostringstream message;
+    message << "cannot create a " << width << "x" << rows << " float table texture";
+    return message.str();
+  }
+  out->SetMinificationFilter(vtkTextureObject::Nearest);
+  out->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return {};
+}
+
+void lumen::SetFiltering(TextureList& textures, bool linear)
+{
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  for (auto& t : textures)
+  {
+    t->SetMinificationFilter(filter);
+    t->SetMagnificationFilter(filter);
+  }
+}

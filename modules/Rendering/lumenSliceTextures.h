@@ -1,0 +1,43 @@
+#ifndef lumenSliceTextures_h
+#define lumenSliceTextures_h
+
+// Private to lumenSliceMapper: the OpenGL textures of texture slicing, made from float arrays of
+// the shared core (values, the gradient lattice, pre-classified voxels, tables).
+
+#include "lumenSliceGeometry.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+
+namespace lumen
+{
+using TextureList = std::vector<vtkSmartPointer<vtkTextureObject>>;
+
+/**
+ * One float 3D texture per brick of `voxels` (`components` floats per voxel, x fastest, `dims`
+ * voxels), clamped to the edge. Returns an empty string, or what failed.
+ */
+std::string UploadBricks(vtkOpenGLRenderWindow* context, const float* voxels, int components,
+  const int dims[3], const std::vector<SliceBrick>& bricks, TextureList& out);
+
+/** One float 2D texture per voxel plane along `axis` (texture s, t: the other axes in order). */
+std::string UploadStack(vtkOpenGLRenderWindow* context, const float* voxels, int components,
+  const int dims[3], int axis, TextureList& out);
+
+/**
+ * A 1D table of `entries` entries of `components` floats as a 2D texture with rows of at most
+ * `width` entries (texelFetch(i % width, i / width)), nearest filtering.
+ */
+std::string UploadTable(vtkOpenGLRenderWindow* context, const std::vector<float>& texels,
+  int components, int entries, int width, vtkTextureObject* out);
+
+/** Sets nearest or linear filtering on every texture of the list. */
+void SetFiltering(TextureList& textures, bool linear);
+}
+
+#endif

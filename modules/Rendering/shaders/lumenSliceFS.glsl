@@ -1,0 +1,197 @@
+//VTK::System::Dec
+// lumenSliceMapper: one fragment of a slice. Compiled with some of these defines:
+//   LUMEN_2D            the volume is a stack of 2D textures (this slice, and the next one
+//                       along the ray for pre-integration); else one 3D texture per brick
+//   LUMEN_PROJECTION    maximum/minimum projection: write the value (blending keeps the extreme)
+//   LUMEN_AVERAGE       average projection: write (value, 1) (blending sums them)
+//   LUMEN_LATTICE       the texture holds (value, ∂f/∂i, ∂f/∂j, ∂f/∂k) per voxel (a gradient is
+//                       needed); else the value alone (R)
+//   LUMEN_PRE           pre-classification: `classified` holds premultiplied (α·c, α) per voxel,
+//                       classified with the opacity per unit distance
+//   LUMEN_PREINTEGRATE  pre-integrated classification: the slab table over (front, back)
+//   LUMEN_SHADE         Blinn-Phong with the renderer's lights
+//   LUMEN_GRADIENT_OPACITY  the property's gradient-magnitude opacity
+//   LUMEN_CORRECT       opacity correction for the slab's length along each ray
+//LUMEN::Defines
+
+in vec3 texCoord;
+in vec3 positionWC;
+
+#ifdef LUMEN_2D
+uniform sampler2D volume;
+uniform sampler2D volumeBack;
+uniform sampler2D classified;
+#define SAMPLE(t, c) texture(t, (c).xy)
+#else
+uniform sampler3D volume;
+uniform sampler3D classified;
+#define SAMPLE(t, c) texture(t, c)
+#endif
+
+uniform sampler2D sceneDepth; // R32F: window depth of the opaque geometry, per viewport pixel
+uniform sampler2D table;      // RGBA32F: colour and opacity (corrected for the slab length)
+uniform int tableWidth;       // entries per row of `table`
+uniform int tableLast;        // index of the last entry
+uniform float tableMinimum;   // the value of entry 0
+uniform float tableScale;     // entries per unit of value
+
+uniform sampler2D gradientTable; // R32F: gradient-opacity factor, entry i at |∇f| = i / scale
+uniform int gradientWidth;
+uniform int gradientLast;
+uniform float gradientScale;
+
+uniform sampler2D preintegrated; // RGBA32F: premultiplied slab colour and opacity
+uniform float preintegratedSize;
+uniform mat3 worldToTexture;     // world direction -> texture-coordinate step
+
+uniform int perspective;       // 1: each fragment's ray runs from the eye
+uniform vec3 eyeWC;
+uniform vec3 viewDirectionWC;  // parallel rays' direction
+uniform vec3 slabNormalWC;     // the slices' unit normal, away from the eye
+uniform float slabCosine;      // |cos| between parallel rays and the normal
+uniform float slabSpacing;     // distance between slices along their normal (mm)
+uniform float extraRatio;      // pre-classification: slab spacing / unit distance; else 1
+
+uniform mat3 gradientToWorld;  // index-space differences -> world gradient (value per mm)
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float specularPower;
+uniform int twoSided;
+uniform int lightCount;
+uniform vec3 lightDirection[16];
+uniform vec3 lightDiffuse[16];
+uniform vec3 lightSpecular[16];
+
+//VTK::Output::Dec
+
+vec4 Entry(int i)
+{
+  return texelFetch(table, ivec2(i % tableWidth, i / tableWidth), 0);
+}
+
+// lumen::Classifier::Position and its linear lookup, entry for entry.
+vec4 Classify(float value)
+{
+  float x = clamp((value - tableMinimum) * tableScale, 0.0, float(tableLast));
+  int i = int(x);
+  int j = min(i + 1, tableLast);
+  return mix(Entry(i), Entry(j), x - float(i));
+}
+
+float GradientFactor(float magnitude)
+{
+  float x = clamp(magnitude * gradientScale, 0.0, float(gradientLast));
+  int i = int(x);
+  int j = min(i + 1, gradientLast);
+  float a = texelFetch(gradientTable, ivec2(i % gradientWidth, i / gradientWidth), 0).r;
+  float b = texelFetch(gradientTable, ivec2(j % gradientWidth, j / gradientWidth), 0).r;
+  return mix(a, b, x - float(i));
+}
+
+// 1 − (1 − α)^r, stable for small α (its series) and for α = 1.
+float CorrectOpacity(float alpha, float r)
+{
+  if (alpha >= 1.0)
+  {
+    return 1.0;
+  }
+  if (alpha < 1e-3)
+  {
+    return r * alpha - 0.5 * r * (r - 1.0) * alpha * alpha;
+  }
+  return 1.0 - exp2(r * log2(1.0 - alpha));
+}
+
+vec3 Shade(vec3 rgb, vec3 g, vec3 view)
+{
+  vec3 result = ambient * rgb;
+  float magnitude = length(g);
+  if (magnitude > 1e-30)
+  {
+    vec3 n = -g / magnitude;
+    vec3 v = -view;
+    if (twoSided == 1 && dot(n, v) < 0.0)
+    {
+      n = -n;
+    }
+    for (int i = 0; i < lightCount; ++i)
+    {
+      vec3 l = lightDirection[i];
+      float ndl = max(0.0, dot(n, l));
+      float spec = 0.0;
+      vec3 h = l + v;
+      if (specular > 0.0 && dot(h, h) > 0.0)
+      {
+        spec = specular * pow(min(max(0.0, dot(n, normalize(h))), 1.0), specularPower);
+      }
+      result += diffuse * ndl * rgb * lightDiffuse[i] + spec * lightSpecular[i];
+    }
+  }
+  return clamp(result, 0.0, 1.0);
+}
+
+void main()
+{
+  // Opaque geometry in front of this sample hides it.
+  if (gl_FragCoord.z > texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r)
+  {
+    discard;
+  }
+  vec3 ray = perspective == 1 ? normalize(positionWC - eyeWC) : viewDirectionWC;
+  vec4 voxel = SAMPLE(volume, texCoord);
+
+#if defined(LUMEN_PROJECTION)
+  gl_FragData[0] = vec4(voxel.r);
+#elif defined(LUMEN_AVERAGE)
+  gl_FragData[0] = vec4(voxel.r, 1.0, 0.0, 0.0);
+#else
+  // The ray's path through the slab, over the path the tables are corrected for (the slice
+  // spacing along the normal).
+  float cosine = perspective == 1 ? abs(dot(ray, slabNormalWC)) : slabCosine;
+  float stretch = 1.0 / max(cosine, 1e-3);
+
+#if defined(LUMEN_PREINTEGRATE)
+  // The slab's back: where this fragment's ray meets the next plane away from the eye.
+  vec3 back = texCoord + worldToTexture * (ray * (slabSpacing * stretch));
+#ifdef LUMEN_2D
+  float backValue = texture(volumeBack, back.xy).r;
+#else
+  float backValue = texture(volume, back).r;
+#endif
+  // Table positions of the front and back values, at texel centres of the N x N table.
+  vec2 at = clamp((vec2(voxel.r, backValue) - tableMinimum) * tableScale / float(tableLast), 0.0,
+    1.0);
+  at = at * (preintegratedSize - 1.0) / preintegratedSize + 0.5 / preintegratedSize;
+  vec4 slab = texture(preintegrated, at);
+  float alpha = slab.a;
+  vec3 rgb = alpha > 0.0 ? slab.rgb / alpha : vec3(0.0);
+#elif defined(LUMEN_PRE)
+  vec4 pre = SAMPLE(classified, texCoord);
+  float alpha = pre.a;
+  vec3 rgb = alpha > 0.0 ? pre.rgb / alpha : vec3(0.0);
+#else
+  vec4 entry = Classify(voxel.r);
+  float alpha = clamp(entry.a, 0.0, 1.0);
+  vec3 rgb = entry.rgb;
+#endif
+
+#ifdef LUMEN_LATTICE
+  vec3 g = gradientToWorld * voxel.gba;
+#endif
+#ifdef LUMEN_GRADIENT_OPACITY
+  alpha *= GradientFactor(length(g));
+#endif
+  if (!(alpha > 0.0))
+  {
+    discard;
+  }
+#ifdef LUMEN_CORRECT
+  alpha = CorrectOpacity(alpha, extraRatio * stretch);
+#endif
+#ifdef LUMEN_SHADE
+  rgb = Shade(rgb, g, ray);
+#endif
+  gl_FragData[0] = vec4(rgb * alpha, alpha);
+#endif
+}

@@ -1,0 +1,327 @@
+// lumenSliceMapper against its reference, lumen-raycast, and against itself: agreement on the
+// default phantom at a fine slice distance, the 2D mode's image jump when the stack switches near
+// 45 degrees, pre-integration against slab artifacts, and image regression baselines of each
+// mode and blend (301 x 300, the anterior camera), each test named after its baseline.
+#include "lumenPresetLibrary.h"
+#include "lumenRayCastTestScene.h"
+#include "lumenSliceTestSupport.h"
+#include "lumenTestSupport.h"
+
+#include "lumenBatchRender.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+using lumen::test::ReportMeasured;
+
+vtkSmartPointer<vtkImageData> RenderPhantom(
+  const lumen::Preset& preset, const lumen::RenderSettings& settings)
+{
+  return lumen::test::RenderVolume(lumen::test::DefaultPhantomVolume(), preset, settings);
+}
+
+lumen::Preset Shipped(const std::string& name)
+{
+  return lumen::PresetLibrary().Load(name);
+}
+
+// Renders with `mapper` and with lumen-raycast at the same sample distance, writes both, and
+// checks the mean and largest RGB difference.
+void ExpectAgreesWithRayCast(const std::string& mapper, const lumen::Preset& preset,
+  lumen::RenderSettings settings, double meanTolerance, double maxTolerance)
+{
+  settings.Mapper = mapper;
+  const auto slices = RenderPhantom(preset, settings);
+  settings.Mapper = "lumen-raycast";
+  settings.Slices.reset();
+  settings.PreIntegration = false;
+  const auto rays = RenderPhantom(preset, settings);
+  const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName();
+  lumen::WritePNG(slices, stem + "-" + mapper + ".png");
+  lumen::WritePNG(rays, stem + "-lumen-raycast.png");
+  const auto d = lumen::test::Difference(slices, rays);
+  ReportMeasured(lumen::test::CurrentTestName() + " mean |diff|", d.Mean);
+  ReportMeasured(lumen::test::CurrentTestName() + " max |diff|", d.Max);
+  EXPECT_LT(d.Mean, meanTolerance);
+  EXPECT_LE(d.Max, maxTolerance);
+}
+}
+
+// 3D mode at 0.35 mm (half the smallest spacing) against the ray caster at 0.35 mm: the same
+// integral sampled on planes instead of along rays. Tolerances from the measurements with margin
+// (docs/slice-mapper.md).
+TEST(SliceAgreement, ThreeDimensionalCompositeMatchesTheRayCaster)
+{
+  auto settings = lumen::test::BaselineSettings("");
+  settings.SampleDistance = 0.35;
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.004, 0.25);
+}
+
+TEST(SliceAgreement, ThreeDimensionalProjectionsMatchTheRayCaster)
+{
+  auto settings = lumen::test::BaselineSettings("");
+  settings.SampleDistance = 0.35;
+  // The maximum of the phantom's noise along a ray depends on where the samples fall: a few
+  // silhouette pixels differ by up to 0.33 (measured), the mean by 0.002.
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("mip"), settings, 0.004, 0.4);
+  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::AverageTestPreset(), settings, 0.004, 0.25);
+  ExpectAgreesWithRayCast(
+    "lumen-slice3d", lumen::test::AdditiveTestPreset(), settings, 0.004, 0.25);
+  settings.Camera.Elevation = 0;
+  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::MinIPTestPreset(), settings, 0.004, 0.25);
+}
+
+TEST(SliceAgreement, ThreeDimensionalPreClassificationMatchesTheRayCaster)
+{
+  auto settings = lumen::test::BaselineSettings("");
+  settings.SampleDistance = 0.35;
+  settings.ClassificationMode = lumen::Classification::Pre;
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.004, 0.25);
+}
+
+namespace
+{
+// An asymmetric scene of sharp-edged balls and a tilted rod, 64 voxels a side, with one voxel
+// of partial volume at their surfaces: the fine detail a stack of slices samples differently
+// from each side.
+vtkSmartPointer<vtkImageData> Blobs()
+{
+  return lumen::test::MakeVolume({ 64, 64, 64 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_SHORT,
+    [](int i, int j, int k)
+    {
+      auto ball = [&](double x, double y, double z, double r)
+      {
+        const double d = std::sqrt((i - x) * (i - x) + (j - y) * (j - y) + (k - z) * (k - z));
+        return std::clamp(r - d + 0.5, 0.0, 1.0);
+      };
+      // A rod along (1, 1, 1) through (32, 32, 32), radius 3.
+      const double t = ((i - 32.0) + (j - 32.0) + (k - 32.0)) / 3.0;
+      const double dx = i - 32.0 - t, dy = j - 32.0 - t, dz = k - 32.0 - t;
+      const double rod = std::clamp(3.5 - std::sqrt(dx * dx + dy * dy + dz * dz), 0.0, 1.0);
+      return 1000.0 *
+        std::max(
+          { ball(20, 30, 25, 9), 0.8 * ball(44, 36, 40, 7), 0.6 * ball(32, 16, 48, 5), 0.9 * rod });
+    });
+}
+
+struct TurntableFrame
+{
+  vtkSmartPointer<vtkImageData> Image;
+  int Axis = -1;
+};
+
+TurntableFrame RenderTurned(vtkImageData* volume, int mode, double azimuth)
+{
+  lumen::test::SliceScene scene(volume, 128);
+  scene.Color->AddRGBPoint(0, 0.3, 0.5, 1.0);
+  scene.Color->AddRGBPoint(1000, 1.0, 0.9, 0.6);
+  scene.Opacity->AddPoint(400, 0.0);
+  scene.Opacity->AddPoint(600, 0.6);
+  scene.Mapper->SetSliceMode(mode);
+  scene.Mapper->SetSampleDistance(0.25);
+  scene.Renderer->GetActiveCamera()->Azimuth(azimuth);
+  scene.Renderer->GetActiveCamera()->Elevation(10);
+  TurntableFrame frame;
+  frame.Image = scene.Render();
+  EXPECT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  frame.Axis = scene.Mapper->GetLastStackAxis();
+  return frame;
+}
+}
+
+// The textbook's 45-degree artifact, measured. The 2D mode's error against the 3D mode at a fine
+// spacing (the same view) changes little when the view turns by 0.4 degrees within one stack
+// (44.0 -> 44.4 degrees), and much more when the stack switches (44.8 -> 45.2 degrees): every
+// sampling point jumps to the other stack's planes.
+TEST(SliceTurntable, TwoDimensionalStacksJumpWhereTheStackSwitches)
+{
+  auto volume = Blobs();
+  // The signed error of the 2D mode's red channel per pixel at `degrees`, and its stack.
+  auto error = [&](double degrees, int& axis)
+  {
+    const auto flat = RenderTurned(volume, lumenSliceMapper::SLICES_2D, degrees);
+    const auto fine = RenderTurned(volume, lumenSliceMapper::SLICES_3D, degrees);
+    axis = flat.Axis;
+    const auto* a = static_cast<const unsigned char*>(flat.Image->GetScalarPointer());
+    const auto* b = static_cast<const unsigned char*>(fine.Image->GetScalarPointer());
+    std::vector<double> e(3 * static_cast<size_t>(flat.Image->GetNumberOfPoints()));
+    for (size_t i = 0; i < e.size(); ++i)
+    {
+      e[i] = (a[i] - b[i]) / 255.0;
+    }
+    return e;
+  };
+  auto change = [](const std::vector<double>& a, const std::vector<double>& b)
+  {
+    double sum = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+      sum += std::abs(a[i] - b[i]);
+    }
+    return sum / static_cast<double>(a.size());
+  };
+  int axis[4];
+  const auto e0 = error(44.0, axis[0]);
+  const auto e1 = error(44.4, axis[1]);
+  const auto e2 = error(44.8, axis[2]);
+  const auto e3 = error(45.2, axis[3]);
+  EXPECT_EQ(axis[0], axis[2]);
+  EXPECT_NE(axis[2], axis[3]) << "the stack switches at 45 degrees";
+  const double within = change(e0, e1);
+  const double across = change(e2, e3);
+  ReportMeasured("2D error change 44.0->44.4 (one stack)", within);
+  ReportMeasured("2D error change 44.8->45.2 (stack switch)", across);
+  EXPECT_GT(across, 2.0 * within); // measured on llvmpipe: 2.9 times
+}
+
+namespace
+{
+// A thin spherical shell: the value is 10 x the distance from the centre in mm, opaque only
+// within 4 units of 100 (r = 10 mm): a transfer function far steeper than the slice spacing.
+vtkSmartPointer<vtkImageData> Shell()
+{
+  return lumen::test::MakeVolume({ 64, 64, 64 }, { 0.5, 0.5, 0.5 }, { 0, 0, 0 }, VTK_FLOAT,
+    [](int i, int j, int k)
+    {
+      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
+      return 10.0 * std::sqrt(x * x + y * y + z * z);
+    });
+}
+
+lumen::Preset ShellPreset()
+{
+  lumen::Preset p;
+  p.Name = "shell";
+  p.Color = { { 90, 1, 0.8, 0.5 }, { 110, 0.5, 0.8, 1 } };
+  p.Opacity = { { 96, 0 }, { 100, 0.9 }, { 104, 0 } };
+  p.InterpolationMode = lumen::Interpolation::Linear;
+  return p;
+}
+}
+
+// At few slices a steep transfer function falls between the slices (slab rings); pre-integration
+// integrates it between them. Its error against the ray caster at 0.02 mm is smaller at every
+// slice count and shrinks as slices are added.
+TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
+{
+  auto volume = Shell();
+  auto settings = lumen::test::SmallParallel("lumen-raycast", 128);
+  settings.Camera.Azimuth = 20;
+  settings.Camera.Elevation = 30;
+  settings.SampleDistance = 0.02;
+  const auto reference = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+  lumen::WritePNG(reference,
+    lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() + "-reference.png");
+  settings.SampleDistance.reset();
+  settings.Mapper = "lumen-slice3d";
+  double previous = 1.0;
+  for (int slices : { 12, 24, 48 })
+  {
+    settings.Slices = slices;
+    const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() +
+      "-" + std::to_string(slices);
+    settings.PreIntegration = false;
+    const auto plainImage = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+    settings.PreIntegration = true;
+    const auto integratedImage = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+    lumen::WritePNG(plainImage, stem + "-post.png");
+    lumen::WritePNG(integratedImage, stem + "-preintegrated.png");
+    const double plain = lumen::test::Difference(plainImage, reference).Mean;
+    const double integrated = lumen::test::Difference(integratedImage, reference).Mean;
+    ReportMeasured(std::to_string(slices) + " slices mean |diff|, post-classified", plain);
+    ReportMeasured(std::to_string(slices) + " slices mean |diff|, pre-integrated", integrated);
+    EXPECT_LT(integrated, 0.5 * plain) << slices << " slices";
+    EXPECT_LT(integrated, previous) << slices << " slices";
+    previous = integrated;
+  }
+}
+
+namespace
+{
+std::string CompareWithBaseline(vtkImageData* image)
+{
+  return lumen::test::CompareWithBaseline(image, lumen::test::CurrentTestName());
+}
+
+lumen::RenderSettings Baseline(const char* mapper, lumen::BlendMode blend)
+{
+  auto settings = lumen::test::BaselineSettings(mapper);
+  settings.Blend = blend;
+  if (blend == lumen::BlendMode::MinimumIntensity)
+  {
+    settings.Camera.Elevation = 0; // see TestRayCastBaselines: anterior rays all reach air
+  }
+  return settings;
+}
+
+lumen::Preset BlendPreset(lumen::BlendMode blend)
+{
+  switch (blend)
+  {
+    case lumen::BlendMode::MaximumIntensity:
+      return Shipped("mip");
+    case lumen::BlendMode::MinimumIntensity:
+      return lumen::test::MinIPTestPreset();
+    case lumen::BlendMode::AverageIntensity:
+      return lumen::test::AverageTestPreset();
+    case lumen::BlendMode::Additive:
+      return lumen::test::AdditiveTestPreset();
+    default:
+      return Shipped("ct-angio");
+  }
+}
+
+void ExpectBaseline(const char* mapper, lumen::BlendMode blend)
+{
+  EXPECT_EQ(CompareWithBaseline(RenderPhantom(BlendPreset(blend), Baseline(mapper, blend))), "");
+}
+}
+
+TEST(SliceBaseline, TestSlice2DPhantomComposite)
+{
+  ExpectBaseline("lumen-slice2d", lumen::BlendMode::Composite);
+}
+TEST(SliceBaseline, TestSlice2DPhantomMIP)
+{
+  ExpectBaseline("lumen-slice2d", lumen::BlendMode::MaximumIntensity);
+}
+TEST(SliceBaseline, TestSlice2DPhantomMinIP)
+{
+  ExpectBaseline("lumen-slice2d", lumen::BlendMode::MinimumIntensity);
+}
+TEST(SliceBaseline, TestSlice2DPhantomAverage)
+{
+  ExpectBaseline("lumen-slice2d", lumen::BlendMode::AverageIntensity);
+}
+TEST(SliceBaseline, TestSlice2DPhantomAdditive)
+{
+  ExpectBaseline("lumen-slice2d", lumen::BlendMode::Additive);
+}
+TEST(SliceBaseline, TestSlice3DPhantomComposite)
+{
+  ExpectBaseline("lumen-slice3d", lumen::BlendMode::Composite);
+}
+TEST(SliceBaseline, TestSlice3DPhantomMIP)
+{
+  ExpectBaseline("lumen-slice3d", lumen::BlendMode::MaximumIntensity);
+}
+TEST(SliceBaseline, TestSlice3DPhantomMinIP)
+{
+  ExpectBaseline("lumen-slice3d", lumen::BlendMode::MinimumIntensity);
+}
+TEST(SliceBaseline, TestSlice3DPhantomAverage)
+{
+  ExpectBaseline("lumen-slice3d", lumen::BlendMode::AverageIntensity);
+}
+TEST(SliceBaseline, TestSlice3DPhantomAdditive)
+{
+  ExpectBaseline("lumen-slice3d", lumen::BlendMode::Additive);
+}
