@@ -147,6 +147,7 @@ target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COM
 # The segment panel and segmentation tools (offscreen Qt) and the MPR label overlay (a display).
 lumen_add_test_executable(lumenWidgetsTests SOURCES
   Widgets/TestDICOMSeriesBrowser.cxx
+  Widgets/TestRenderSettingsPanel.cxx
   Widgets/TestSegmentPanels.cxx
   Imaging/lumenSyntheticVolumes.cxx
   LINK lumenSyntheticDICOM lumen::Widgets lumen::IO

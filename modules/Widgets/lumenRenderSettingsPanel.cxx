@@ -260,6 +260,40 @@ void lumenRenderSettingsPanel::CreateControls()
   shadingForm->addRow(this->GradientLabel, this->Gradient);
   layout->addWidget(shadingBox);
 
+  // Texture slicing
+  auto* slicingBox = new QGroupBox(tr("Texture slicing"), this);
+  auto* slicingForm = new QFormLayout(slicingBox);
+  this->SlicesLabel = NewLabel(tr("Slices:"), slicingBox);
+  auto* slices = new QWidget(slicingBox);
+  auto* slicesLayout = new QVBoxLayout(slices);
+  slicesLayout->setContentsMargins(0, 0, 0, 0);
+  this->SlicesDefault = new QCheckBox(tr("from the sample distance"), slices);
+  this->SlicesDefault->setObjectName("slicesDefault");
+  this->Slices = new QSpinBox(slices);
+  this->Slices->setObjectName("slices");
+  this->Slices->setRange(1, 16384);
+  this->Slices->setValue(256);
+  this->Slices->setKeyboardTracking(false);
+  slicesLayout->addWidget(this->SlicesDefault);
+  slicesLayout->addWidget(this->Slices);
+  this->ToolTips[this->SlicesDefault] = tr("View-aligned slices the sample distance apart");
+  this->ToolTips[this->Slices] =
+    tr("View-aligned slices across the volume's depth, instead of a sample distance (--slices)");
+  slicingForm->addRow(this->SlicesLabel, slices);
+  this->PreIntegration = new QCheckBox(tr("Pre-integrated classification"), slicingBox);
+  this->PreIntegration->setObjectName("preIntegration");
+  this->ToolTips[this->PreIntegration] =
+    tr("Classify each slab by the values at its front and back (Engel, Kraus and Ertl), "
+       "against the slab artefacts of steep transfer functions (--pre-integration)");
+  slicingForm->addRow(this->PreIntegration);
+  this->OpacityCorrection = new QCheckBox(tr("Opacity correction"), slicingBox);
+  this->OpacityCorrection->setObjectName("opacityCorrection");
+  this->ToolTips[this->OpacityCorrection] =
+    tr("Correct the opacity for the slab length along each ray; off shows the brightness "
+       "changes of uncorrected slices (--no-opacity-correction)");
+  slicingForm->addRow(this->OpacityCorrection);
+  layout->addWidget(slicingBox);
+
   this->Error = NewLabel(QString(), this);
   this->Error->setObjectName("error");
   this->Error->setStyleSheet("color: #d04040;");
@@ -274,7 +308,7 @@ void lumenRenderSettingsPanel::CreateControls()
          static_cast<QWidget*>(this->ImageSampleDistanceLabel),
          static_cast<QWidget*>(this->InterpolationLabel),
          static_cast<QWidget*>(this->ClassificationLabel), static_cast<QWidget*>(this->ShadeLabel),
-         static_cast<QWidget*>(this->GradientLabel) })
+         static_cast<QWidget*>(this->GradientLabel), static_cast<QWidget*>(this->SlicesLabel) })
   {
     this->ToolTips[label] = QString();
   }
@@ -332,6 +366,38 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
+  connect(this->SlicesDefault, &QCheckBox::clicked, this,
+    [this](bool useDefault)
+    {
+      this->Settings.Slices.reset();
+      if (!useDefault)
+      {
+        this->Settings.Slices = this->Slices->value();
+        this->Settings.SampleDistance.reset(); // the two exclude each other
+      }
+      this->Commit();
+    });
+  connect(this->Slices, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    [this](int value)
+    {
+      if (!this->Updating && this->Settings.Slices)
+      {
+        this->Settings.Slices = value;
+        this->Commit();
+      }
+    });
+  connect(this->PreIntegration, &QCheckBox::clicked, this,
+    [this](bool on)
+    {
+      this->Settings.PreIntegration = on;
+      this->Commit();
+    });
+  connect(this->OpacityCorrection, &QCheckBox::clicked, this,
+    [this](bool on)
+    {
+      this->Settings.OpacityCorrection = on;
+      this->Commit();
+    });
   connect(this->BackToFront, &QCheckBox::clicked, this,
     [this](bool on)
     {
@@ -345,6 +411,7 @@ void lumenRenderSettingsPanel::CreateControls()
       if (!useDefault)
       {
         this->Settings.SampleDistance = this->SampleDistance->value();
+        this->Settings.Slices.reset(); // the two exclude each other
       }
       this->Commit();
     });
@@ -641,6 +708,26 @@ void lumenRenderSettingsPanel::UpdateControls()
     this->GradientLabel, this->Gradient,
     [&](int data) { return c.Gradients.count(static_cast<lumen::GradientMode>(data)) > 0; },
     tr("gradient"));
+
+  // Texture slicing. Left enabled while set, so that a request the method refuses can be taken
+  // back.
+  this->SlicesDefault->setChecked(!s.Slices);
+  if (s.Slices)
+  {
+    this->Slices->setValue(*s.Slices);
+  }
+  this->SetSupported({ this->SlicesLabel, this->SlicesDefault, this->Slices },
+    c.Slices || s.Slices.has_value(), lacks("--slices"));
+  if (c.Slices || s.Slices)
+  {
+    this->Slices->setEnabled(s.Slices.has_value());
+  }
+  this->PreIntegration->setChecked(s.PreIntegration);
+  this->SetSupported(
+    { this->PreIntegration }, c.PreIntegration || s.PreIntegration, lacks("--pre-integration"));
+  this->OpacityCorrection->setChecked(s.OpacityCorrection);
+  this->SetSupported({ this->OpacityCorrection }, c.OpacityCorrectionSwitch || !s.OpacityCorrection,
+    lacks("--no-opacity-correction"));
 
   this->Updating = false;
 }

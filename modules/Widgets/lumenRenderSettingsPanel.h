@@ -21,7 +21,8 @@ class vtkImageData;
  * Edits the 3D view's lumen::RenderSettings: the rendering method (a name of
  * lumen::BuiltinRenderingMethods()) and every setting lumen-render takes for it: blend and
  * iso-value, sample distance, interpolation, classification, shading, gradient, image sample
- * distance, jitter, early-termination opacity and back-to-front compositing.
+ * distance, jitter, early-termination opacity and back-to-front compositing, and texture
+ * slicing's slice count, pre-integration and opacity correction.
  *
  * Controls, and entries of a list, whose feature the chosen method lacks (its
  * RenderingCapabilities) are disabled, with a tooltip saying so; the iso-value needs the
@@ -104,6 +105,11 @@ private:
   QCheckBox* EarlyTerminationDefault = nullptr;
   QDoubleSpinBox* EarlyTermination = nullptr;
   QCheckBox* BackToFront = nullptr;
+  QLabel* SlicesLabel = nullptr;
+  QCheckBox* SlicesDefault = nullptr;
+  QSpinBox* Slices = nullptr;
+  QCheckBox* PreIntegration = nullptr;
+  QCheckBox* OpacityCorrection = nullptr;
   QLabel* Error = nullptr;
 };
 
