@@ -110,6 +110,7 @@ lumen::SegmentationToolInput lumen::MakeToolInput(
   }
   SegmentationToolInput input;
   input.Image = model.GetImage();
+  input.Image->GetScalarRange(input.Range.data());
   if (!TakesImage(operation))
   {
     const std::vector<std::uint8_t> mask =
@@ -159,8 +160,11 @@ lumen::SegmentationToolResult lumen::RunSegmentationTool(const SegmentationToolP
       break;
     case SegmentationOperation::Window:
     {
-      double range[2];
-      image->GetScalarRange(range);
+      std::array<double, 2> range = input.Range;
+      if (range[0] > range[1])
+      {
+        image->GetScalarRange(range.data());
+      }
       out.Result = WindowThreshold(image, p.Center, p.Width, range[0], range[1], 1, progress);
       break;
     }

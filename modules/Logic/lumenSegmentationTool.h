@@ -77,6 +77,12 @@ struct SegmentationToolInput
   vtkSmartPointer<vtkImageData> Source;
   /** World seeds; each seed's Label is its segment id (split), 1 for grow. */
   std::vector<SeedPoint> Seeds;
+  /**
+   * The image's value range (window clips to it), taken by MakeToolInput on the calling thread:
+   * VTK caches a range in the array, so computing it on a worker while the GUI reads the same
+   * image would race. Empty (low > high): the run computes it.
+   */
+  std::array<double, 2> Range{ { 1.0, 0.0 } };
 };
 
 /** A tool's result. */

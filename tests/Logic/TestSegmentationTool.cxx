@@ -257,3 +257,44 @@ TEST(SegmentationTool, CancelStopsTheRunAndChangesNothing)
   p.Upper = -1;
   EXPECT_THROW(lumen::RunSegmentationTool(p, input), lumen::Error);
 }
+
+TEST(SegmentationTool, WindowAndVesselnessMasks)
+{
+  // A bright tube of radius 1.5 mm along k at 0.5 mm spacing over 0.
+  const auto inTube = [](int i, int j)
+  { return std::hypot(0.5 * (i - 15.5), 0.5 * (j - 15.5)) <= 1.5; };
+  auto image = MakeVolume({ { 32, 32, 16 } }, { { 0.5, 0.5, 0.5 } }, VTK_SHORT,
+    [&inTube](int i, int j, int) { return inTube(i, j) ? 300.0 : 0.0; });
+  lumen::LabelEditModel model;
+  model.Reset(image, nullptr, Table());
+  // Window 300 +- 50: the tube exactly.
+  lumen::SegmentationToolParameters p;
+  p.Operation = lumen::SegmentationOperation::Window;
+  p.Center = 300;
+  p.Width = 100;
+  auto result = lumen::RunSegmentationTool(p, lumen::MakeToolInput(model, p.Operation, 0));
+  lumen::ApplyToolResult(model, p, result, 1, 0, lumen::ApplyMode::Replace);
+  std::size_t tube = 0;
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i)
+      {
+        ASSERT_EQ(model.LabelAt(i, j, k), inTube(i, j) ? 1 : 0);
+        tube += inTube(i, j);
+      }
+  // Vesselness at the tube's scale (sigma = r / sqrt 2), in the tube's range: the axis in, the
+  // background out, nothing outside the tube.
+  p.Operation = lumen::SegmentationOperation::Vesselness;
+  p.Scales = { 1.06 };
+  p.C = 50;
+  p.ResponseThreshold = 0.05;
+  p.Lower = 100;
+  p.Upper = 1000;
+  result = lumen::RunSegmentationTool(p, lumen::MakeToolInput(model, p.Operation, 0));
+  lumen::ApplyToolResult(model, p, result, 2, 0, lumen::ApplyMode::Replace);
+  EXPECT_EQ(model.LabelAt(15, 15, 8), 2);
+  EXPECT_EQ(model.LabelAt(16, 16, 8), 2);
+  EXPECT_EQ(model.LabelAt(2, 2, 8), 0);
+  EXPECT_GT(model.CountVoxels(2), tube / 2);
+  EXPECT_EQ(model.CountVoxels(1) + model.CountVoxels(2), tube);
+}
