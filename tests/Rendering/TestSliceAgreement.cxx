@@ -242,6 +242,63 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
     EXPECT_LT(integrated, previous) << slices << " slices";
     previous = integrated;
   }
+  // 2D mode: its slabs are the voxel planes (0.5 mm apart), still far coarser than the shell.
+  settings.Mapper = "lumen-slice2d";
+  settings.Slices.reset();
+  settings.PreIntegration = false;
+  const double plain =
+    lumen::test::Difference(lumen::test::RenderVolume(volume, ShellPreset(), settings), reference)
+      .Mean;
+  settings.PreIntegration = true;
+  const double integrated =
+    lumen::test::Difference(lumen::test::RenderVolume(volume, ShellPreset(), settings), reference)
+      .Mean;
+  ReportMeasured("2D mean |diff|, post-classified", plain);
+  ReportMeasured("2D mean |diff|, pre-integrated", integrated);
+  EXPECT_LT(integrated, 0.5 * plain);
+}
+
+// A volume whose direction matrix turns and mirrors it renders, in both modes, where the ray
+// caster (which honours the matrix) renders it.
+TEST(SliceAgreement, TheDirectionMatrixIsHonoured)
+{
+  auto volume = Blobs();
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  // A rotation by 0.5 rad about z, then a mirror of y: determinant −1.
+  const double direction[9] = { c, -s, 0, -s, -c, 0, 0, 0, 1 };
+  volume->SetDirectionMatrix(direction);
+  volume->SetOrigin(10, -20, 5);
+  lumen::Preset preset;
+  preset.Name = "blobs";
+  preset.Color = { { 0, 0.3, 0.5, 1.0 }, { 1000, 1.0, 0.9, 0.6 } };
+  preset.Opacity = { { 400, 0 }, { 600, 0.3 } };
+  preset.InterpolationMode = lumen::Interpolation::Linear;
+  auto settings = lumen::test::SmallParallel("lumen-raycast", 128);
+  settings.Camera.Azimuth = 30;
+  settings.Camera.Elevation = 20;
+  settings.SampleDistance = 0.25;
+  const auto rays = lumen::test::RenderVolume(volume, preset, settings);
+  for (const char* mapper : { "lumen-slice3d", "lumen-slice2d" })
+  {
+    settings.Mapper = mapper;
+    if (settings.Mapper == "lumen-slice2d")
+    {
+      settings.SampleDistance.reset(); // its slices are the voxel planes
+    }
+    const auto d =
+      lumen::test::Difference(lumen::test::RenderVolume(volume, preset, settings), rays);
+    ReportMeasured(
+      std::string(mapper) + " vs lumen-raycast, turned and mirrored, mean |diff|", d.Mean);
+    ReportMeasured(
+      std::string(mapper) + " vs lumen-raycast, turned and mirrored, max |diff|", d.Max);
+    EXPECT_LT(d.Mean, 0.01) << mapper;
+  }
+  // The same with the identity direction differs: the matrix matters in this view.
+  const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  volume->SetDirectionMatrix(identity);
+  settings.Mapper = "lumen-slice3d";
+  EXPECT_GT(
+    lumen::test::Difference(lumen::test::RenderVolume(volume, preset, settings), rays).Mean, 0.03);
 }
 
 namespace
