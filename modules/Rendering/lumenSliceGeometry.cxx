@@ -313,37 +313,61 @@ lumen::SliceStack lumen::CutViewAlignedSlices(const double indexToWorld[16], con
   return stack;
 }
 
-lumen::SliceStack lumen::ObjectAlignedSlices(
-  const double indexToWorld[16], const int dims[3], const double viewDirection[3])
+int lumen::FacingStackAxis(const double indexToWorld[16], const double viewDirection[3])
 {
-  SliceStack stack;
   const double length = std::sqrt(Dot(viewDirection, viewDirection));
   if (!(length > 0.0))
   {
-    return stack;
+    return -1;
   }
   const double dir[3] = { viewDirection[0] / length, viewDirection[1] / length,
     viewDirection[2] / length };
-  double best = -1.0, normal[3] = { 0, 0, 1 }, distance = 1.0;
+  double best = -1.0;
+  int axis = -1;
   for (int a = 0; a < 3; ++a)
   {
     double n[3], spacing;
     if (PlaneNormal(indexToWorld, a, n, spacing) && std::abs(Dot(n, dir)) > best + 1e-12)
     {
       best = std::abs(Dot(n, dir));
-      stack.Axis = a;
-      std::copy(n, n + 3, normal);
-      distance = spacing;
+      axis = a;
     }
   }
-  if (stack.Axis < 0)
+  return axis;
+}
+
+std::vector<lumen::SliceBrick> lumen::PartitionPlaneTiles(
+  const int dims[3], int axis, int maxEdge, long long maxVoxels)
+{
+  int flat[3] = { dims[0], dims[1], dims[2] };
+  flat[axis] = 1;
+  std::vector<SliceBrick> tiles = PartitionBricks(flat, maxEdge, maxVoxels);
+  for (SliceBrick& t : tiles)
+  {
+    t.Lo[axis] = 0;
+    t.Hi[axis] = std::max(dims[axis] - 1, 0);
+  }
+  return tiles;
+}
+
+lumen::SliceStack lumen::ObjectAlignedSlices(const double indexToWorld[16], const int dims[3],
+  const double viewDirection[3], const std::vector<SliceBrick>& tiles)
+{
+  SliceStack stack;
+  const int axis = FacingStackAxis(indexToWorld, viewDirection);
+  if (axis < 0)
   {
     return stack;
   }
-  const int axis = stack.Axis;
+  const double length = std::sqrt(Dot(viewDirection, viewDirection));
+  const double dir[3] = { viewDirection[0] / length, viewDirection[1] / length,
+    viewDirection[2] / length };
+  double normal[3], distance;
+  PlaneNormal(indexToWorld, axis, normal, distance);
+  stack.Axis = axis;
   // The normal points along increasing index; the slices go back to front along dir.
   const bool increasing = Dot(normal, dir) < 0.0; // index grows towards the eye: start at 0
-  const double sign = Dot(normal, dir) < 0.0 ? -1.0 : 1.0;
+  const double sign = increasing ? -1.0 : 1.0;
   for (int i = 0; i < 3; ++i)
   {
     stack.Normal[i] = sign * normal[i];
@@ -352,40 +376,52 @@ lumen::SliceStack lumen::ObjectAlignedSlices(
   stack.Slices = dims[axis];
   stack.Polygons = dims[axis];
   const int p = axis == 0 ? 1 : 0, q = axis == 2 ? 1 : 2; // the in-plane axes, increasing
-  double box[3][2];
-  SliceBrick whole;
-  for (int a = 0; a < 3; ++a)
+  std::vector<SliceBrick> all = tiles;
+  if (all.empty())
   {
-    whole.Hi[a] = std::max(dims[a] - 1, 0);
+    SliceBrick whole;
+    for (int a = 0; a < 3; ++a)
+    {
+      whole.Hi[a] = std::max(dims[a] - 1, 0);
+    }
+    all.push_back(whole);
   }
-  CentreBox(dims, whole, box);
-  stack.Vertices.reserve(static_cast<size_t>(dims[axis]) * 6 * 6);
+  stack.Vertices.reserve(static_cast<size_t>(dims[axis]) * all.size() * 6 * 6);
   for (int n = 0; n < dims[axis]; ++n)
   {
     const int k = increasing ? n : dims[axis] - 1 - n;
-    SliceDraw draw;
-    draw.Texture = k;
-    draw.First = static_cast<int>(stack.Vertices.size() / 6);
-    // Quad corners (0,0), (1,0), (1,1), (0,1) over the in-plane box, as two triangles.
-    const int corner[6][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 0 }, { 1, 1 }, { 0, 1 } };
-    for (const auto& c : corner)
+    const int behind = increasing ? k - 1 : k + 1;
+    for (size_t t = 0; t < all.size(); ++t)
     {
-      double index[3];
-      index[axis] = k;
-      index[p] = box[p][c[0]];
-      index[q] = box[q][c[1]];
-      double world[3];
-      Transform(indexToWorld, index, world);
-      for (double x : world)
+      const SliceBrick& tile = all[t];
+      double box[3][2];
+      CentreBox(dims, tile, box);
+      SliceDraw draw;
+      draw.Texture = static_cast<int>(t) * dims[axis] + k;
+      draw.Back =
+        behind >= 0 && behind < dims[axis] ? static_cast<int>(t) * dims[axis] + behind : -1;
+      draw.First = static_cast<int>(stack.Vertices.size() / 6);
+      // Quad corners (0,0), (1,0), (1,1), (0,1) over the tile's in-plane box, two triangles.
+      const int corner[6][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 0 }, { 1, 1 }, { 0, 1 } };
+      for (const auto& c : corner)
       {
-        stack.Vertices.push_back(static_cast<float>(x));
+        double index[3];
+        index[axis] = k;
+        index[p] = box[p][c[0]];
+        index[q] = box[q][c[1]];
+        double world[3];
+        Transform(indexToWorld, index, world);
+        for (double x : world)
+        {
+          stack.Vertices.push_back(static_cast<float>(x));
+        }
+        stack.Vertices.push_back(static_cast<float>((index[p] - tile.Lo[p] + 0.5) / tile.Size(p)));
+        stack.Vertices.push_back(static_cast<float>((index[q] - tile.Lo[q] + 0.5) / tile.Size(q)));
+        stack.Vertices.push_back(static_cast<float>(k));
       }
-      stack.Vertices.push_back(static_cast<float>((index[p] + 0.5) / dims[p]));
-      stack.Vertices.push_back(static_cast<float>((index[q] + 0.5) / dims[q]));
-      stack.Vertices.push_back(static_cast<float>(k));
+      draw.Count = 6;
+      stack.Draws.push_back(draw);
     }
-    draw.Count = 6;
-    stack.Draws.push_back(draw);
   }
   return stack;
 }

@@ -30,6 +30,8 @@ struct SliceDraw
   int Texture = 0;
   int First = 0;
   int Count = 0;
+  /** 2D mode: the texture of the plane behind this one in the same tile; -1 for the farthest. */
+  int Back = -1;
 };
 
 /**
@@ -67,15 +69,29 @@ SliceStack CutViewAlignedSlices(const double indexToWorld[16], const int dims[3]
   const std::vector<SliceBrick>& bricks, const double viewDirection[3], double spacing, int count);
 
 /**
- * 2D mode: the object-aligned stack whose slices (the voxel planes of one index axis) face the
- * view direction most squarely: the axis whose planes' world normal has the largest |cos| with
- * `viewDirection`. One quad (two triangles) per voxel plane over the box of voxel centres, back
- * to front, draw i with texture = the plane's index along the axis; s, t are the texture
- * coordinates of the plane's 2D texture (its two other axes in increasing order), r the plane
- * index. Spacing is the distance between neighbouring planes.
+ * 2D mode: the index axis whose voxel planes face `viewDirection` most squarely (their world
+ * normal has the largest |cos| with it); -1 for a singular matrix or a zero direction.
  */
-SliceStack ObjectAlignedSlices(
-  const double indexToWorld[16], const int dims[3], const double viewDirection[3]);
+int FacingStackAxis(const double indexToWorld[16], const double viewDirection[3]);
+
+/**
+ * 2D mode: the object-aligned stack of FacingStackAxis: per voxel plane (back to front) and per
+ * tile, one quad (two triangles) over the tile's box of voxel centres in the plane. `tiles`
+ * split the two in-plane axes only (each spans the whole stack axis; empty: one tile of the
+ * whole plane); the draw of plane k in tile t has texture t·dims[axis] + k, and Back the
+ * texture of plane k ± 1 behind it in the same tile. s, t are the texture coordinates within the
+ * tile's 2D texture (its two in-plane axes in increasing order), r the plane index. Spacing is
+ * the distance between neighbouring planes.
+ */
+SliceStack ObjectAlignedSlices(const double indexToWorld[16], const int dims[3],
+  const double viewDirection[3], const std::vector<SliceBrick>& tiles = {});
+
+/**
+ * 2D mode: tiles of the planes perpendicular to `axis`, each at most `maxEdge` voxels per side
+ * and `maxVoxels` voxels, neighbours sharing a row of voxels; each spans the whole axis.
+ */
+std::vector<SliceBrick> PartitionPlaneTiles(
+  const int dims[3], int axis, int maxEdge, long long maxVoxels);
 }
 
 #endif

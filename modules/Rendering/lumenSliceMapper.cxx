@@ -372,30 +372,30 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int components = gradient ? 4 : 1;
   std::vector<lumen::SliceBrick> bricks;
   lumen::SliceStack stack;
+  const double bytes = this->MaximumTextureMemory * 1024.0 * 1024.0;
+  const int widest = this->PreClassification ? 4 : components;
+  const long long maxVoxels = static_cast<long long>(std::min(bytes / (4.0 * widest), 9.0e18));
   if (twoD)
   {
-    stack = lumen::ObjectAlignedSlices(indexToWorld->GetData(), impl.Dims, direction);
-    if (stack.Axis < 0)
+    const int axis = lumen::FacingStackAxis(indexToWorld->GetData(), direction);
+    if (axis < 0)
     {
       vtkErrorMacro("no object-aligned stack faces this view");
       return;
     }
     const int limit = vtkTextureObject::GetMaximumTextureSize(context);
-    const int p = stack.Axis == 0 ? 1 : 0, q = stack.Axis == 2 ? 1 : 2;
-    if (impl.Dims[p] > limit || impl.Dims[q] > limit)
+    bricks = lumen::PartitionPlaneTiles(impl.Dims, axis, std::max(limit, 2), maxVoxels);
+    if (bricks.empty())
     {
-      vtkErrorMacro("a slice of " << impl.Dims[p] << "x" << impl.Dims[q]
-                                  << " voxels exceeds this context's 2D texture limit of " << limit
-                                  << " (2D stacks are not bricked)");
+      vtkErrorMacro("the volume's slices cannot be tiled within "
+        << this->MaximumTextureMemory << " MiB per texture and " << limit << " voxels per side");
       return;
     }
+    stack = lumen::ObjectAlignedSlices(indexToWorld->GetData(), impl.Dims, direction, bricks);
   }
   else
   {
     const int limit = vtkTextureObject::GetMaximumTextureSize3D(context);
-    const double bytes = this->MaximumTextureMemory * 1024.0 * 1024.0;
-    const int widest = this->PreClassification ? 4 : components;
-    const long long maxVoxels = static_cast<long long>(std::min(bytes / (4.0 * widest), 9.0e18));
     bricks = lumen::PartitionBricks(impl.Dims, std::max(limit, 2), maxVoxels);
     if (bricks.empty())
     {
@@ -454,11 +454,13 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     impl.PreClassifiedKey = preKey;
   }
   const float* volumeData = gradient ? impl.Lattice.data() : impl.Voxels.data();
-  const std::string volumeKey =
-    Key({ impl.DataVersion, double(components), gradient ? double(this->GradientMode) : -1.0,
-      double(bricks.size()), bricks.empty() ? 0.0 : double(bricks[0].Size(0)),
-      bricks.empty() ? 0.0 : double(bricks[0].Size(1)),
-      bricks.empty() ? 0.0 : double(bricks[0].Size(2)) });
+  std::string volumeKey =
+    Key({ impl.DataVersion, double(components), gradient ? double(this->GradientMode) : -1.0 });
+  for (const lumen::SliceBrick& b : bricks)
+  {
+    volumeKey += Key({ double(b.Lo[0]), double(b.Lo[1]), double(b.Lo[2]), double(b.Hi[0]),
+      double(b.Hi[1]), double(b.Hi[2]) });
+  }
 
   // Textures.
   Resident& values = twoD ? impl.Stacks[stack.Axis] : impl.Bricks;
@@ -470,7 +472,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       return std::string();
     }
     std::string error = twoD
-      ? lumen::UploadStack(context, data, c, impl.Dims, stack.Axis, r.Textures)
+      ? lumen::UploadStack(context, data, c, impl.Dims, stack.Axis, bricks, r.Textures)
       : lumen::UploadBricks(context, data, c, impl.Dims, bricks, r.Textures);
     r.Key = error.empty() ? key : std::string();
     return error;
@@ -782,8 +784,6 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // The draws, back to front, each with its brick's or plane's texture.
-  const int backStep =
-    stack.Draws.size() > 1 && twoD ? (stack.Draws[0].Texture < stack.Draws[1].Texture ? -1 : 1) : 0;
   for (size_t d = 0; d < stack.Draws.size(); ++d)
   {
     const lumen::SliceDraw& draw = stack.Draws[d];
@@ -792,12 +792,11 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (twoD && this->PreIntegration)
     {
       // The slab from this plane to the one behind it; the farthest plane has none.
-      const int behind = draw.Texture + backStep;
-      if (behind < 0 || behind >= static_cast<int>(values.Textures.size()))
+      if (draw.Back < 0)
       {
         continue;
       }
-      back = values.Textures[behind];
+      back = values.Textures[draw.Back];
     }
     v->Activate();
     program->SetUniformi("volume", v->GetTextureUnit());
@@ -825,7 +824,8 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         {
           const int p = stack.Axis == 0 ? 1 : 0, q = stack.Axis == 2 ? 1 : 2;
           row = a == 0 ? p : (a == 1 ? q : stack.Axis);
-          scale = a == 2 ? 1.0 : 1.0 / impl.Dims[row];
+          const lumen::SliceBrick& tile = bricks[draw.Texture / impl.Dims[stack.Axis]];
+          scale = a == 2 ? 1.0 : 1.0 / tile.Size(row);
         }
         else
         {
@@ -899,7 +899,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   impl.Target->Deactivate();
   impl.Table->Deactivate();
   impl.LastSlices = stack.Polygons;
-  impl.LastBricks = twoD ? 0 : static_cast<int>(bricks.size());
+  impl.LastBricks = static_cast<int>(bricks.size());
   impl.LastAxis = twoD ? stack.Axis : -1;
 }
 

@@ -44,8 +44,9 @@
  * Textures hold the values as float (R32F; with a gradient, RGBA32F value and differences), so
  * 8- and 16-bit data lose nothing. A 3D texture larger than GL_MAX_3D_TEXTURE_SIZE per axis or
  * than MaximumTextureMemory MiB is split into bricks that share a voxel plane (each plane is
- * cut with every brick); all bricks stay resident. 2D stacks are not bricked (each plane must
- * fit GL_MAX_TEXTURE_SIZE).
+ * cut with every brick); a 2D slice larger than GL_MAX_TEXTURE_SIZE per side or than the budget
+ * is split into tiles that share a row of voxels (one quad per tile). All bricks and tiles stay
+ * resident: the budget bounds each texture, not the total.
  *
  * Defaults: 3D mode, SampleDistance 1 mm, NumberOfSlices 0 (use SampleDistance), opacity
  * correction on, post-classification, no pre-integration, central differences,
@@ -120,7 +121,7 @@ public:
 
   /** Planes drawn by the last Render (those that cut the volume), for tests and benchmarks. */
   int GetLastSliceCount() const;
-  /** Bricks (3D mode) of the last Render. */
+  /** Bricks (3D mode) or plane tiles (2D mode) of the last Render. */
   int GetLastBrickCount() const;
   /** 2D mode: the index axis of the stack drawn by the last Render (-1 in 3D mode). */
   int GetLastStackAxis() const;

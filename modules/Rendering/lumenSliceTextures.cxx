@@ -57,36 +57,41 @@ std::string lumen::UploadBricks(vtkOpenGLRenderWindow* context, const float* vox
 }
 
 std::string lumen::UploadStack(vtkOpenGLRenderWindow* context, const float* voxels, int components,
-  const int dims[3], int axis, TextureList& out)
+  const int dims[3], int axis, const std::vector<SliceBrick>& tiles, TextureList& out)
 {
   out.clear();
   const int p = axis == 0 ? 1 : 0, q = axis == 2 ? 1 : 2;
   const size_t c = static_cast<size_t>(components);
   const size_t stride[3] = { c, c * dims[0], c * dims[0] * dims[1] };
-  std::vector<float> plane(c * dims[p] * dims[q]);
-  for (int k = 0; k < dims[axis]; ++k)
+  for (const SliceBrick& tile : tiles)
   {
-    for (int j = 0; j < dims[q]; ++j)
+    const int w = tile.Size(p), h = tile.Size(q);
+    std::vector<float> plane(c * w * h);
+    for (int k = 0; k < dims[axis]; ++k)
     {
-      for (int i = 0; i < dims[p]; ++i)
+      for (int j = 0; j < h; ++j)
       {
-        const float* from = voxels + k * stride[axis] + j * stride[q] + i * stride[p];
-        std::copy(from, from + c, plane.begin() + (static_cast<size_t>(j) * dims[p] + i) * c);
+        for (int i = 0; i < w; ++i)
+        {
+          const float* from =
+            voxels + k * stride[axis] + (tile.Lo[q] + j) * stride[q] + (tile.Lo[p] + i) * stride[p];
+          std::copy(from, from + c, plane.begin() + (static_cast<size_t>(j) * w + i) * c);
+        }
       }
+      auto texture = vtkSmartPointer<vtkTextureObject>::New();
+      texture->SetContext(context);
+      Clamp(texture);
+      if (!texture->Create2DFromRaw(w, h, components, VTK_FLOAT, plane.data()))
+      {
+        std::ostringstream message;
+        message << "cannot create a " << w << "x" << h
+                << " float 2D texture (a slice of the stack along axis " << axis
+                << ") in this OpenGL context";
+        out.clear();
+        return message.str();
+      }
+      out.push_back(texture);
     }
-    auto texture = vtkSmartPointer<vtkTextureObject>::New();
-    texture->SetContext(context);
-    Clamp(texture);
-    if (!texture->Create2DFromRaw(dims[p], dims[q], components, VTK_FLOAT, plane.data()))
-    {
-      std::ostringstream message;
-      message << "cannot create a " << dims[p] << "x" << dims[q]
-              << " float 2D texture (a slice of the stack along axis " << axis
-              << ") in this OpenGL context";
-      out.clear();
-      return message.str();
-    }
-    out.push_back(texture);
   }
   return {};
 }

@@ -25,9 +25,12 @@ using TextureList = std::vector<vtkSmartPointer<vtkTextureObject>>;
 std::string UploadBricks(vtkOpenGLRenderWindow* context, const float* voxels, int components,
   const int dims[3], const std::vector<SliceBrick>& bricks, TextureList& out);
 
-/** One float 2D texture per voxel plane along `axis` (texture s, t: the other axes in order). */
+/**
+ * One float 2D texture per tile and voxel plane along `axis` (texture s, t: the tile's other
+ * axes in order), tile t's plane k at t·dims[axis] + k; `tiles` as lumen::PartitionPlaneTiles.
+ */
 std::string UploadStack(vtkOpenGLRenderWindow* context, const float* voxels, int components,
-  const int dims[3], int axis, TextureList& out);
+  const int dims[3], int axis, const std::vector<SliceBrick>& tiles, TextureList& out);
 
 /**
  * A 1D table of `entries` entries of `components` floats as a 2D texture with rows of at most

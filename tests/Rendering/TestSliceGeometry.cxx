@@ -181,3 +181,42 @@ TEST(SliceGeometry, TheStackFacingTheViewIsChosen)
   const auto turned = lumen::ObjectAlignedSlices(m, dims, oblique);
   EXPECT_EQ(turned.Axis, 1);
 }
+
+TEST(SliceGeometry, TiledPlanesCoverThePlane)
+{
+  const int dims[3] = { 30, 20, 9 };
+  const double spacing[3] = { 1, 1, 2 }, origin[3] = { 0, 0, 0 };
+  double m[16];
+  IndexToWorld(spacing, 0.0, origin, m);
+  const double view[3] = { 0.1, 0.1, -1 };
+  const auto tiles = lumen::PartitionPlaneTiles(dims, 2, 12, 1LL << 40);
+  ASSERT_EQ(tiles.size(), 6u); // 3 x 2 tiles of at most 12 voxels a side
+  for (const auto& t : tiles)
+  {
+    EXPECT_EQ(t.Lo[2], 0);
+    EXPECT_EQ(t.Hi[2], dims[2] - 1);
+  }
+  const auto one = lumen::ObjectAlignedSlices(m, dims, view);
+  const auto many = lumen::ObjectAlignedSlices(m, dims, view, tiles);
+  ASSERT_EQ(many.Draws.size(), one.Draws.size() * tiles.size());
+  double areaOne = 0, areaMany = 0;
+  for (const auto& d : one.Draws)
+  {
+    areaOne += Area(one, d);
+  }
+  for (const auto& d : many.Draws)
+  {
+    areaMany += Area(many, d);
+    // Back: the next plane away from the eye in the same tile (-1 for the farthest plane).
+    if (d.Back >= 0)
+    {
+      EXPECT_EQ(d.Back / dims[2], d.Texture / dims[2]);
+      EXPECT_EQ(d.Back % dims[2], d.Texture % dims[2] - 1); // looking down -z: k - 1 is behind
+    }
+    else
+    {
+      EXPECT_EQ(d.Texture % dims[2], 0);
+    }
+  }
+  EXPECT_NEAR(areaMany, areaOne, 1e-4 * areaOne);
+}

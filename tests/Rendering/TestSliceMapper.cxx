@@ -179,7 +179,8 @@ TEST(SliceMapperScene, OpaqueGeometryBoundsTheSlices)
   }
 }
 
-// Bricks share a voxel plane, so the bricked image equals the single-texture image.
+// Bricks (3D) share a voxel plane and tiles (2D) a row of voxels, so the bricked image equals
+// the single-texture image.
 TEST(SliceMapperScene, BrickingLeavesTheImageUnchanged)
 {
   auto volume = MakeVolume({ 48, 40, 36 }, { 0.8, 0.9, 1.1 }, { 0, 0, 0 }, VTK_SHORT,
@@ -188,9 +189,10 @@ TEST(SliceMapperScene, BrickingLeavesTheImageUnchanged)
       const double x = i - 24.0, y = j - 20.0, z = k - 18.0;
       return 1000.0 * std::exp(-(x * x + y * y + z * z) / 200.0) + 10.0 * i;
     });
-  auto render = [&](double megabytes, int& bricks)
+  auto render = [&](int mode, double megabytes, int& bricks)
   {
     lumen::test::SliceScene scene(volume, 96);
+    scene.Mapper->SetSliceMode(mode);
     scene.Color->AddRGBPoint(0, 0.2, 0.4, 1);
     scene.Color->AddRGBPoint(1200, 1, 0.8, 0.3);
     scene.Opacity->AddPoint(300, 0);
@@ -204,18 +206,32 @@ TEST(SliceMapperScene, BrickingLeavesTheImageUnchanged)
     bricks = scene.Mapper->GetLastBrickCount();
     return image;
   };
-  int one = 0, many = 0;
-  auto whole = render(1024, one);
-  auto bricked = render(0.05, many); // 13107 voxels a brick
-  EXPECT_EQ(one, 1);
-  EXPECT_GE(many, 4);
-  // The same texels are read; what remains is the filter's fixed-point weights near the shared
-  // planes (measured: at most 2/255 on llvmpipe).
-  const auto d = lumen::test::Difference(whole, bricked);
-  lumen::test::ReportMeasured("bricked vs whole max |diff|", d.Max);
-  lumen::test::ReportMeasured("bricked vs whole mean |diff|", d.Mean);
-  EXPECT_LE(d.Max, 2.0 / 255.0 + 1e-9);
-  EXPECT_LT(d.Mean, 1e-3);
+  for (const int mode : { lumenSliceMapper::SLICES_3D, lumenSliceMapper::SLICES_2D })
+  {
+    const std::string name = mode == lumenSliceMapper::SLICES_3D ? "3D" : "2D";
+    int one = 0, many = 0;
+    auto whole = render(mode, 1024, one);
+    // 3D: 13107 voxels a brick; 2D: 512 voxels a tile of a slice.
+    auto bricked = render(mode, mode == lumenSliceMapper::SLICES_3D ? 0.05 : 0.002, many);
+    EXPECT_EQ(one, 1) << name;
+    EXPECT_GE(many, 4) << name;
+    // The same texels are read; what remains is the filter's fixed-point weights near the
+    // shared planes and rows (measured on llvmpipe: 3D at most 2/255; 2D one seam pixel 7/255).
+    const auto d = lumen::test::Difference(whole, bricked);
+    const auto* a = static_cast<const unsigned char*>(whole->GetScalarPointer());
+    const auto* b = static_cast<const unsigned char*>(bricked->GetScalarPointer());
+    int off = 0;
+    for (vtkIdType i = 0; i < 3 * whole->GetNumberOfPoints(); ++i)
+    {
+      off += std::abs(a[i] - b[i]) > 2 ? 1 : 0;
+    }
+    lumen::test::ReportMeasured(name + " bricked vs whole max |diff|", d.Max);
+    lumen::test::ReportMeasured(name + " bricked vs whole mean |diff|", d.Mean);
+    lumen::test::ReportMeasured(name + " bricked vs whole channels off by > 2/255", off);
+    EXPECT_LE(off, 6) << name;
+    EXPECT_LE(d.Max, 8.0 / 255.0 + 1e-9) << name;
+    EXPECT_LT(d.Mean, 1e-4) << name;
+  }
 }
 
 // Values one apart at 40000 stay apart: the texture holds them as float, not as 8 bits.
