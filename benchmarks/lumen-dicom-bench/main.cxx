@@ -37,9 +37,10 @@ Loads whole DICOM series with Lumen's loader (lumen::ScanDICOM + lumen::LoadDICO
 scanning, grouping, structure checks, sorting, decoding, rescale, and the default resampling of
 uneven or tilted stacks; once more with that resampling off: Keep, tilt kept) and with
 vtkGDCMImageReader given the same files in Lumen's sorted order, and prints a Markdown table of
-the median load time and MB/s (decoded output bytes, 10^6 per second) over N runs, with the file
-cache warm (after one untimed run) and cold (posix_fadvise(POSIX_FADV_DONTNEED) on every file
-before each run: the kernel drops clean cached pages it is not otherwise holding).
+the median, smallest and largest load time and the MB/s at the median (decoded output bytes,
+10^6 per second) over N runs, with the file cache warm (after one untimed run of each) and cold
+(posix_fadvise(POSIX_FADV_DONTNEED) on every file before each run: the kernel drops clean
+cached pages it is not otherwise holding). The three readers take turns run by run.
 
   --data-dir DIR  the third-party data (default: the build's LUMEN_DATA_DIR)
   --work-dir DIR  where archives are extracted and the synthetic series is written
@@ -234,6 +235,9 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
+  // vtkGDCMImageReader turns GDCM's warnings on whenever VTK's are (S2010 has no
+  // PhotometricInterpretation, and GDCM says so for every file); the table is the output.
+  vtkObject::GlobalWarningDisplayOff();
   try
   {
     fs::create_directories(work);
@@ -260,8 +264,8 @@ int main(int argc, char* argv[])
         std::to_string(slices) + " x 512², int16, explicit LE, written by the benchmark" });
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
     const int lumenThreads = threads > 0 ? threads : static_cast<int>(hardware);
-    std::cout << "| series | what | reader | threads | cache | median s | MB/s |\n"
-              << "|---|---|---|---|---|---|---|\n";
+    std::cout << "| series | what | reader | threads | cache | median s | min - max s | MB/s |\n"
+              << "|---|---|---|---|---|---|---|---|\n";
     for (const Case& c : cases)
     {
       const lumen::DICOMScanResult scan = lumen::ScanDICOM(c.Directory);
@@ -272,28 +276,33 @@ int main(int argc, char* argv[])
         { "Lumen, no resampling", [&]() { return TimeLumen(c.Directory, threads, false); } },
         { "vtkGDCMImageReader", [&]() { return TimeGDCMReader(files); } }
       };
-      for (const auto& reader : readers)
+      for (const bool cold : { false, true })
       {
-        for (const bool cold : { false, true })
-        {
-          if (!cold)
+        // The readers take turns run by run, so that a change in the machine's load (other
+        // processes) falls on all of them alike.
+        std::vector<std::vector<double>> seconds(readers.size());
+        std::vector<double> bytes(readers.size(), 0.0);
+        if (!cold)
+          for (const auto& reader : readers)
             reader.second(); // warms the cache
-          std::vector<double> seconds;
-          double bytes = 0;
-          for (int r = 0; r < runs; ++r)
+        for (int r = 0; r < runs; ++r)
+          for (std::size_t i = 0; i < readers.size(); ++i)
           {
             if (cold)
               DropFromCache(files);
-            const Timing t = reader.second();
-            seconds.push_back(t.Seconds);
-            bytes = t.Bytes;
+            const Timing t = readers[i].second();
+            seconds[i].push_back(t.Seconds);
+            bytes[i] = t.Bytes;
           }
-          const double median = Median(seconds);
+        for (std::size_t i = 0; i < readers.size(); ++i)
+        {
+          const double median = Median(seconds[i]);
+          const auto range = std::minmax_element(seconds[i].begin(), seconds[i].end());
           char line[512];
-          std::snprintf(line, sizeof(line), "| %s | %s | %s | %d | %s | %.3f | %.0f |\n",
-            c.Name.c_str(), c.What.c_str(), reader.first.c_str(),
-            reader.first[0] == 'L' ? lumenThreads : 1, cold ? "cold" : "warm", median,
-            bytes / median / 1e6);
+          std::snprintf(line, sizeof(line),
+            "| %s | %s | %s | %d | %s | %.3f | %.3f - %.3f | %.0f |\n", c.Name.c_str(),
+            c.What.c_str(), readers[i].first.c_str(), readers[i].first[0] == 'L' ? lumenThreads : 1,
+            cold ? "cold" : "warm", median, *range.first, *range.second, bytes[i] / median / 1e6);
           std::cout << line << std::flush;
         }
       }

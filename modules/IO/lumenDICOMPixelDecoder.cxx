@@ -8,47 +8,133 @@
 #include <gdcmTransferSyntax.h>
 
 #include <algorithm>
-#include <fstream>
+#include <cerrno>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-lumen::DecodedPixels lumen::DecodeDICOMPixels(
-  const std::string& file, const DICOMSeries& series, long long pixelBytesInFile)
+lumen::DICOMPixelSource lumen::InspectDICOMPixels(const std::string& file,
+  const DICOMSeries& series, int framesInFile, const std::vector<char>* contents)
 {
-  // Checked again: the file may have changed since the scan, and GDCM aborts on corrupt ones.
   DICOMExpectedImage attributes;
   attributes.Columns = series.Columns;
   attributes.Rows = series.Rows;
   attributes.BitsAllocated = series.Format.BitsAllocated;
-  attributes.Frames = static_cast<int>(std::count_if(series.Frames.begin(), series.Frames.end(),
-    [&file](const DICOMFrame& frame) { return frame.File == file; }));
+  attributes.Frames = framesInFile;
   DICOMNativePixels native;
-  const std::string problem = CheckDICOMFileStructure(file, &attributes, nullptr, &native);
+  const std::string problem = contents
+    ? CheckDICOMStructure(reinterpret_cast<const std::uint8_t*>(contents->data()), contents->size(),
+        &attributes, nullptr, &native)
+    : CheckDICOMFileStructure(file, &attributes, nullptr, &native);
   if (!problem.empty())
     throw Error(file + ": " + problem);
+  DICOMPixelSource source;
   const DICOMPixelFormat& format = series.Format;
-  const int bytes = format.BitsAllocated / 8;
-  if (native.Offset >= 0 && format.SamplesPerPixel == 1 &&
-    (format.BitsAllocated == 8 || format.BitsAllocated == 16 || format.BitsAllocated == 32))
+  if (native.Offset < 0 || format.SamplesPerPixel != 1 ||
+    (format.BitsAllocated != 8 && format.BitsAllocated != 16 && format.BitsAllocated != 32))
+    return source;
+  // Uncompressed little endian: the bytes are the samples (on this little-endian host), read
+  // without GDCM, which would read the whole file into memory and copy the buffer once more.
+  source.Native = true;
+  source.Offset = native.Offset;
+  source.FrameBytes =
+    static_cast<long long>(series.Columns) * series.Rows * (format.BitsAllocated / 8);
+  if (source.FrameBytes <= 0 || native.Length < source.FrameBytes)
   {
-    // Uncompressed little endian: the bytes are the samples (on this little-endian host); read
-    // them without GDCM, which would
-    // read the whole file into memory and copy the buffer once more.
-    DecodedPixels out;
-    out.BytesPerSample = bytes;
-    out.FrameSamples = static_cast<std::size_t>(series.Columns) * series.Rows;
-    const long long frameBytes = static_cast<long long>(out.FrameSamples) * bytes;
-    if (frameBytes <= 0 || native.Length < frameBytes)
-    {
-      throw Error(file + ": truncated: " + std::to_string(native.Length) +
-        " bytes of pixel data where a frame needs " + std::to_string(frameBytes));
-    }
-    out.Frames = static_cast<int>(std::min<long long>(native.Length / frameBytes, 1 << 30));
-    out.Buffer.resize(static_cast<std::size_t>(out.Frames) * static_cast<std::size_t>(frameBytes));
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(native.Offset);
-    if (!in.read(out.Buffer.data(), static_cast<std::streamsize>(out.Buffer.size())))
-      throw Error(file + ": the pixel data cannot be read");
-    return out;
+    throw Error(file + ": truncated: " + std::to_string(native.Length) +
+      " bytes of pixel data where a frame needs " + std::to_string(source.FrameBytes));
   }
+  source.NativeFrames =
+    static_cast<int>(std::min<long long>(native.Length / source.FrameBytes, 1 << 30));
+  return source;
+}
+
+bool lumen::ReadDICOMFile(const std::string& file, std::size_t limit, std::vector<char>& out)
+{
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw Error(file + ": cannot be opened");
+  struct stat st;
+  if (::fstat(fd, &st) != 0)
+  {
+    ::close(fd);
+    throw Error(file + ": cannot be read");
+  }
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  if (size > limit)
+  {
+    ::close(fd);
+    return false;
+  }
+  out.resize(size);
+  std::size_t done = 0;
+  while (done < size)
+  {
+    const ssize_t n = ::pread(fd, out.data() + done, size - done, static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+    {
+      ::close(fd);
+      throw Error(file + ": cannot be read (" +
+        std::string(n == 0 ? "it became shorter while being read" : "read error") + ")");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  return true;
+}
+
+void lumen::PrefetchDICOMFile(const std::string& file, long long offset, long long length)
+{
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    return;
+  ::posix_fadvise(fd, static_cast<off_t>(offset), static_cast<off_t>(length), POSIX_FADV_WILLNEED);
+  ::close(fd);
+}
+
+void lumen::CheckNativeDICOMFrame(
+  const std::string& file, const DICOMPixelSource& source, int frame)
+{
+  if (frame < 0 || frame >= source.NativeFrames)
+  {
+    throw Error(file + ": frame " + std::to_string(frame + 1) +
+      " is missing (the pixel data holds " + std::to_string(source.NativeFrames) + ")");
+  }
+}
+
+void lumen::ReadNativeDICOMFrame(
+  const std::string& file, const DICOMPixelSource& source, int frame, char* out)
+{
+  CheckNativeDICOMFrame(file, source, frame);
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw Error(file + ": cannot be opened to read its pixel data");
+  long long done = 0;
+  const long long start = source.Offset + static_cast<long long>(frame) * source.FrameBytes;
+  while (done < source.FrameBytes)
+  {
+    const ssize_t n = ::pread(fd, out + done, static_cast<std::size_t>(source.FrameBytes - done),
+      static_cast<off_t>(start + done));
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+    {
+      ::close(fd);
+      throw Error(file + ": the pixel data cannot be read (" +
+        (n == 0 ? std::string("the file ends early; it changed since it was checked?")
+                : std::string("read error")) +
+        ")");
+    }
+    done += n;
+  }
+  ::close(fd);
+}
+
+void lumen::DecodeDICOMPixels(const std::string& file, const DICOMSeries& series,
+  long long pixelBytesInFile, DecodedPixels& out)
+{
   // PixmapReader, not ImageReader: the pixels are all Lumen takes from GDCM (geometry and rescale
   // come from its own scan), and ImageReader's geometry code asserts on corrupt enhanced objects.
   gdcm::PixmapReader reader;
@@ -70,7 +156,6 @@ lumen::DecodedPixels lumen::DecodeDICOMPixels(
   if (image.GetPixelFormat().GetSamplesPerPixel() != 1)
     throw Error(file + ": colour pixel data in a monochrome series");
   const DICOMPixelFormat& f = series.Format;
-  DecodedPixels out;
   out.Frames = image.GetNumberOfDimensions() > 2 ? static_cast<int>(dims[2]) : 1;
   out.FrameSamples = static_cast<std::size_t>(dims[0]) * dims[1];
   const unsigned long length = image.GetBufferLength();
@@ -100,5 +185,4 @@ lumen::DecodedPixels lumen::DecodeDICOMPixels(
     throw Error(file + ": the pixel data cannot be decoded (transfer syntax " +
       std::string(ts.GetString() ? ts.GetString() : "unknown") + "; truncated or corrupt?)");
   }
-  return out;
 }

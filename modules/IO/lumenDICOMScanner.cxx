@@ -1,5 +1,6 @@
 #include "lumenDICOMScanner.h"
 
+#include "lumenDICOMPixelDecoder.h"
 #include "lumenDICOMStructureCheck.h"
 #include "lumenDICOMTags.h"
 #include "lumenError.h"
@@ -156,7 +157,7 @@ FileHeader ReadHeader(const std::string& path)
   // GDCM aborts on some corrupt encodings: only structurally sound headers reach it. A file
   // whose problem lies in its pixel data stays in its series, whose loading then names it.
   bool headerSound = false;
-  const std::string problem = lumen::CheckDICOMFileStructure(path, nullptr, &headerSound);
+  const std::string problem = lumen::CheckDICOMHeaderStructure(path, headerSound);
   if (!problem.empty() && !headerSound)
   {
     h.SkipReason = problem;
@@ -465,7 +466,7 @@ lumen::DICOMScanResult lumen::ScanDICOM(const std::string& path, const DICOMProg
   else if (fs::is_regular_file(path, ec))
   {
     bool headerSound = false;
-    const std::string problem = CheckDICOMFileStructure(path, nullptr, &headerSound);
+    const std::string problem = CheckDICOMHeaderStructure(path, headerSound);
     if (!problem.empty() && !headerSound)
       throw Error(path + ": " + problem);
     gdcm::Reader probe;
@@ -484,6 +485,10 @@ lumen::DICOMScanResult lumen::ScanDICOM(const std::string& path, const DICOMProg
     throw Error(path + ": no such file or folder");
   }
 
+  // With a cold cache, each header read would wait on the disk in turn: ask for the beginnings of
+  // all files at once (the pixel data is left alone: most of a folder may never be loaded).
+  for (const auto& file : files)
+    PrefetchDICOMFile(file, 0, 64 * 1024);
   std::vector<FileHeader> headers(files.size());
   ParallelFor(
     files.size(), 0, [&](size_t i) { headers[i] = ReadHeader(files[i]); }, progress,

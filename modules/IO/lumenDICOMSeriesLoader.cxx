@@ -1,5 +1,6 @@
 #include "lumenDICOMSeriesLoader.h"
 
+#include "lumenDICOMFrameConversion.h"
 #include "lumenDICOMGeometry.h"
 #include "lumenDICOMPixelDecoder.h"
 #include "lumenDICOMTags.h"
@@ -14,10 +15,19 @@
 #include <vtkPointData.h>
 #include <vtkType.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <type_traits>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace
 {
@@ -38,80 +48,207 @@ std::string SeriesName(const DICOMSeries& s)
   return name;
 }
 
-// Which slice of the stack each needed frame of a file goes to.
+// Files up to this size are read into memory whole (once) when one frame of them is needed.
+constexpr std::size_t MaxFileInMemory = std::size_t(64) << 20;
+
+// Which slices of the stack each file provides, and where its pixels are.
 struct FileJob
 {
   std::string File;
   std::vector<std::pair<int, std::size_t>> Frames; // (frame in file, slice in stack)
   long long PixelBytesInFile = -1;
+  lumen::DICOMPixelSource Source;
 };
 
-/**
- * One frame's stored values (lumen::StoredValue for every sample, MONOCHROME1 inverted within the
- * stored range) with their minimum and maximum. The same arithmetic as StoredValue with the
- * format's constants taken out of the loop, so that the compiler can keep it tight.
- */
-template <typename Raw, typename In>
-void StoredFrame(const char* src, In* dst, std::size_t n, const lumen::DICOMPixelFormat& f,
-  bool invert, std::int64_t& lo, std::int64_t& hi)
+// One unit of decoding: one frame of a native file (so that the frames of one multi-frame file
+// are read in parallel), or every needed frame of a file that GDCM decodes.
+struct WorkItem
 {
-  const int shift = f.HighBit + 1 - f.BitsStored;
-  const std::int64_t mask = static_cast<std::int64_t>((std::uint64_t(1) << f.BitsStored) - 1);
-  const std::int64_t signBit = f.Signed ? std::int64_t(1) << (f.BitsStored - 1) : 0;
-  const std::int64_t wrap = std::int64_t(1) << f.BitsStored;
-  std::int64_t rangeLow, rangeHigh;
-  lumen::StoredRange(f, rangeLow, rangeHigh);
-  const std::int64_t flip = invert ? rangeLow + rangeHigh : 0;
-  const std::int64_t sign = invert ? -1 : 1;
-  std::int64_t low = std::numeric_limits<std::int64_t>::max();
-  std::int64_t high = std::numeric_limits<std::int64_t>::lowest();
-  for (std::size_t p = 0; p < n; ++p)
+  std::size_t Job = 0;
+  std::size_t First = 0; // into FileJob::Frames
+  std::size_t Count = 0;
+};
+
+// Calls f with a null pointer of the C++ type of a VTK scalar type (the types a series loads as).
+template <typename F>
+void WithScalarType(int type, F&& f)
+{
+  switch (type)
   {
-    Raw raw;
-    std::memcpy(&raw, src + p * sizeof(Raw), sizeof(Raw));
-    std::int64_t v = (static_cast<std::int64_t>(raw) >> shift) & mask;
-    v -= (v & signBit) ? wrap : 0;
-    v = flip + sign * v;
-    low = std::min(low, v);
-    high = std::max(high, v);
-    dst[p] = static_cast<In>(v);
+    case VTK_SIGNED_CHAR:
+      f(static_cast<signed char*>(nullptr));
+      break;
+    case VTK_UNSIGNED_CHAR:
+      f(static_cast<unsigned char*>(nullptr));
+      break;
+    case VTK_SHORT:
+      f(static_cast<short*>(nullptr));
+      break;
+    case VTK_UNSIGNED_SHORT:
+      f(static_cast<unsigned short*>(nullptr));
+      break;
+    case VTK_INT:
+      f(static_cast<int*>(nullptr));
+      break;
+    case VTK_UNSIGNED_INT:
+      f(static_cast<unsigned int*>(nullptr));
+      break;
+    default:
+      f(static_cast<float*>(nullptr));
+      break;
   }
-  lo = low;
-  hi = high;
 }
 
-template <typename T>
-vtkSmartPointer<vtkDataArray> NewArray(std::size_t values)
+bool TypeHolds(int type, double low, double high)
 {
-  auto array = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
-  array->SetNumberOfValues(static_cast<vtkIdType>(values));
+  bool holds = false;
+  WithScalarType(type,
+    [&](auto* tag)
+    {
+      using T = std::remove_pointer_t<decltype(tag)>;
+      holds = low >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
+        high <= static_cast<double>(std::numeric_limits<T>::max());
+    });
+  return holds;
+}
+
+// A volume is written once, front to back, right after it is allocated: with transparent huge
+// pages (Linux, "madvise" mode) the kernel maps it in 2 MiB pages instead of faulting in every
+// 4 KiB one, which on a virtual machine is a large part of the load time. Only a hint.
+void AdviseHugePages(void* data, std::size_t bytes)
+{
+#ifdef __linux__
+  const std::uintptr_t page = 4096;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(page - 1);
+  if (bytes >= (std::size_t(4) << 20) && end > begin)
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+vtkSmartPointer<vtkDataArray> NewArray(int type, std::size_t values)
+{
+  vtkSmartPointer<vtkDataArray> array;
+  WithScalarType(type,
+    [&](auto* tag)
+    {
+      using T = std::remove_pointer_t<decltype(tag)>;
+      auto typed = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
+      typed->SetNumberOfValues(static_cast<vtkIdType>(values));
+      AdviseHugePages(typed->GetVoidPointer(0), values * sizeof(T));
+      array = typed;
+    });
   return array;
 }
 
-template <typename In, typename Out>
-void Rescale(const In* in, Out* out, std::size_t sliceSize, const std::vector<double>& slopes,
-  const std::vector<double>& intercepts, int threads, const lumen::DICOMProgress& progress)
+/**
+ * The output array, whose type is the first of `Types` that holds every rescaled value (the
+ * stored type, int16, int32, float). The range is known only once every frame is decoded, so
+ * frames are converted into the first type that holds the values seen so far, each frame
+ * straight from its samples; a frame that does not fit is converted again (from the samples
+ * still at hand) into the type that holds it, and once every frame is in, the frames left in a
+ * narrower type are widened into the final one. Each value is thus computed once from its sample
+ * and is exactly what a second pass over the whole stack would have given.
+ */
+class OutputLevels
 {
-  lumen::ParallelFor(
-    slopes.size(), threads,
-    [&](std::size_t k)
-    {
-      const In* src = in + k * sliceSize;
-      Out* dst = out + k * sliceSize;
-      const double m = slopes[k];
-      const double b = intercepts[k];
-      for (std::size_t p = 0; p < sliceSize; ++p)
-        dst[p] = static_cast<Out>(m * static_cast<double>(src[p]) + b);
-    },
-    progress, "rescaling");
-}
+public:
+  OutputLevels(std::vector<int> types, std::size_t sliceSize, std::size_t slices)
+    : Types(std::move(types))
+    , Arrays(this->Types.size())
+    , SliceSize(sliceSize)
+    , Slices(slices)
+    , SliceLevel(slices, 0)
+  {
+    this->Allocate(0);
+  }
 
-template <typename T>
-bool Holds(double low, double high)
-{
-  return low >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
-    high <= static_cast<double>(std::numeric_limits<T>::max());
-}
+  int Current() const { return this->Level.load(); }
+  int Type(int level) const { return this->Types[static_cast<std::size_t>(level)]; }
+  bool Single() const { return this->Types.size() == 1; }
+
+  void* Slice(int level, std::size_t k) const
+  {
+    vtkDataArray* array = this->Arrays[static_cast<std::size_t>(level)];
+    return static_cast<char*>(array->GetVoidPointer(0)) +
+      k * this->SliceSize * static_cast<std::size_t>(array->GetDataTypeSize());
+  }
+
+  /**
+   * Slice k, written at `written`, holds rescaled values in [low, high]. Returns the level it
+   * must be converted into (`written` when they fit its type) and records where it is.
+   */
+  int Record(int written, std::size_t k, double low, double high)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Low = std::min(this->Low, low);
+    this->High = std::max(this->High, high);
+    int level = this->Level.load();
+    const int last = static_cast<int>(this->Types.size()) - 1;
+    while (level < last && !TypeHolds(this->Type(level), this->Low, this->High))
+      ++level;
+    this->Allocate(level);
+    this->Level.store(level);
+    const int target =
+      written == last || TypeHolds(this->Type(written), low, high) ? written : level;
+    this->SliceLevel[k] = target;
+    return target;
+  }
+
+  /** The final array: slices left in narrower types are widened into it. */
+  vtkSmartPointer<vtkDataArray> Finish(int threads, const lumen::DICOMProgress& progress)
+  {
+    const int final = this->Level.load();
+    std::vector<std::size_t> narrow;
+    for (std::size_t k = 0; k < this->Slices; ++k)
+      if (this->SliceLevel[k] != final)
+        narrow.push_back(k);
+    lumen::ParallelFor(
+      narrow.size(), threads,
+      [&](std::size_t i)
+      {
+        const std::size_t k = narrow[i];
+        const int from = this->SliceLevel[k];
+        WithScalarType(this->Type(from),
+          [&](auto* inTag)
+          {
+            using In = std::remove_pointer_t<decltype(inTag)>;
+            WithScalarType(this->Type(final),
+              [&](auto* outTag)
+              {
+                using Out = std::remove_pointer_t<decltype(outTag)>;
+                const In* in = static_cast<const In*>(this->Slice(from, k));
+                Out* out = static_cast<Out*>(this->Slice(final, k));
+                for (std::size_t p = 0; p < this->SliceSize; ++p)
+                  out[p] = static_cast<Out>(in[p]);
+              });
+          });
+      },
+      progress, "widening");
+    return this->Arrays[static_cast<std::size_t>(final)];
+  }
+
+private:
+  void Allocate(int level)
+  {
+    auto& array = this->Arrays[static_cast<std::size_t>(level)];
+    if (!array)
+      array = NewArray(this->Type(level), this->SliceSize * this->Slices);
+  }
+
+  const std::vector<int> Types;
+  std::vector<vtkSmartPointer<vtkDataArray>> Arrays;
+  const std::size_t SliceSize;
+  const std::size_t Slices;
+  std::vector<int> SliceLevel; // each slice written by one thread, read after the join
+  std::atomic<int> Level{ 0 };
+  std::mutex Mutex;
+  double Low = std::numeric_limits<double>::max();
+  double High = std::numeric_limits<double>::lowest();
+};
 
 struct Loader
 {
@@ -129,103 +266,177 @@ struct Loader
     { return !this->Progress || this->Progress(from + (to - from) * f); };
   }
 
-  // Decodes every needed frame into stored values of type In (masked, sign-extended,
-  // MONOCHROME1 inverted); per slice minimum and maximum.
-  template <typename In>
-  vtkSmartPointer<vtkDataArray> Decode(std::vector<double>& low, std::vector<double>& high)
+  // Converts the samples of slice k (bytesPerSample wide) at `level`; returns the level it ended
+  // in (a wider one when its values did not fit).
+  int Convert(OutputLevels& levels, int level, std::size_t k, const char* samples,
+    int bytesPerSample, const lumen::DICOMStoredForm& form,
+    const std::vector<lumen::DICOMRescale>& rescales)
   {
-    const std::size_t slices = this->Geometry.Order.size();
-    auto array = NewArray<In>(slices * this->SliceSize);
-    In* values = static_cast<In*>(array->GetVoidPointer(0));
-    low.assign(slices, 0.0);
-    high.assign(slices, 0.0);
-    const lumen::DICOMPixelFormat& f = this->Series.Format;
-    const bool invert = f.Photometric == "MONOCHROME1";
-    lumen::ParallelFor(
-      this->Jobs.size(), this->Options.Threads,
-      [&](std::size_t j)
+    std::int64_t low = 0, high = 0;
+    WithScalarType(levels.Type(level),
+      [&](auto* tag)
       {
-        const FileJob& job = this->Jobs[j];
-        const lumen::DecodedPixels pixels =
-          lumen::DecodeDICOMPixels(job.File, this->Series, job.PixelBytesInFile);
-        for (const auto& frame : job.Frames)
+        using Out = std::remove_pointer_t<decltype(tag)>;
+        Out* dst = static_cast<Out*>(levels.Slice(level, k));
+        if (bytesPerSample == 1)
+          lumen::ConvertDICOMFrame<std::uint8_t>(
+            samples, dst, this->SliceSize, form, rescales[k], low, high);
+        else if (bytesPerSample == 2)
+          lumen::ConvertDICOMFrame<std::uint16_t>(
+            samples, dst, this->SliceSize, form, rescales[k], low, high);
+        else
+          lumen::ConvertDICOMFrame<std::uint32_t>(
+            samples, dst, this->SliceSize, form, rescales[k], low, high);
+      });
+    if (levels.Single())
+      return level;
+    const lumen::DICOMRescale& r = rescales[k];
+    const double a = r.Slope * static_cast<double>(low) + r.Intercept;
+    const double b = r.Slope * static_cast<double>(high) + r.Intercept;
+    const int target = levels.Record(level, k, std::min(a, b), std::max(a, b));
+    if (target != level)
+      this->Convert(levels, target, k, samples, bytesPerSample, form, rescales);
+    return target;
+  }
+
+  vtkSmartPointer<vtkDataArray> Pixels()
+  {
+    const lumen::DICOMPixelFormat& f = this->Series.Format;
+    const std::size_t slices = this->Geometry.Order.size();
+    const int bytes = f.BitsAllocated <= 8 ? 1 : f.BitsAllocated <= 16 ? 2 : 4;
+    int storedType = VTK_FLOAT;
+    if (bytes == 1)
+      storedType = f.Signed ? VTK_SIGNED_CHAR : VTK_UNSIGNED_CHAR;
+    else if (bytes == 2)
+      storedType = f.Signed ? VTK_SHORT : VTK_UNSIGNED_SHORT;
+    else
+      storedType = f.Signed ? VTK_INT : VTK_UNSIGNED_INT;
+
+    std::vector<lumen::DICOMRescale> rescales(slices);
+    bool identity = true, integral = true;
+    for (std::size_t k = 0; k < slices; ++k)
+    {
+      const auto& frame = this->Series.Frames[this->Geometry.Order[k]];
+      lumen::DICOMRescale& r = rescales[k];
+      r.Slope = frame.RescaleSlope;
+      r.Intercept = frame.RescaleIntercept;
+      r.IntegerOffset = r.Slope == 1.0 && r.Intercept == std::round(r.Intercept) &&
+        std::abs(r.Intercept) <= double(1 << 30);
+      identity = identity && r.Slope == 1.0 && r.Intercept == 0.0;
+      integral =
+        integral && r.Slope == std::round(r.Slope) && r.Intercept == std::round(r.Intercept);
+    }
+    // The output type: the stored type without rescale; float for non-integral rescale; else
+    // the first of these that holds every rescaled value.
+    std::vector<int> types;
+    if (identity)
+      types = { storedType };
+    else if (!integral)
+      types = { VTK_FLOAT };
+    else
+      for (int t : { storedType, VTK_SHORT, VTK_INT, VTK_FLOAT })
+        if (std::find(types.begin(), types.end(), t) == types.end())
+          types.push_back(t);
+    OutputLevels levels(types, this->SliceSize, slices);
+    const lumen::DICOMStoredForm form = lumen::MakeDICOMStoredForm(f, bytes);
+    // Uncompressed samples that are already the output values are read into it directly.
+    const bool direct = identity && form.Plain;
+
+    // Every file is read whole from here on: its reading starts now, for all files at once.
+    for (const FileJob& job : this->Jobs)
+      lumen::PrefetchDICOMFile(job.File, 0, 0);
+    std::map<std::string, int> framesInFile;
+    for (const lumen::DICOMFrame& frame : this->Series.Frames)
+      ++framesInFile[frame.File];
+    // A file with one frame of the stack is read into memory once, checked there and converted
+    // from there (one read, no mapping). Files with several frames are checked first, so that
+    // the frames of one multi-frame file are then read in parallel.
+    auto single = [](const FileJob& job) { return job.Frames.size() == 1; };
+    std::vector<std::size_t> several;
+    for (std::size_t j = 0; j < this->Jobs.size(); ++j)
+      if (!single(this->Jobs[j]))
+        several.push_back(j);
+    lumen::ParallelFor(
+      several.size(), this->Options.Threads,
+      [&](std::size_t i)
+      {
+        FileJob& job = this->Jobs[several[i]];
+        job.Source = lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
+      },
+      this->Stage(0.0, 0.05), "checking " + SeriesName(this->Series));
+
+    std::vector<WorkItem> items;
+    for (std::size_t j = 0; j < this->Jobs.size(); ++j)
+    {
+      const FileJob& job = this->Jobs[j];
+      if (!single(job) && job.Source.Native)
+        for (std::size_t i = 0; i < job.Frames.size(); ++i)
+          items.push_back({ j, i, 1 });
+      else
+        items.push_back({ j, 0, job.Frames.size() });
+    }
+    // A native frame: copied into the output when its samples are the output values, else
+    // converted.
+    auto native = [&](const lumen::DICOMPixelSource& source,
+                    const std::pair<int, std::size_t>& frame, const char* samples)
+    {
+      if (direct)
+        std::memcpy(
+          levels.Slice(0, frame.second), samples, static_cast<std::size_t>(source.FrameBytes));
+      else
+        this->Convert(levels, levels.Current(), frame.second, samples, bytes, form, rescales);
+    };
+    lumen::ParallelFor(
+      items.size(), this->Options.Threads,
+      [&](std::size_t w)
+      {
+        const WorkItem& item = items[w];
+        const FileJob& job = this->Jobs[item.Job];
+        thread_local std::vector<char> contents, samples;
+        lumen::DICOMPixelSource source = job.Source;
+        if (single(job))
         {
+          const auto& frame = job.Frames.front();
+          if (lumen::ReadDICOMFile(job.File, MaxFileInMemory, contents))
+          {
+            source = lumen::InspectDICOMPixels(
+              job.File, this->Series, framesInFile.at(job.File), &contents);
+            if (source.Native)
+            {
+              lumen::CheckNativeDICOMFrame(job.File, source, frame.first);
+              native(source, frame,
+                contents.data() + source.Offset +
+                  static_cast<long long>(frame.first) * source.FrameBytes);
+              return;
+            }
+          }
+          else
+            source = lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
+        }
+        if (source.Native)
+        {
+          const auto& frame = job.Frames[item.First];
+          samples.resize(static_cast<std::size_t>(source.FrameBytes));
+          lumen::ReadNativeDICOMFrame(job.File, source, frame.first, samples.data());
+          native(source, frame, samples.data());
+          return;
+        }
+        thread_local lumen::DecodedPixels pixels;
+        lumen::DecodeDICOMPixels(job.File, this->Series, job.PixelBytesInFile, pixels);
+        for (std::size_t i = item.First; i < item.First + item.Count; ++i)
+        {
+          const auto& frame = job.Frames[i];
           if (frame.first >= pixels.Frames)
           {
             throw lumen::Error(job.File + ": frame " + std::to_string(frame.first + 1) +
               " is missing (the pixel data holds " + std::to_string(pixels.Frames) + ")");
           }
-          const char* src = pixels.Frame(frame.first);
-          In* dst = values + frame.second * this->SliceSize;
-          std::int64_t lo = 0, hi = 0;
-          if (pixels.BytesPerSample == 1)
-            StoredFrame<std::uint8_t>(src, dst, this->SliceSize, f, invert, lo, hi);
-          else if (pixels.BytesPerSample == 2)
-            StoredFrame<std::uint16_t>(src, dst, this->SliceSize, f, invert, lo, hi);
-          else
-            StoredFrame<std::uint32_t>(src, dst, this->SliceSize, f, invert, lo, hi);
-          low[frame.second] = static_cast<double>(lo);
-          high[frame.second] = static_cast<double>(hi);
+          this->Convert(levels, levels.Current(), frame.second, pixels.Frame(frame.first),
+            pixels.BytesPerSample, form, rescales);
         }
       },
-      this->Stage(0.0, 0.85), "loading " + SeriesName(this->Series));
-    return array;
-  }
-
-  template <typename In>
-  vtkSmartPointer<vtkDataArray> DecodeAndRescale()
-  {
-    std::vector<double> low, high;
-    vtkSmartPointer<vtkDataArray> stored = this->Decode<In>(low, high);
-    const std::size_t slices = this->Geometry.Order.size();
-    std::vector<double> slopes(slices), intercepts(slices);
-    bool identity = true, integral = true;
-    double outLow = std::numeric_limits<double>::max();
-    double outHigh = std::numeric_limits<double>::lowest();
-    for (std::size_t k = 0; k < slices; ++k)
-    {
-      const auto& frame = this->Series.Frames[this->Geometry.Order[k]];
-      slopes[k] = frame.RescaleSlope;
-      intercepts[k] = frame.RescaleIntercept;
-      identity = identity && slopes[k] == 1.0 && intercepts[k] == 0.0;
-      integral = integral && slopes[k] == std::round(slopes[k]) &&
-        intercepts[k] == std::round(intercepts[k]);
-      for (double v : { slopes[k] * low[k] + intercepts[k], slopes[k] * high[k] + intercepts[k] })
-      {
-        outLow = std::min(outLow, v);
-        outHigh = std::max(outHigh, v);
-      }
-    }
-    if (identity)
-      return stored;
-    const In* in = static_cast<const In*>(stored->GetVoidPointer(0));
-    const std::size_t n = slices * this->SliceSize;
-    auto progress = this->Stage(0.85, 0.95);
-    if (integral && Holds<In>(outLow, outHigh))
-    {
-      auto out = NewArray<In>(n);
-      Rescale(in, static_cast<In*>(out->GetVoidPointer(0)), this->SliceSize, slopes, intercepts,
-        this->Options.Threads, progress);
-      return out;
-    }
-    if (integral && Holds<std::int16_t>(outLow, outHigh))
-    {
-      auto out = NewArray<std::int16_t>(n);
-      Rescale(in, static_cast<std::int16_t*>(out->GetVoidPointer(0)), this->SliceSize, slopes,
-        intercepts, this->Options.Threads, progress);
-      return out;
-    }
-    if (integral && Holds<std::int32_t>(outLow, outHigh))
-    {
-      auto out = NewArray<std::int32_t>(n);
-      Rescale(in, static_cast<std::int32_t*>(out->GetVoidPointer(0)), this->SliceSize, slopes,
-        intercepts, this->Options.Threads, progress);
-      return out;
-    }
-    auto out = NewArray<float>(n);
-    Rescale(in, static_cast<float*>(out->GetVoidPointer(0)), this->SliceSize, slopes, intercepts,
-      this->Options.Threads, progress);
-    return out;
+      this->Stage(0.05, 0.85), "loading " + SeriesName(this->Series));
+    return levels.Finish(this->Options.Threads, this->Stage(0.85, 0.95));
   }
 
   template <typename T>
@@ -233,7 +444,7 @@ struct Loader
   {
     const std::size_t n = static_cast<std::size_t>(this->Grid.Dimensions[0]) *
       this->Grid.Dimensions[1] * this->Grid.Dimensions[2];
-    auto out = NewArray<T>(n);
+    auto out = NewArray(stack->GetDataType(), n);
     double range[2];
     stack->GetRange(range, 0);
     lumen::ResampleSliceStack(static_cast<const T*>(stack->GetVoidPointer(0)), this->Series.Columns,
@@ -262,19 +473,6 @@ struct Loader
         return this->ResampleTyped<float>(stack);
     }
   }
-
-  vtkSmartPointer<vtkDataArray> Pixels()
-  {
-    const lumen::DICOMPixelFormat& f = this->Series.Format;
-    if (f.BitsAllocated == 8)
-      return f.Signed ? this->DecodeAndRescale<std::int8_t>()
-                      : this->DecodeAndRescale<std::uint8_t>();
-    if (f.BitsAllocated <= 16)
-      return f.Signed ? this->DecodeAndRescale<std::int16_t>()
-                      : this->DecodeAndRescale<std::uint16_t>();
-    return f.Signed ? this->DecodeAndRescale<std::int32_t>()
-                    : this->DecodeAndRescale<std::uint32_t>();
-  }
 };
 }
 
@@ -302,7 +500,7 @@ lumen::DICOMVolume lumen::LoadDICOMSeries(
     if (it == jobOf.end())
     {
       it = jobOf.emplace(frame.File, loader.Jobs.size()).first;
-      loader.Jobs.push_back({ frame.File, {}, frame.PixelBytesInFile });
+      loader.Jobs.push_back({ frame.File, {}, frame.PixelBytesInFile, {} });
     }
     loader.Jobs[it->second].Frames.emplace_back(frame.Frame, k);
   }

@@ -765,3 +765,45 @@ std::string lumen::CheckDICOMFileStructure(const std::string& path, const DICOME
   ::munmap(map, size);
   return problem;
 }
+
+std::string lumen::CheckDICOMHeaderStructure(const std::string& path, bool& headerSound)
+{
+  headerSound = false;
+  constexpr std::size_t prefixSize = 64 * 1024;
+  thread_local std::vector<std::uint8_t> prefix;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    return "cannot be opened";
+  struct stat st;
+  if (::fstat(fd, &st) != 0)
+  {
+    ::close(fd);
+    return "cannot be read";
+  }
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  prefix.resize(std::min(size, prefixSize));
+  std::size_t done = 0;
+  while (done < prefix.size())
+  {
+    const ssize_t n =
+      ::pread(fd, prefix.data() + done, prefix.size() - done, static_cast<off_t>(done));
+    if (n <= 0)
+      break;
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (done == prefix.size() && size > 0)
+  {
+    bool sound = false;
+    const std::string problem = CheckDICOMStructure(prefix.data(), prefix.size(), nullptr, &sound);
+    // The whole file was walked, or the walk passed the pixel data element and failed after it
+    // (it was cut at 64 KiB, or the file's problem lies there): either way the header is settled.
+    // A walk that ended cleanly at the cut settles nothing.
+    if (size == prefix.size() || (sound && !problem.empty()))
+    {
+      headerSound = sound;
+      return problem;
+    }
+  }
+  return CheckDICOMFileStructure(path, nullptr, &headerSound);
+}

@@ -88,6 +88,16 @@ std::string CheckDICOMStructure(const std::uint8_t* data, std::size_t size,
 std::string CheckDICOMFileStructure(const std::string& path,
   const DICOMExpectedImage* image = nullptr, bool* headerSound = nullptr,
   DICOMNativePixels* native = nullptr);
+
+/**
+ * Whether everything before the outermost pixel data element of a file is sound (`headerSound`
+ * of CheckDICOMFileStructure()), which is all a header read needs, and the problem found. Reads
+ * the file's first 64 KiB and walks them; only when they do not settle it (a header longer than
+ * that, or no pixel data in them) is the whole file checked with CheckDICOMFileStructure(). With
+ * headerSound true the problem returned, if any, lies at or after the pixel data, and may be only
+ * the cut at 64 KiB: the loader checks the whole file again before it decodes.
+ */
+std::string CheckDICOMHeaderStructure(const std::string& path, bool& headerSound);
 }
 
 #endif
