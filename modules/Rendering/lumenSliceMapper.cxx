@@ -8,6 +8,7 @@
 #include "lumenSliceTextures.h"
 #include "lumenVolumeGrid.h"
 
+#include "lumenSliceClassify.h"
 #include "lumenSliceFS.h"
 #include "lumenSliceResolveFS.h"
 #include "lumenSliceVS.h"
@@ -69,6 +70,23 @@ std::string Key(std::initializer_list<double> parts)
     s << p << '/';
   }
   return s.str();
+}
+
+// A fragment shader's source with the shared classification code and the defines put in.
+std::string WithClassify(const char* shader, const std::string& defines)
+{
+  std::string source = shader;
+  for (const auto& [marker, text] :
+    { std::pair<std::string, std::string>("//LUMEN::Defines", defines),
+      std::pair<std::string, std::string>("//LUMEN::Classify", lumenSliceClassify) })
+  {
+    const size_t at = source.find(marker);
+    if (at != std::string::npos)
+    {
+      source.replace(at, marker.size(), text);
+    }
+  }
+  return source;
 }
 
 // Column-major float[9] of a row-major 3x3, as glUniformMatrix3fv takes it untransposed.
@@ -620,9 +638,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   define(shade, "LUMEN_SHADE");
   define(gradientOpacity, "LUMEN_GRADIENT_OPACITY");
   define(this->OpacityCorrection, "LUMEN_CORRECT");
-  std::string fragment = lumenSliceFS;
-  const std::string marker = "//LUMEN::Defines";
-  fragment.replace(fragment.find(marker), marker.size(), defines);
+  const std::string fragment = WithClassify(lumenSliceFS, defines);
 
   vtkOpenGLState* state = context->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
@@ -869,7 +885,8 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   if (!impl.Resolve)
   {
-    impl.Resolve.reset(new vtkOpenGLQuadHelper(context, nullptr, lumenSliceResolveFS, ""));
+    const std::string resolveSource = WithClassify(lumenSliceResolveFS, "");
+    impl.Resolve.reset(new vtkOpenGLQuadHelper(context, nullptr, resolveSource.c_str(), ""));
   }
   else
   {

@@ -29,11 +29,7 @@ uniform sampler3D classified;
 #endif
 
 uniform sampler2D sceneDepth; // R32F: window depth of the opaque geometry, per viewport pixel
-uniform sampler2D table;      // RGBA32F: colour and opacity (corrected for the slab length)
-uniform int tableWidth;       // entries per row of `table`
-uniform int tableLast;        // index of the last entry
-uniform float tableMinimum;   // the value of entry 0
-uniform float tableScale;     // entries per unit of value
+//LUMEN::Classify
 
 uniform sampler2D gradientTable; // R32F: gradient-opacity factor, entry i at |∇f| = i / scale
 uniform int gradientWidth;
@@ -64,20 +60,6 @@ uniform vec3 lightDiffuse[16];
 uniform vec3 lightSpecular[16];
 
 //VTK::Output::Dec
-
-vec4 Entry(int i)
-{
-  return texelFetch(table, ivec2(i % tableWidth, i / tableWidth), 0);
-}
-
-// lumen::Classifier::Position and its linear lookup, entry for entry.
-vec4 Classify(float value)
-{
-  float x = clamp((value - tableMinimum) * tableScale, 0.0, float(tableLast));
-  int i = int(x);
-  int j = min(i + 1, tableLast);
-  return mix(Entry(i), Entry(j), x - float(i));
-}
 
 float GradientFactor(float magnitude)
 {

@@ -7,25 +7,14 @@ in vec2 texCoord;
 uniform sampler2D slices;
 uniform int resolveMode;      // 0 composite, 1 additive, 2 max/min projection, 3 average
 uniform float emptyValue;     // 2: the value of a pixel no slice reached
-uniform sampler2D table;      // RGBA32F: colour and (uncorrected) opacity
-uniform int tableWidth;
-uniform int tableLast;
-uniform float tableMinimum;
-uniform float tableScale;
+//LUMEN::Classify
 
 //VTK::Output::Dec
 
-vec4 Entry(int i)
-{
-  return texelFetch(table, ivec2(i % tableWidth, i / tableWidth), 0);
-}
-
+// Premultiplied colour and (uncorrected) opacity at a value.
 vec4 Classified(float value)
 {
-  float x = clamp((value - tableMinimum) * tableScale, 0.0, float(tableLast));
-  int i = int(x);
-  int j = min(i + 1, tableLast);
-  vec4 entry = mix(Entry(i), Entry(j), x - float(i));
+  vec4 entry = Classify(value);
   float alpha = clamp(entry.a, 0.0, 1.0);
   return vec4(entry.rgb * alpha, alpha);
 }
