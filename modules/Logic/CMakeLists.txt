@@ -6,8 +6,10 @@ lumen_add_module(Logic
     lumenRenderArguments.cxx
     lumenRenderSettings.cxx
     lumenRenderingMethodRegistry.cxx
+    lumenScalarHistogram.cxx
     lumenSegmentTransferFunction.cxx
     lumenSegmentationTool.cxx
+    lumenTransferFunctionEditing.cxx
   PUBLIC_LINK
     lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
   PRIVATE_LINK
