@@ -134,6 +134,25 @@ TEST(RenderArguments, LumenExtensions)
   EXPECT_NE(ErrorOf({ "--out", "x.png", "--early-termination", "0.3" }), "");
 }
 
+TEST(RenderArguments, TextureSlicingOptions)
+{
+  const auto s = lumen::ParseRenderArguments(
+    { "--out", "x.png", "--mapper", "lumen-slice3d", "--slices", "300", "--pre-integration" })
+                   .Settings;
+  ASSERT_TRUE(s.Slices.has_value());
+  EXPECT_EQ(*s.Slices, 300);
+  EXPECT_TRUE(s.PreIntegration);
+  EXPECT_TRUE(s.OpacityCorrection);
+  const auto off =
+    lumen::ParseRenderArguments({ "--out", "x.png", "--no-opacity-correction" }).Settings;
+  EXPECT_FALSE(off.OpacityCorrection);
+  EXPECT_FALSE(off.Slices.has_value());
+  EXPECT_FALSE(off.PreIntegration);
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--slices", "0" }).find("--slices"), std::string::npos);
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--slices", "16385" }), "");
+  EXPECT_NE(ErrorOf({ "--out", "x.png", "--slices", "many" }), "");
+}
+
 TEST(RenderArguments, LabelsAndSegments)
 {
   const auto a = lumen::ParseRenderArguments({ "--out", "x.png", "--input", "ct.nrrd", "--labels",

@@ -161,6 +161,50 @@ TEST(RenderingMethodRegistry, LumenExtensionsAreRefusedByMethodsWithoutThem)
   EXPECT_EQ(ErrorOf("lumen-raycast", levoy, {}), "");
 }
 
+TEST(RenderingMethodRegistry, TextureSlicingOptionsGoToTheSlicerOnly)
+{
+  lumen::RenderSettings s;
+  s.Slices = 200;
+  EXPECT_EQ(ErrorOf("lumen-slice3d", Composite(), s), "");
+  EXPECT_NE(ErrorOf("lumen-slice2d", Composite(), s).find("--slices"), std::string::npos);
+  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("--slices"), std::string::npos);
+  s.SampleDistance = 0.5;
+  EXPECT_NE(ErrorOf("lumen-slice3d", Composite(), s).find("exclude each other"), std::string::npos);
+  s = {};
+  s.SampleDistance = 0.5;
+  EXPECT_NE(ErrorOf("lumen-slice2d", Composite(), s).find("--sample-distance"), std::string::npos);
+  s = {};
+  s.PreIntegration = true;
+  for (const char* mapper : { "lumen-slice2d", "lumen-slice3d" })
+  {
+    EXPECT_EQ(ErrorOf(mapper, Composite(), s), "") << mapper;
+  }
+  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("--pre-integration"), std::string::npos);
+  EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--pre-integration"), std::string::npos);
+  auto withGradient = Composite();
+  withGradient.GradientOpacity = { { 0, 0.2 }, { 100, 1 } };
+  EXPECT_NE(ErrorOf("lumen-slice3d", withGradient, s).find("gradient opacity"), std::string::npos);
+  s.Blend = lumen::BlendMode::MaximumIntensity;
+  EXPECT_NE(
+    ErrorOf("lumen-slice3d", Composite(), s).find("composite and additive"), std::string::npos);
+  s.Blend.reset();
+  s.ClassificationMode = lumen::Classification::Pre;
+  EXPECT_NE(ErrorOf("lumen-slice3d", Composite(), s).find("exclude each other"), std::string::npos);
+  s = {};
+  s.PreIntegration = true;
+  s.OpacityCorrection = false;
+  EXPECT_NE(ErrorOf("lumen-slice3d", Composite(), s).find("opacity correction"), std::string::npos);
+  s = {};
+  s.OpacityCorrection = false;
+  EXPECT_EQ(ErrorOf("lumen-slice2d", Composite(), s), "");
+  EXPECT_NE(
+    ErrorOf("lumen-raycast", Composite(), s).find("--no-opacity-correction"), std::string::npos);
+  s = {};
+  s.Blend = lumen::BlendMode::IsoSurface;
+  s.IsoValue = 0.5;
+  EXPECT_NE(ErrorOf("lumen-slice3d", Composite(), s).find("isosurface"), std::string::npos);
+}
+
 TEST(RenderingMethodRegistry, TheRayCasterTakesEveryInterpolationClassificationAndGradient)
 {
   for (auto interpolation :
