@@ -150,6 +150,7 @@ lumen_add_test_executable(lumenWidgetsTests SOURCES
   Widgets/TestDICOMSeriesBrowser.cxx
   Widgets/TestRenderSettingsPanel.cxx
   Widgets/TestSegmentPanels.cxx
+  Widgets/TestTransferFunctionEditor.cxx
   Imaging/lumenSyntheticVolumes.cxx
   LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
   PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -13,6 +13,7 @@
 #include "lumenSegmentPanel.h"
 #include "lumenSegmentationToolPanel.h"
 #include "lumenSliceViewWidget.h"
+#include "lumenTransferFunctionPanel.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeViewWidget.h"
 
@@ -130,6 +131,7 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
   this->statusBar()->addPermanentWidget(this->VolumeInfo);
   this->CreateSettingsPanel();
   this->CreateSegmentationDocks();
+  this->CreateTransferFunctionDock();
   this->CreateActions();
 
   this->ChoosePreset("ct-angio");
@@ -173,6 +175,25 @@ void lumenMainWindow::CreateSettingsPanel()
   this->addDockWidget(Qt::RightDockWidgetArea, this->SettingsDock);
   connect(this->SettingsPanel, &lumenRenderSettingsPanel::settingsChanged, this,
     &lumenMainWindow::ApplyRenderSettings);
+}
+
+void lumenMainWindow::CreateTransferFunctionDock()
+{
+  this->TransferFunctionDock = new QDockWidget(tr("Transfer function"), this);
+  this->TransferFunctionDock->setObjectName("TransferFunctionDock");
+  this->TransferFunctionDock->setAllowedAreas(
+    Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea | Qt::BottomDockWidgetArea);
+  this->TransferFunctionPanel = new lumenTransferFunctionPanel(this->TransferFunctionDock);
+  this->TransferFunctionDock->setWidget(this->TransferFunctionPanel);
+  this->setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea); // the right docks stay tall
+  this->addDockWidget(Qt::BottomDockWidgetArea, this->TransferFunctionDock);
+  // The preset selector's path: the 3D view applies it (or throws, and the panel goes back).
+  this->TransferFunctionPanel->setApplier(
+    [this](const lumen::Preset& preset)
+    {
+      this->VolumeView->ApplyPreset(preset);
+      this->SettingsPanel->setPreset(preset);
+    });
 }
 
 void lumenMainWindow::CreateSegmentationDocks()
@@ -314,6 +335,7 @@ void lumenMainWindow::CreateActions()
   view->addAction(settings);
   view->addAction(this->SegmentDock->toggleViewAction());
   view->addAction(this->ToolDock->toggleViewAction());
+  view->addAction(this->TransferFunctionDock->toggleViewAction());
 
   QToolBar* toolbar = this->addToolBar(tr("Scene"));
   toolbar->setObjectName("SceneToolBar");
@@ -540,6 +562,7 @@ bool lumenMainWindow::ShowVolume(vtkImageData* image, const QString& source, QSt
     view->SetImage(image);
   }
   this->SettingsPanel->setImage(image);
+  this->TransferFunctionPanel->setImage(image);
   // A new label map, all 0, with the table kept (a new undo history).
   this->LabelModel->Reset(image, nullptr, this->LabelModel->GetTable(), source.toStdString());
   this->ShowingPhantom = source == tr("phantom");
@@ -588,6 +611,7 @@ void lumenMainWindow::ChoosePreset(const QString& name)
     const lumen::Preset preset = lumen::PresetLibrary().Load(name.toStdString());
     this->VolumeView->ApplyPreset(preset);
     this->SettingsPanel->setPreset(preset);
+    this->TransferFunctionPanel->setPreset(preset);
     this->CurrentPreset = name;
     this->statusBar()->showMessage(tr("Preset %1").arg(name), 3000);
   }

@@ -18,6 +18,7 @@ class lumenRenderSettingsPanel;
 class lumenSegmentPanel;
 class lumenSegmentationToolPanel;
 class lumenSliceViewWidget;
+class lumenTransferFunctionPanel;
 class lumenVolumeViewWidget;
 class vtkImageData;
 
@@ -30,7 +31,10 @@ struct RenderSettings;
 /**
  * The workstation window: the 3D view and the linked axial, coronal and sagittal views in a 2x2
  * grid, a preset selector, the 3D view's rendering method and settings in a dock
- * (View > 3D rendering), and File > Open volume, Open DICOM, Save screenshot and Quit.
+ * (View > 3D rendering), the 3D view's transfer function in an editor over the volume's
+ * histogram (View > Transfer function; lumenTransferFunctionPanel: the preset selector sets it,
+ * each edit re-renders the 3D view, Save preset… writes it), and File > Open volume, Open
+ * DICOM, Save screenshot and Quit.
  *
  * Volumes load on a worker thread behind a progress dialog; a new volume replaces the previous
  * one in all four views, and a failed or cancelled load leaves what was shown. Open DICOM asks
@@ -103,6 +107,8 @@ private:
   using Work = std::function<void(LoadResult&)>;
 
   void CreateSettingsPanel();
+  /** The "Transfer function" dock: edits of the 3D view's preset go to the 3D view. */
+  void CreateTransferFunctionDock();
   void CreateSegmentationDocks();
   /** Shows the model's labels, table and seeds in the views after a change. */
   void ShowLabels(unsigned changes);
@@ -131,6 +137,8 @@ private:
   lumenPresetComboBox* Presets = nullptr;
   lumenRenderSettingsPanel* SettingsPanel = nullptr;
   QDockWidget* SettingsDock = nullptr;
+  lumenTransferFunctionPanel* TransferFunctionPanel = nullptr;
+  QDockWidget* TransferFunctionDock = nullptr;
   std::unique_ptr<lumen::LabelEditModel> LabelModel;
   int LabelObserver = 0;
   lumenSegmentPanel* SegmentPanel = nullptr;

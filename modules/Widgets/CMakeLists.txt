@@ -10,6 +10,8 @@ lumen_add_module(Widgets
     lumenSliceCursor.cxx
     lumenSliceInteractorStyle.cxx
     lumenSliceViewWidget.cxx
+    lumenTransferFunctionEditor.cxx
+    lumenTransferFunctionPanel.cxx
     lumenVolumeViewWidget.cxx
   PUBLIC_LINK
     lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt

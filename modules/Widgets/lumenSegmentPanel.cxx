@@ -3,7 +3,9 @@
 #include "lumenError.h"
 #include "lumenLabelEditModel.h"
 #include "lumenLabelMap.h"
+#include "lumenScalarHistogram.h"
 #include "lumenSegmentTransferFunction.h"
+#include "lumenTransferFunctionEditor.h"
 #include "lumenVolumeFileReader.h"
 
 #include <QAction>
@@ -149,6 +151,14 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   form->addRow(tr("Ramp lower"), this->Lower);
   form->addRow(tr("Ramp upper"), this->Upper);
   form->addRow(QString(), this->Shade);
+  this->Editor = new lumenTransferFunctionEditor(tf);
+  this->Editor->setObjectName("SegmentTransferFunctionEditor");
+  this->Editor->setMinimumHeight(170);
+  form->addRow(this->Editor);
+  this->HistogramNote = new QLabel(tf);
+  this->HistogramNote->setObjectName("SegmentHistogramNote");
+  this->HistogramNote->setWordWrap(true);
+  form->addRow(this->HistogramNote);
   layout->addWidget(tf);
 
   auto* overlayRow = new QHBoxLayout;
@@ -232,6 +242,8 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
     [this] { this->EditSelected("opacity ramp", RampField); });
   connect(
     this->Shade, &QCheckBox::toggled, this, [this] { this->EditSelected("shading", ShadeField); });
+  connect(
+    this->Editor, &lumenTransferFunctionEditor::editFinished, this, &lumenSegmentPanel::EditPoints);
   connect(this->Overlay, &QSlider::valueChanged, this,
     [this](int value) { emit this->overlayOpacityChanged(value / 100.0); });
   connect(loadTable, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
@@ -288,6 +300,10 @@ void lumenSegmentPanel::Refresh(unsigned changes)
       ? tr("&Redo %1").arg(QString::fromStdString(this->Model.RedoText()))
       : tr("&Redo"));
   this->setEnabled(this->Model.GetImage() != nullptr);
+  if (changes & (Model::LabelsChanged | Model::ImageChanged))
+  {
+    this->HistogramSegment = 0; // the segment's voxels or the volume changed
+  }
   if (!(changes & (Model::TableChanged | Model::LabelsChanged)))
   {
     return;
@@ -331,14 +347,21 @@ void lumenSegmentPanel::RefreshEditor()
 {
   const lumen::Segment* s = this->Model.GetTable().Find(this->selectedSegment());
   this->RemoveButton->setEnabled(s != nullptr);
-  for (QWidget* w :
-    std::initializer_list<QWidget*>{ this->Peak, this->Lower, this->Upper, this->Shade })
+  for (QWidget* w : std::initializer_list<QWidget*>{
+         this->Peak, this->Lower, this->Upper, this->Shade, this->Editor })
   {
     w->setEnabled(s != nullptr);
   }
   if (!s)
   {
+    this->HistogramSegment = 0;
+    this->Editor->setHistogram({});
+    this->HistogramNote->clear();
     return;
+  }
+  if (s->Id != this->HistogramSegment)
+  {
+    this->RefreshHistogram();
   }
   const lumen::OpacityRamp ramp = lumen::OpacityRampOf(s->TransferFunction);
   this->Updating = true;
@@ -346,7 +369,54 @@ void lumenSegmentPanel::RefreshEditor()
   this->Lower->setValue(ramp.Lower);
   this->Upper->setValue(ramp.Upper);
   this->Shade->setChecked(s->TransferFunction.Shade);
+  this->Editor->setPreset(s->TransferFunction);
   this->Updating = false;
+}
+
+void lumenSegmentPanel::RefreshHistogram()
+{
+  const std::uint16_t id = this->selectedSegment();
+  this->HistogramSegment = id;
+  vtkImageData* image = this->Model.GetImage();
+  lumen::ScalarHistogram histogram;
+  QString note;
+  try
+  {
+    if (image && id)
+    {
+      histogram = lumen::ComputeScalarHistogram(image, 256, this->Model.GetLabels(), id);
+      note = tr("Histogram of the segment's %1 voxels").arg(histogram.Total);
+      if (histogram.Total == 0)
+      {
+        histogram = lumen::ComputeScalarHistogram(image, 256);
+        note = tr("Histogram of the whole volume (the segment has no voxels)");
+      }
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    histogram = {};
+    note = tr("No histogram: %1").arg(QString::fromUtf8(e.what()));
+  }
+  this->Editor->setHistogram(histogram);
+  this->HistogramNote->setText(note);
+}
+
+void lumenSegmentPanel::EditPoints(const lumen::Preset& edited)
+{
+  if (this->Updating)
+  {
+    return;
+  }
+  lumen::SegmentTable table = this->Model.GetTable();
+  lumen::Segment* s = table.Find(this->selectedSegment());
+  if (!s)
+  {
+    return;
+  }
+  s->TransferFunction.Color = edited.Color;
+  s->TransferFunction.Opacity = edited.Opacity;
+  this->Model.SetTable(table, "transfer function of " + s->Name);
 }
 
 void lumenSegmentPanel::CellChanged(int row, int column)

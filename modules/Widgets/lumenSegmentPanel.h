@@ -12,10 +12,12 @@ class QLabel;
 class QPushButton;
 class QSlider;
 class QTableWidget;
+class lumenTransferFunctionEditor;
 
 namespace lumen
 {
 class LabelEditModel;
+struct Preset;
 }
 
 /**
@@ -28,7 +30,10 @@ class LabelEditModel;
  *   count. Add makes a segment with the next free id; Remove deletes it and clears its voxels.
  * - For the selected segment: its peak opacity (lumen::SetPeakOpacity), its opacity ramp from
  *   Lower to Upper (lumen::SetOpacityRamp: editing it replaces the opacity points by the ramp),
- *   and shading on or off.
+ *   shading on or off, and its colour and opacity points in a lumenTransferFunctionEditor over
+ *   the histogram of the segment's voxels (on the whole volume's value axis; the whole volume's
+ *   when the segment has none). An editor gesture (a drag, once released; an add, a removal, a
+ *   colour) is one undo step; the list's display colour stays as it is.
  * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
  *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
  *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
@@ -58,6 +63,9 @@ public:
   QString loadLabels(const QString& path, bool resample = false);
   QString saveLabels(const QString& path) const;
 
+  /** The selected segment's transfer-function editor. */
+  lumenTransferFunctionEditor* transferFunctionEditor() const { return this->Editor; }
+
   QAction* undoAction() const { return this->UndoAction; }
   QAction* redoAction() const { return this->RedoAction; }
   double overlayOpacity() const;
@@ -73,6 +81,8 @@ private:
   void CellChanged(int row, int column);
   void CellClicked(int row, int column);
   void EditSelected(const char* what, int field);
+  void EditPoints(const lumen::Preset& edited);
+  void RefreshHistogram();
   void ChooseAndLoad(bool table);
   void ChooseAndSave(bool table);
 
@@ -86,6 +96,9 @@ private:
   QDoubleSpinBox* Lower = nullptr;
   QDoubleSpinBox* Upper = nullptr;
   QCheckBox* Shade = nullptr;
+  lumenTransferFunctionEditor* Editor = nullptr;
+  QLabel* HistogramNote = nullptr;
+  std::uint16_t HistogramSegment = 0;
   QSlider* Overlay = nullptr;
   QCheckBox* Resample = nullptr;
   QLabel* Status = nullptr;

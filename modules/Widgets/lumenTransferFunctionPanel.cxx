@@ -1,0 +1,156 @@
+#include "lumenTransferFunctionPanel.h"
+
+#include "lumenError.h"
+#include "lumenScalarHistogram.h"
+#include "lumenTransferFunctionEditor.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <fstream>
+
+lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(4, 2, 4, 2);
+  this->Editor = new lumenTransferFunctionEditor(this);
+  this->Editor->setObjectName("VolumeTransferFunctionEditor");
+  this->Editor->setMinimumHeight(150);
+  layout->addWidget(this->Editor, 1);
+  auto* buttons = new QVBoxLayout;
+  auto* load = new QPushButton(tr("Load preset…"), this);
+  auto* save = new QPushButton(tr("Save preset…"), this);
+  load->setObjectName("LoadPreset");
+  save->setObjectName("SavePreset");
+  save->setToolTip(tr("Writes the edited function as a preset file (JSON)"));
+  buttons->addWidget(load);
+  buttons->addWidget(save);
+  this->Status = new QLabel(this);
+  this->Status->setObjectName("TransferFunctionStatus");
+  this->Status->setWordWrap(true);
+  this->Status->setMaximumWidth(220);
+  buttons->addWidget(this->Status);
+  buttons->addStretch(1);
+  layout->addLayout(buttons);
+
+  connect(
+    this->Editor, &lumenTransferFunctionEditor::changed, this, &lumenTransferFunctionPanel::Apply);
+  connect(save, &QPushButton::clicked, this,
+    [this]
+    {
+      QString path =
+        QFileDialog::getSaveFileName(this, tr("Save preset"), QString(), tr("Presets (*.json)"));
+      if (path.isEmpty())
+      {
+        return;
+      }
+      if (QFileInfo(path).suffix().isEmpty())
+      {
+        path += ".json";
+      }
+      const QString error = this->savePreset(path);
+      this->Status->setText(error.isEmpty() ? tr("Saved %1").arg(path) : error);
+    });
+  connect(load, &QPushButton::clicked, this,
+    [this]
+    {
+      const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load preset"), QString(), tr("Presets (*.json)"));
+      if (!path.isEmpty())
+      {
+        const QString error = this->loadPreset(path);
+        this->Status->setText(error.isEmpty() ? tr("Preset from %1").arg(path) : error);
+      }
+    });
+}
+
+lumenTransferFunctionPanel::~lumenTransferFunctionPanel() = default;
+
+void lumenTransferFunctionPanel::setApplier(Applier applier)
+{
+  this->Apply_ = std::move(applier);
+}
+
+void lumenTransferFunctionPanel::setPreset(const lumen::Preset& preset)
+{
+  this->Applied = preset;
+  this->Editor->setPreset(preset);
+  this->Status->clear();
+}
+
+const lumen::Preset& lumenTransferFunctionPanel::preset() const
+{
+  return this->Editor->preset();
+}
+
+void lumenTransferFunctionPanel::setImage(vtkImageData* image)
+{
+  lumen::ScalarHistogram histogram;
+  if (image)
+  {
+    try
+    {
+      histogram = lumen::ComputeScalarHistogram(image, 256);
+    }
+    catch (const lumen::Error& e)
+    {
+      this->Status->setText(tr("No histogram: %1").arg(QString::fromUtf8(e.what())));
+    }
+  }
+  this->Editor->setHistogram(histogram);
+}
+
+void lumenTransferFunctionPanel::Apply(const lumen::Preset& preset)
+{
+  try
+  {
+    if (this->Apply_)
+    {
+      this->Apply_(preset);
+    }
+    this->Applied = preset;
+    this->Status->clear();
+  }
+  catch (const lumen::Error& e)
+  {
+    this->Editor->setPreset(this->Applied);
+    this->Status->setText(tr("Not applied: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+QString lumenTransferFunctionPanel::savePreset(const QString& path)
+{
+  lumen::Preset preset = this->Editor->preset();
+  preset.Name = QFileInfo(path).completeBaseName().toStdString();
+  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
+  out << lumen::WritePreset(preset);
+  out.close();
+  if (!out)
+  {
+    return tr("%1: cannot write the preset").arg(path);
+  }
+  return QString();
+}
+
+QString lumenTransferFunctionPanel::loadPreset(const QString& path)
+{
+  try
+  {
+    const lumen::Preset preset = lumen::ReadPresetFile(path.toStdString());
+    if (this->Apply_)
+    {
+      this->Apply_(preset);
+    }
+    this->setPreset(preset);
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  return QString();
+}

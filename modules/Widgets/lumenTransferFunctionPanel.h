@@ -1,0 +1,59 @@
+#ifndef lumenTransferFunctionPanel_h
+#define lumenTransferFunctionPanel_h
+
+#include "lumenPreset.h"
+
+#include <QWidget>
+
+#include <functional>
+
+class QLabel;
+class lumenTransferFunctionEditor;
+class vtkImageData;
+
+/**
+ * The main window's "Transfer function" dock: a lumenTransferFunctionEditor on the 3D view's
+ * preset over the histogram of the volume's scalars (256 bins, lumen::ComputeScalarHistogram),
+ * with Save preset… (lumen::WritePreset; ParsePreset reads it back, lumen-render --preset and
+ * the shipped-preset loader take the file) and Load preset… (lumen::ReadPresetFile).
+ *
+ * Every edit, each mouse move of a drag included, goes through the applier (setApplier: the
+ * owner renders the 3D view with it). When the applier throws lumen::Error, the editor returns
+ * to the last preset that was applied and the panel shows the message.
+ */
+class lumenTransferFunctionPanel : public QWidget
+{
+  Q_OBJECT
+
+public:
+  using Applier = std::function<void(const lumen::Preset&)>;
+
+  explicit lumenTransferFunctionPanel(QWidget* parent = nullptr);
+  ~lumenTransferFunctionPanel() override;
+
+  /** What an edit does: renders the preset or throws lumen::Error. */
+  void setApplier(Applier applier);
+  /** The preset in force (chosen elsewhere, such as by the preset selector); no applier call. */
+  void setPreset(const lumen::Preset& preset);
+  /** The preset the editor shows. */
+  const lumen::Preset& preset() const;
+  /** The histogram of this volume's scalars becomes the editor's background (nullptr: none). */
+  void setImage(vtkImageData* image);
+
+  /** Writes the edited preset to `path` named after the file's base name; "" or the error. */
+  QString savePreset(const QString& path);
+  /** Reads a preset file and applies it; "" or the error (then nothing changes). */
+  QString loadPreset(const QString& path);
+
+  lumenTransferFunctionEditor* editor() const { return this->Editor; }
+
+private:
+  void Apply(const lumen::Preset& preset);
+
+  lumenTransferFunctionEditor* Editor = nullptr;
+  QLabel* Status = nullptr;
+  Applier Apply_;
+  lumen::Preset Applied;
+};
+
+#endif
