@@ -43,6 +43,7 @@ endif()
 lumen_add_test_executable(lumenRenderTests SOURCES
   Views/TestBaselines.cxx
   Views/TestSceneReplacement.cxx
+  Views/TestSliceSceneDirection.cxx
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 ${gl_test_environment})
 lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx
@@ -157,24 +158,30 @@ lumen_add_test_executable(lumenWidgetsTests SOURCES
 target_include_directories(lumenWidgetsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
 
-# The DICOM fuzz target (series assembly and decoding). With clang it is a libFuzzer binary
-# (-fsanitize=fuzzer,address); with GCC a replay driver runs the corpus and fixed mutations of it.
-# Either way ctest seeds the corpus from synthetic files and makes one short, bounded run.
+# The DICOM fuzz target (series assembly and decoding). With LUMEN_ENABLE_FUZZING (clang) it is a
+# libFuzzer binary over code instrumented for coverage and AddressSanitizer; otherwise (GCC, CI) a
+# replay driver runs the corpus and fixed mutations of it. Either way ctest seeds the corpus from
+# synthetic files and makes one short, bounded run.
 add_executable(lumenDICOMFuzzSeeds Fuzz/lumenDICOMFuzzSeeds.cxx)
 target_link_libraries(lumenDICOMFuzzSeeds PRIVATE lumenSyntheticDICOM lumen::warnings)
 set(fuzz_corpus "${LUMEN_TEST_OUTPUT_DIR}/dicom-fuzz-corpus")
-if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+if(LUMEN_ENABLE_FUZZING)
   add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx)
   target_compile_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
   target_link_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
+  # Inputs that fail are kept in Testing/Temporary (crash-*, leak-*, timeout-*).
   set(fuzz_command lumenDICOMFuzzer -runs=2000 -max_total_time=20 -rss_limit_mb=1024
-    -timeout=10 ${fuzz_corpus})
+    -timeout=10 -artifact_prefix=${LUMEN_TEST_OUTPUT_DIR}/dicom-fuzz- ${fuzz_corpus})
+  set(fuzz_environment
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/lsan.supp:print_suppressions=0")
 else()
   add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx Fuzz/lumenDICOMFuzzReplay.cxx)
   set(fuzz_command lumenDICOMFuzzer --mutations 300 --seed 1 ${fuzz_corpus})
+  set(fuzz_environment "")
 endif()
 target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO ${VTK_LIBRARIES} lumen::warnings)
 add_test(NAME DICOMFuzz.Seeds COMMAND lumenDICOMFuzzSeeds ${fuzz_corpus})
 set_tests_properties(DICOMFuzz.Seeds PROPERTIES FIXTURES_SETUP dicom_fuzz_corpus)
 add_test(NAME DICOMFuzz.Run COMMAND ${fuzz_command})
-set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120)
+set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120
+  ENVIRONMENT "${fuzz_environment}")

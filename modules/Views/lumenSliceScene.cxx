@@ -6,6 +6,8 @@
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
@@ -27,6 +29,43 @@ struct lumen::SliceScene::Internals
   vtkNew<vtkLookupTable> LabelColors;
   vtkSmartPointer<vtkImageData> Labels;
 };
+
+namespace
+{
+/**
+ * VTK 9.1's vtkImageResliceMapper ignores vtkImageData's DirectionMatrix: it places voxels by
+ * origin and spacing alone (VTK 9.3 honours it). An oriented image therefore goes to the mapper
+ * without its direction (a shallow copy: the same scalars), and the slice prop carries the
+ * direction instead, about the origin: world = O + D (x - O). An image without a rotation goes
+ * to the mapper as it is, with an identity prop matrix.
+ */
+vtkSmartPointer<vtkImageData> Unoriented(vtkImageData* image, vtkProp3D* prop)
+{
+  vtkNew<vtkMatrix4x4> matrix;
+  vtkMatrix3x3* d = image->GetDirectionMatrix();
+  if (d->IsIdentity())
+  {
+    prop->SetUserMatrix(matrix);
+    return image;
+  }
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->ShallowCopy(image);
+  copy->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  const double* o = image->GetOrigin();
+  for (int r = 0; r < 3; ++r)
+  {
+    double shift = o[r];
+    for (int c = 0; c < 3; ++c)
+    {
+      matrix->SetElement(r, c, d->GetElement(r, c));
+      shift -= d->GetElement(r, c) * o[c];
+    }
+    matrix->SetElement(r, 3, shift);
+  }
+  prop->SetUserMatrix(matrix);
+  return copy;
+}
+}
 
 const char* lumen::ToString(SliceOrientation orientation)
 {
@@ -110,7 +149,7 @@ void lumen::SliceScene::SetImage(vtkImageData* image)
   {
     return;
   }
-  this->Impl->Mapper->SetInputData(image);
+  this->Impl->Mapper->SetInputData(Unoriented(image, this->Impl->Slice));
   this->Impl->Renderer->AddViewProp(this->Impl->Slice);
   const auto wl = DefaultWindowLevel(image);
   this->SetWindowLevel(wl[0], wl[1]);
@@ -274,7 +313,7 @@ void lumen::SliceScene::SetLabels(vtkImageData* labels, const SegmentTable& tabl
     }
   }
   colors->Modified();
-  this->Impl->LabelMapper->SetInputData(labels);
+  this->Impl->LabelMapper->SetInputData(Unoriented(labels, this->Impl->LabelSlice));
   this->Impl->Overlay->AddViewProp(this->Impl->LabelSlice);
 }
 

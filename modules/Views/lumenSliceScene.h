@@ -29,8 +29,9 @@ const char* ToString(SliceOrientation orientation);
  * slice at the focal point, facing a parallel camera), with window/level on its image property.
  *
  * Three of these with a shared cursor make the linked axial, coronal and sagittal views. The
- * cursor is in world (patient) coordinates; the plane follows the image's direction matrix
- * through the resliced world geometry. Without an image, the renderer is empty.
+ * cursor is in world (patient) coordinates; the image's direction matrix is honoured (VTK 9.1's
+ * reslice mapper ignores it, so the slice prop carries it as its user matrix). Without an image,
+ * the renderer is empty.
  *
  * A label map on the image's grid can be shown over the image (SetLabels): resliced like the
  * image but with nearest-neighbour sampling, each label in its segment's display colour,
