@@ -38,8 +38,10 @@ lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
   buttons->addStretch(1);
   layout->addLayout(buttons);
 
-  connect(
-    this->Editor, &lumenTransferFunctionEditor::changed, this, &lumenTransferFunctionPanel::Apply);
+  // Once per gesture (a drag when released): lumen-raycast re-renders the phantom in 2 to 6 s
+  // on two busy cores, too slow to follow the mouse.
+  connect(this->Editor, &lumenTransferFunctionEditor::editFinished, this,
+    &lumenTransferFunctionPanel::Apply);
   connect(save, &QPushButton::clicked, this,
     [this]
     {

@@ -17,9 +17,11 @@ class vtkImageData;
  * with Save preset… (lumen::WritePreset; ParsePreset reads it back, lumen-render --preset and
  * the shipped-preset loader take the file) and Load preset… (lumen::ReadPresetFile).
  *
- * Every edit, each mouse move of a drag included, goes through the applier (setApplier: the
- * owner renders the 3D view with it). When the applier throws lumen::Error, the editor returns
- * to the last preset that was applied and the panel shows the message.
+ * Every edit goes through the applier (setApplier: the owner renders the 3D view with it) once
+ * the gesture ends (the editor's editFinished: a drag when it is released, an add, a removal, a
+ * colour), not at each mouse move: re-rendering takes seconds on a CPU ray caster. When the
+ * applier throws lumen::Error, the editor returns to the last preset that was applied and the
+ * panel shows the message.
  */
 class lumenTransferFunctionPanel : public QWidget
 {

@@ -319,7 +319,7 @@ TEST(TransferFunctionPanel, EditsGoThroughTheApplierAndSaveAsAPreset)
   editor.resize(401, 221);
   const QPointF from = editor.opacityHandle(1);
   Drag(editor, from, from + QPointF(20, -10));
-  EXPECT_EQ(applied.size(), 4u); // every move
+  EXPECT_EQ(applied.size(), 1u); // once, on the release
   EXPECT_EQ(Json(applied.back()), Json(editor.preset()));
 
   // A refused edit puts the last applied preset back.
