@@ -44,6 +44,8 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
 {
   BenchOptions o;
   o.DataDirectory = LUMEN_DATA_DIR;
+  o.Slices = DefaultBenchSliceCounts();
+  bool slicesGiven = false;
   for (size_t i = 0; i < args.size(); ++i)
   {
     const std::string& option = args[i];
@@ -110,6 +112,20 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     {
       o.Views = ParseInteger(option, value(), 1, static_cast<int>(BenchViews().size()));
     }
+    else if (option == "--slices")
+    {
+      o.Slices.clear();
+      for (const auto& item : ParseList(option, value()))
+      {
+        const int count = ParseInteger(option, item, 1, 16384);
+        if (std::find(o.Slices.begin(), o.Slices.end(), count) != o.Slices.end())
+        {
+          throw lumen::Error(option + ": " + std::to_string(count) + " is listed twice");
+        }
+        o.Slices.push_back(count);
+      }
+      slicesGiven = true;
+    }
     else if (option == "--data-dir")
     {
       o.DataDirectory = value();
@@ -118,6 +134,12 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     {
       throw lumen::Error("unknown option '" + option + "' (see --help)");
     }
+  }
+  if (slicesGiven &&
+    std::none_of(o.Mappers.begin(), o.Mappers.end(),
+      [](const std::string& m) { return BuiltinRenderingMethods().Get(m).Capabilities.Slices; }))
+  {
+    throw lumen::Error("--slices: none of the --mappers takes a slice count (lumen-slice3d does)");
   }
   // "/work/main/../shared/data" reads better in messages and results.md as "/work/shared/data".
   o.DataDirectory = vtksys::SystemTools::CollapseFullPath(o.DataDirectory);
@@ -147,7 +169,11 @@ std::string lumen::BenchUsage()
         "                                    cta-aorta\n"
         "                        a scene whose data is missing is skipped with a message\n"
         "  --mappers LIST        rendering-method registry names, default\n"
-        "                        lumen-raycast,vtk-fixed,vtk-gpu\n"
+        "                        lumen-raycast,vtk-fixed,vtk-gpu; the texture slicers\n"
+        "                        lumen-slice3d and lumen-slice2d are not in the default\n"
+        "                        (minutes per scene on llvmpipe)\n"
+        "  --slices LIST         slice counts for lumen-slice3d, each 1..16384; default\n"
+        "                        32,64,128,256,512,1024 (needs a method that takes one)\n"
         "  --size WxH            image size, 16..4096 each; default 512x512\n"
         "  --frames N            timed renders per view and setting, 1..1000; default 5\n"
         "  --views N             how many of anterior, lateral, axial; default 3\n"
@@ -162,12 +188,26 @@ std::string lumen::BenchUsage()
         "  lateral   elevation -90, then azimuth 90 about the new view-up\n"
         "  axial     VTK's default camera, looking down -z\n"
         "\n"
-        "Settings: each mapper renders at sample distances of 4, 2, 1, 1/2 (the default of\n"
-        "lumen-render) and 1/4 of the volume's smallest voxel spacing, labelled spacing*4,\n"
+        "Settings: each mapper with a sample distance renders at 4, 2, 1, 1/2 (the default\n"
+        "of lumen-render) and 1/4 of the volume's smallest voxel spacing, labelled spacing*4,\n"
         "spacing*2, spacing/1, spacing/2 and spacing/4. Everything else comes from the\n"
         "preset. A volume with a direction matrix is rendered with the identity instead (same\n"
         "origin and spacing), since vtk-fixed ignores it in VTK 9.1 and the mappers must see\n"
         "the same scene.\n"
+        "\n"
+        "Texture slicing: lumen-slice3d (view-aligned slices) renders at each --slices count\n"
+        "instead (slices=N, N slices across the volume's depth), then with pre-integration\n"
+        "(slices=N+preint). lumen-slice2d (object-aligned stacks: its slices are the voxel\n"
+        "planes) renders once (voxel-planes), with pre-integration (voxel-planes+preint) and\n"
+        "without opacity correction (voxel-planes+no-opacity-correction). Each is its own\n"
+        "series in the plots. Pre-integration refuses gradient opacity, so on a scene whose\n"
+        "preset has it (phantom: ct-angio) the +preint rows are n/a, and the slicers also\n"
+        "render a variant scene SCENE-no-gradient-opacity: the same volume and preset without\n"
+        "gradient_opacity, with its own reference (and lumen-raycast when listed), so that\n"
+        "the error is always against a reference of the same transfer function. The\n"
+        "sample_distance_mm of a slicer row is empty for slices=N (the distance follows the\n"
+        "view's depth) and the plane spacing of the drawn stack for voxel-planes;\n"
+        "slices_drawn is the mapper's count of planes that cut the volume.\n"
         "\n"
         "Labels: on the phantom, when lumen-raycast is among the mappers, its ground-truth label\n"
         "map is rendered too, at spacing/2 with the same camera and preset: without labels,\n"
@@ -191,16 +231,19 @@ std::string lumen::BenchUsage()
         "\n"
         "Output in DIR:\n"
         "  results.csv           scene,view,mapper,setting,sample_distance_mm,median_ms,rmse,\n"
-        "                        max_abs,psnr_db,ssim: one row per scene, view, mapper, setting\n"
+        "                        max_abs,psnr_db,ssim,slices_drawn: one row per scene, view,\n"
+        "                        mapper, setting (slices_drawn empty for non-slicers)\n"
         "  reference.csv         the reference per scene and view: its step, render time and\n"
         "                        its change against the half step\n"
         "  results.md            per scene a table (mean over views; max_abs the maximum),\n"
         "                        lumen-raycast's speed-up over vtk-fixed at equal or lower\n"
         "                        error, the per-view table, reference convergence, and the\n"
         "                        machine (nproc, CPU model, OpenGL renderer, date, load)\n"
-        "  pareto-SCENE.png      RMSE against median time, both log axes, a colour per mapper\n"
-        "  SCENE-VIEW-MAPPER-sN.png  each mapper and setting (sN: spacing/N, sxN: spacing*N), "
-        "first view only\n"
+        "  pareto-SCENE.png      RMSE against median time, both log axes, a colour per series\n"
+        "                        (mapper, and for the slicers +preint / no opacity correction)\n"
+        "  SCENE-VIEW-MAPPER-TAG.png  each mapper and setting, first view only (TAG sN:\n"
+        "                        spacing/N, sxN: spacing*N, nN / nNp: N slices without / with\n"
+        "                        pre-integration, planes, planes-preint, planes-nooc)\n"
         "  SCENE-VIEW-reference.png  the reference of every view\n"
         "\n"
         "Progress goes to stdout. Needs an X display; without DISPLAY a private Xvfb is started.\n"

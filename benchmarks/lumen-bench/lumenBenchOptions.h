@@ -16,6 +16,8 @@ struct BenchOptions
   std::array<int, 2> Size{ { 512, 512 } };
   int Frames = 5;
   int Views = 3;
+  /** --slices: the slice counts of methods that take one (lumen-slice3d). */
+  std::vector<int> Slices;
   std::string DataDirectory; // --data-dir; the compiled-in LUMEN_DATA_DIR by default
   bool Help = false;
 };
@@ -23,7 +25,8 @@ struct BenchOptions
 /**
  * Parses the arguments (without the program name). Throws lumen::Error with a one-line message
  * naming the option and value on anything unknown, missing or out of range. Mapper names are
- * checked against the rendering-method registry.
+ * checked against the rendering-method registry; --slices needs a listed method that takes a
+ * slice count.
  */
 BenchOptions ParseBenchOptions(const std::vector<std::string>& args);
 

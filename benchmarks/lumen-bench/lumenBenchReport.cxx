@@ -61,10 +61,11 @@ void Close(std::ofstream& out, const std::string& path)
 // means, the maximum error is the maximum.
 struct Summary
 {
-  std::string Mapper, Setting;
+  std::string Mapper, Setting, Series;
   double SampleDistance = 0.0;
   double MedianMilliseconds = 0.0;
   double RMSE = 0.0, MaxAbsError = 0.0, PSNR = 0.0, SSIM = 0.0;
+  double SlicesDrawn = 0.0;
   int Views = 0;
 };
 
@@ -81,7 +82,7 @@ std::vector<Summary> Summarise(const std::vector<lumen::BenchRow>& rows, const s
       [&](const Summary& s) { return s.Mapper == row.Mapper && s.Setting == row.Setting; });
     if (it == summaries.end())
     {
-      summaries.push_back(Summary{ row.Mapper, row.Setting, row.SampleDistance });
+      summaries.push_back(Summary{ row.Mapper, row.Setting, row.Series, row.SampleDistance });
       it = summaries.end() - 1;
     }
     it->MedianMilliseconds += row.MedianMilliseconds;
@@ -89,6 +90,7 @@ std::vector<Summary> Summarise(const std::vector<lumen::BenchRow>& rows, const s
     it->MaxAbsError = std::max(it->MaxAbsError, row.Error.MaxAbsError);
     it->PSNR += row.Error.PSNR;
     it->SSIM += row.Error.SSIM;
+    it->SlicesDrawn += row.SlicesDrawn;
     ++it->Views;
   }
   for (auto& s : summaries)
@@ -97,6 +99,7 @@ std::vector<Summary> Summarise(const std::vector<lumen::BenchRow>& rows, const s
     s.RMSE /= s.Views;
     s.PSNR /= s.Views;
     s.SSIM /= s.Views;
+    s.SlicesDrawn /= s.Views;
   }
   return summaries;
 }
@@ -194,13 +197,16 @@ std::string lumen::LoadAverage()
 void lumen::WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows)
 {
   std::ofstream out = Open(path);
-  out << "scene,view,mapper,setting,sample_distance_mm,median_ms,rmse,max_abs,psnr_db,ssim\n";
+  out << "scene,view,mapper,setting,sample_distance_mm,median_ms,rmse,max_abs,psnr_db,ssim,"
+         "slices_drawn\n";
   for (const auto& r : rows)
   {
     out << r.Scene << ',' << r.View << ',' << r.Mapper << ',' << r.Setting << ','
-        << General(r.SampleDistance) << ',' << Fixed(r.MedianMilliseconds, 3) << ','
-        << General(r.Error.RMSE) << ',' << General(r.Error.MaxAbsError) << ','
-        << Fixed(r.Error.PSNR, 3) << ',' << Fixed(r.Error.SSIM, 6) << '\n';
+        << (r.SampleDistance > 0.0 ? General(r.SampleDistance) : "") << ','
+        << Fixed(r.MedianMilliseconds, 3) << ',' << General(r.Error.RMSE) << ','
+        << General(r.Error.MaxAbsError) << ',' << Fixed(r.Error.PSNR, 3) << ','
+        << Fixed(r.Error.SSIM, 6) << ',' << (r.SlicesDrawn > 0 ? std::to_string(r.SlicesDrawn) : "")
+        << '\n';
   }
   Close(out, path);
 }
@@ -223,7 +229,7 @@ void lumen::WriteReferenceCSV(const std::string& path, const std::vector<Referen
 
 void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
-  const std::vector<LabelRow>& labels)
+  const std::vector<LabelRow>& labels, const std::vector<NotApplicableRow>& notApplicable)
 {
   std::ofstream md = Open(path);
   md << "# lumen-bench results\n\n"
@@ -250,17 +256,37 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
     {
       md << " Note: " << scene.Note << ".";
     }
-    md << "\n\nMean over views (max_abs: the maximum over views):\n\n"
-       << "| mapper | setting | sample distance (mm) | median ms | RMSE | max abs | PSNR dB | "
-          "SSIM |\n"
-       << "|---|---|---:|---:|---:|---:|---:|---:|\n";
     const auto summaries = Summarise(rows, scene.Name);
+    const bool slicers = std::any_of(
+      summaries.begin(), summaries.end(), [](const Summary& s) { return s.SlicesDrawn > 0.0; });
+    md << "\n\nMean over views (max_abs: the maximum over views"
+       << (slicers ? "; slices drawn: the slicer's planes that cut the volume, mean over views"
+                   : "")
+       << "):\n\n"
+       << "| mapper | setting | sample distance (mm) | median ms | RMSE | max abs | PSNR dB | "
+          "SSIM |"
+       << (slicers ? " slices drawn |" : "") << "\n"
+       << "|---|---|---:|---:|---:|---:|---:|---:|" << (slicers ? "---:|" : "") << "\n";
     for (const auto& s : summaries)
     {
-      md << "| " << s.Mapper << " | " << s.Setting << " | " << General(s.SampleDistance) << " | "
+      md << "| " << s.Mapper << " | " << s.Setting << " | "
+         << (s.SampleDistance > 0.0 ? General(s.SampleDistance) : "—") << " | "
          << Fixed(s.MedianMilliseconds, 1) << " | " << Fixed(s.RMSE, 4) << " | "
          << Fixed(s.MaxAbsError, 3) << " | " << Fixed(s.PSNR, 2) << " | " << Fixed(s.SSIM, 4)
-         << " |\n";
+         << " |";
+      if (slicers)
+      {
+        md << " " << (s.SlicesDrawn > 0.0 ? Fixed(s.SlicesDrawn, 0) : "") << " |";
+      }
+      md << "\n";
+    }
+    for (const auto& n : notApplicable)
+    {
+      if (n.Scene == scene.Name)
+      {
+        md << "| " << n.Mapper << " | " << n.Setting << " | — | n/a (" << n.Why << ") | | | | |"
+           << (slicers ? " |" : "") << "\n";
+      }
     }
     md << "\n";
     WriteSpeedUp(md, summaries);
@@ -323,10 +349,12 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
 void lumen::WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references)
 {
-  // Colours of a common qualitative palette (matplotlib's tab10), in --mappers order.
-  const std::array<std::array<unsigned char, 3>, 6> palette = { { { { 214, 39, 40 } },
+  // Colours of a common qualitative palette (matplotlib's tab10), one per series in --mappers
+  // order (a slicer's +preint and no-opacity-correction rows are series of their own).
+  const std::array<std::array<unsigned char, 3>, 10> palette = { { { { 214, 39, 40 } },
     { { 31, 119, 180 } }, { { 44, 160, 44 } }, { { 255, 127, 14 } }, { { 148, 103, 189 } },
-    { { 140, 86, 75 } } } };
+    { { 140, 86, 75 } }, { { 227, 119, 194 } }, { { 127, 127, 127 } }, { { 188, 189, 34 } },
+    { { 23, 190, 207 } } } };
   ScatterPlot plot;
   plot.Title = scene + ": error against frame time (" + std::to_string(run.Size[0]) + "x" +
     std::to_string(run.Size[1]) + ", " + std::to_string(run.Machine.Cores) + " cores, " +
@@ -335,24 +363,51 @@ void lumen::WritePareto(const std::string& path, const BenchRun& run, const std:
   plot.YLabel = "RMSE against the reference (log)";
   plot.LogX = plot.LogY = true;
   const auto summaries = Summarise(rows, scene);
-  for (size_t m = 0; m < run.Mappers.size(); ++m)
+  // The series of the whole run, so that a series has the same colour in every scene's plot.
+  std::vector<std::string> series;
+  for (const auto& mapper : run.Mappers)
+  {
+    for (const auto& r : rows)
+    {
+      if (r.Mapper == mapper && std::find(series.begin(), series.end(), r.Series) == series.end())
+      {
+        series.push_back(r.Series);
+      }
+    }
+  }
+  bool slices = false, planes = false;
+  for (size_t m = 0; m < series.size(); ++m)
   {
     PlotSeries mean;
-    mean.Name = run.Mappers[m];
+    mean.Name = series[m];
     mean.Color = palette[m % palette.size()];
     for (const auto& s : summaries)
     {
-      if (s.Mapper == run.Mappers[m])
+      if (s.Series != series[m])
       {
-        mean.Points.push_back({ { s.MedianMilliseconds, s.RMSE } });
-        const size_t cut = s.Setting.find_first_of("/*");
-        mean.Labels.push_back(cut == std::string::npos
-            ? s.Setting
-            : std::string(s.Setting[cut] == '/' ? "s/" : "s*") + s.Setting.substr(cut + 1));
+        continue;
       }
+      mean.Points.push_back({ { s.MedianMilliseconds, s.RMSE } });
+      const size_t cut = s.Setting.find_first_of("/*");
+      std::string label = s.Setting;
+      if (s.Setting.rfind("slices=", 0) == 0)
+      {
+        label = s.Setting.substr(7, s.Setting.find('+') - 7); // the count
+        slices = true;
+      }
+      else if (s.Setting.rfind("voxel-planes", 0) == 0)
+      {
+        label = "planes";
+        planes = true;
+      }
+      else if (cut != std::string::npos)
+      {
+        label = std::string(s.Setting[cut] == '/' ? "s/" : "s*") + s.Setting.substr(cut + 1);
+      }
+      mean.Labels.push_back(label);
     }
     PlotSeries views;
-    views.Name = run.Mappers[m] + " views";
+    views.Name = series[m] + " views";
     views.Color = mean.Color;
     views.Connect = false;
     views.Filled = false;
@@ -360,7 +415,7 @@ void lumen::WritePareto(const std::string& path, const BenchRun& run, const std:
     views.InLegend = false;
     for (const auto& r : rows)
     {
-      if (r.Scene == scene && r.Mapper == run.Mappers[m])
+      if (r.Scene == scene && r.Series == series[m])
       {
         views.Points.push_back({ { r.MedianMilliseconds, r.Error.RMSE } });
       }
@@ -385,5 +440,13 @@ void lumen::WritePareto(const std::string& path, const BenchRun& run, const std:
   }
   plot.Notes = { "filled: mean over views", "hollow: one view",
     "s/N: step = smallest spacing / N" };
+  if (slices)
+  {
+    plot.Notes.push_back("N (slicer): N view-aligned slices");
+  }
+  if (planes)
+  {
+    plot.Notes.push_back("planes: one slice per voxel plane");
+  }
   WriteScatterPlot(plot, path);
 }

@@ -13,9 +13,18 @@ namespace lumen
 struct BenchRow
 {
   std::string Scene, View, Mapper, Setting;
-  double SampleDistance = 0.0; // mm
+  /** The plots' series: the mapper's name and BenchSetting::Series ("lumen-slice3d +preint"). */
+  std::string Series;
+  double SampleDistance = 0.0; // mm; 0 when the setting has none (slices=N)
   double MedianMilliseconds = 0.0;
-  ImageMetrics Error; // against the reference of the same scene and view
+  ImageMetrics Error;  // against the reference of the same scene and view
+  int SlicesDrawn = 0; // texture slicers: planes that cut the volume in the last render; else 0
+};
+
+/** A mapper setting that was not run on a scene, and why (results.md shows it as n/a). */
+struct NotApplicableRow
+{
+  std::string Scene, Mapper, Setting, Why;
 };
 
 /** The reference of one scene and view, and how much it changed when the step was halved. */
@@ -75,15 +84,19 @@ struct BenchRun
   std::string LoadAtStart, LoadAtEnd;
 };
 
-/** results.csv: the columns of BenchRow, PSNR "inf" for identical images. */
+/**
+ * results.csv: the columns of BenchRow, PSNR "inf" for identical images; sample_distance_mm and
+ * slices_drawn empty where the row has none.
+ */
 void WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows);
 /** reference.csv: the reference per scene and view with its convergence check. */
 void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>& references);
 /** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
 void WriteResultsMarkdown(const std::string& path, const BenchRun& run,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
-  const std::vector<LabelRow>& labels = {});
-/** pareto-<scene>.png: RMSE against median time, log axes, one colour per mapper. */
+  const std::vector<LabelRow>& labels = {},
+  const std::vector<NotApplicableRow>& notApplicable = {});
+/** pareto-<scene>.png: RMSE against median time, log axes, one colour per series. */
 void WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);
 }

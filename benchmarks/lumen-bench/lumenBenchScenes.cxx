@@ -13,6 +13,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <utility>
 
 const std::vector<lumen::BenchView>& lumen::BenchViews()
 {
@@ -56,9 +57,79 @@ void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
 
 const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
 {
-  static const std::vector<BenchSetting> settings = { { "spacing*4", "sx4", 0.25 },
-    { "spacing*2", "sx2", 0.5 }, { "spacing/1", "s1", 1.0 }, { "spacing/2", "s2", 2.0 },
-    { "spacing/4", "s4", 4.0 } };
+  static const std::vector<BenchSetting> settings = []
+  {
+    const std::pair<const char*, double> steps[] = { { "*4", 0.25 }, { "*2", 0.5 }, { "/1", 1.0 },
+      { "/2", 2.0 }, { "/4", 4.0 } };
+    std::vector<BenchSetting> v;
+    for (const auto& step : steps)
+    {
+      BenchSetting s;
+      s.Label = std::string("spacing") + step.first;
+      s.FileTag = step.second < 1.0 ? "sx" + std::to_string(int(1.0 / step.second + 0.5))
+                                    : "s" + std::to_string(int(step.second + 0.5));
+      s.Divisor = step.second;
+      v.push_back(s);
+    }
+    return v;
+  }();
+  return settings;
+}
+
+const std::vector<int>& lumen::DefaultBenchSliceCounts()
+{
+  static const std::vector<int> counts = { 32, 64, 128, 256, 512, 1024 };
+  return counts;
+}
+
+std::vector<lumen::BenchSetting> lumen::SliceCountSettings(
+  const std::vector<int>& counts, bool preIntegration)
+{
+  std::vector<BenchSetting> settings;
+  for (const bool pre : { false, true })
+  {
+    if (pre && !preIntegration)
+    {
+      break;
+    }
+    for (const int count : counts)
+    {
+      BenchSetting s;
+      s.Label = "slices=" + std::to_string(count) + (pre ? "+preint" : "");
+      s.FileTag = "n" + std::to_string(count) + (pre ? "p" : "");
+      s.Slices = count;
+      s.PreIntegration = pre;
+      s.Series = pre ? " +preint" : "";
+      settings.push_back(s);
+    }
+  }
+  return settings;
+}
+
+std::vector<lumen::BenchSetting> lumen::VoxelPlaneSettings(
+  bool preIntegration, bool opacityCorrectionSwitch)
+{
+  std::vector<BenchSetting> settings(1);
+  settings[0].Label = "voxel-planes";
+  settings[0].FileTag = "planes";
+  if (preIntegration)
+  {
+    BenchSetting s;
+    s.Label = "voxel-planes+preint";
+    s.FileTag = "planes-preint";
+    s.PreIntegration = true;
+    s.Series = " +preint";
+    settings.push_back(s);
+  }
+  if (opacityCorrectionSwitch)
+  {
+    BenchSetting s;
+    s.Label = "voxel-planes+no-opacity-correction";
+    s.FileTag = "planes-nooc";
+    s.OpacityCorrection = false;
+    s.Series = " no opacity correction";
+    settings.push_back(s);
+  }
   return settings;
 }
 

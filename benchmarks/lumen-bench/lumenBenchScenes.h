@@ -29,12 +29,21 @@ const std::vector<BenchView>& BenchViews();
 /** Resets the camera on the renderer's props and applies the view. */
 void ApplyBenchView(const BenchView& view, vtkRenderer* renderer);
 
-/** A mapper setting: the sample distance as a fraction of the smallest voxel spacing. */
+/**
+ * A mapper setting: a sample distance as a fraction of the smallest voxel spacing (ray casters,
+ * lumen-slice3d never), a slice count (lumen-slice3d), or neither (lumen-slice2d: the voxel
+ * planes), each with or without pre-integration and opacity correction.
+ */
 struct BenchSetting
 {
-  std::string Label;   // "spacing/2"
-  std::string FileTag; // "s2", for file names
-  double Divisor;      // sample distance = smallest spacing / Divisor
+  std::string Label;    // "spacing/2", "slices=256+preint", "voxel-planes"
+  std::string FileTag;  // "s2", "n256p", "planes", for file names
+  double Divisor = 0.0; // > 0: sample distance = smallest spacing / Divisor; 0: none set
+  int Slices = 0;       // > 0: RenderSettings::Slices
+  bool PreIntegration = false;
+  bool OpacityCorrection = true;
+  /** Appended to the mapper's name for its series in the plots: "", " +preint", ... */
+  std::string Series;
 };
 
 /**
@@ -42,6 +51,22 @@ struct BenchSetting
  * the coarsest shows what each mapper gives when speed matters most.
  */
 const std::vector<BenchSetting>& BenchSettings();
+
+/** The default of --slices: 32, 64, 128, 256, 512, 1024. */
+const std::vector<int>& DefaultBenchSliceCounts();
+
+/**
+ * For a method with a slice count (lumen-slice3d): "slices=N" for each count, then, when
+ * preIntegration, "slices=N+preint" for each (series " +preint").
+ */
+std::vector<BenchSetting> SliceCountSettings(const std::vector<int>& counts, bool preIntegration);
+
+/**
+ * For a method with neither sample distance nor slice count (lumen-slice2d): "voxel-planes",
+ * then "voxel-planes+preint" when preIntegration, then "voxel-planes+no-opacity-correction"
+ * when opacityCorrectionSwitch (each its own series).
+ */
+std::vector<BenchSetting> VoxelPlaneSettings(bool preIntegration, bool opacityCorrectionSwitch);
 
 /** The reference's sample distance is the smallest spacing over this; its check uses twice it. */
 constexpr double ReferenceDivisor = 16.0;

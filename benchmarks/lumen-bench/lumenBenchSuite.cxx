@@ -9,6 +9,7 @@
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastMapper.h"
 #include "lumenSegmentTable.h"
+#include "lumenSliceMapper.h"
 #include "lumenVolumeScene.h"
 
 #include <vtkImageData.h>
@@ -48,6 +49,27 @@ lumen::RenderSettings Settings(
   return settings;
 }
 
+// A benchmark setting as lumen-render would pass it: a sample distance, a slice count or
+// neither, pre-integration and opacity correction.
+lumen::RenderSettings Settings(const std::string& mapper, const std::array<int, 2>& size,
+  const lumen::BenchSetting& setting, double smallestSpacing)
+{
+  lumen::RenderSettings settings;
+  settings.Mapper = mapper;
+  settings.Size = size;
+  if (setting.Divisor > 0.0)
+  {
+    settings.SampleDistance = smallestSpacing / setting.Divisor;
+  }
+  if (setting.Slices > 0)
+  {
+    settings.Slices = setting.Slices;
+  }
+  settings.PreIntegration = setting.PreIntegration;
+  settings.OpacityCorrection = setting.OpacityCorrection;
+  return settings;
+}
+
 // The reference goes through the registry like every method, then asks the mapper for what no
 // setting expresses: double-precision accumulation and no early ray termination.
 void MakeReference(lumen::VolumeScene& scene)
@@ -68,6 +90,20 @@ lumen::BenchSuite::BenchSuite(const BenchOptions& options)
 {
   const auto& views = BenchViews();
   this->Views.assign(views.begin(), views.begin() + options.Views);
+}
+
+std::vector<lumen::BenchSetting> lumen::BenchSuite::SettingsFor(const std::string& mapper) const
+{
+  const RenderingCapabilities& c = this->Registry.Get(mapper).Capabilities;
+  if (c.Slices)
+  {
+    return SliceCountSettings(this->Options.Slices, c.PreIntegration);
+  }
+  if (!c.SampleDistance)
+  {
+    return VoxelPlaneSettings(c.PreIntegration, c.OpacityCorrectionSwitch);
+  }
+  return BenchSettings();
 }
 
 void lumen::BenchSuite::RunScene(const std::string& name)
@@ -105,10 +141,19 @@ void lumen::BenchSuite::RunScene(const std::string& name)
   {
     const Preset preset = PresetLibrary().Load(scene.PresetName);
     this->RenderReferences(scene, preset);
+    const bool gradientOpacity = !preset.GradientOpacity.empty();
     for (const auto& mapper : this->Options.Mappers)
     {
-      for (const auto& setting : BenchSettings())
+      for (const auto& setting : this->SettingsFor(mapper))
       {
+        if (setting.PreIntegration && gradientOpacity)
+        {
+          // Validate refuses it; the variant scene below measures it.
+          this->NotApplicable.push_back({ name, mapper, setting.Label,
+            "preset " + preset.Name + " has gradient opacity; see " + name +
+              "-no-gradient-opacity" });
+          continue;
+        }
         this->RenderMapper(scene, preset, mapper, setting);
       }
     }
@@ -118,11 +163,65 @@ void lumen::BenchSuite::RunScene(const std::string& name)
     {
       this->RenderLabels(scene, preset);
     }
+    if (gradientOpacity)
+    {
+      this->RunWithoutGradientOpacity(scene, preset);
+    }
   }
   catch (const lumen::Error& e)
   {
     std::cerr << "lumen-bench: " << name << ": " << e.what() << std::endl;
     this->Failed = true;
+  }
+}
+
+void lumen::BenchSuite::RunWithoutGradientOpacity(const BenchScene& scene, const Preset& preset)
+{
+  std::vector<std::string> slicers;
+  for (const auto& mapper : this->Options.Mappers)
+  {
+    if (this->Registry.Get(mapper).Capabilities.PreIntegration)
+    {
+      slicers.push_back(mapper);
+    }
+  }
+  if (slicers.empty())
+  {
+    return;
+  }
+  BenchScene variant = scene;
+  variant.Name = scene.Name + "-no-gradient-opacity";
+  Preset plain = preset;
+  plain.GradientOpacity.clear();
+  plain.Name = preset.Name + " without gradient_opacity";
+  SceneInfo info;
+  info.Name = variant.Name;
+  info.Preset = plain.Name;
+  info.Source = scene.Source;
+  info.Grid = Grid(scene.Volume);
+  info.Note = std::string(scene.Note.empty() ? "" : scene.Note + ". ") + "The scene " + scene.Name +
+    " with its preset's gradient_opacity removed, for the "
+    "pre-integration comparison (pre-integration refuses gradient opacity); its own reference";
+  this->Run.Scenes.push_back(info);
+  std::cout << "== " << variant.Name << " (preset " << plain.Name << ")" << std::endl;
+  this->RenderReferences(variant, plain);
+  // The ray caster is the yardstick on this transfer function too; the VTK mappers are not
+  // repeated.
+  std::vector<std::string> mappers;
+  for (const auto& mapper : this->Options.Mappers)
+  {
+    if (mapper == "lumen-raycast" ||
+      std::find(slicers.begin(), slicers.end(), mapper) != slicers.end())
+    {
+      mappers.push_back(mapper);
+    }
+  }
+  for (const auto& mapper : mappers)
+  {
+    for (const auto& setting : this->SettingsFor(mapper))
+    {
+      this->RenderMapper(variant, plain, mapper, setting);
+    }
   }
 }
 
@@ -248,14 +347,14 @@ void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& pres
 void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& preset,
   const std::string& mapper, const BenchSetting& setting)
 {
-  const double step = SmallestSpacing(scene.Volume) / setting.Divisor;
+  const double spacing = SmallestSpacing(scene.Volume);
   try
   {
     // A scene and window per setting, as lumen-render builds them: nothing a previous mapper
     // cached can help the next one.
     VolumeScene volume(this->Registry);
     volume.SetImage(scene.Volume);
-    volume.Apply(preset, Settings(mapper, this->Options.Size, step));
+    volume.Apply(preset, Settings(mapper, this->Options.Size, setting, spacing));
     BenchWindow window(volume, this->Options.Size);
     for (size_t v = 0; v < this->Views.size(); ++v)
     {
@@ -266,7 +365,18 @@ void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& pres
       row.View = view.Name;
       row.Mapper = mapper;
       row.Setting = setting.Label;
-      row.SampleDistance = step;
+      row.Series = mapper + setting.Series;
+      row.SampleDistance = setting.Divisor > 0.0 ? spacing / setting.Divisor : 0.0;
+      if (const auto* slicer = lumenSliceMapper::SafeDownCast(volume.GetMapper()))
+      {
+        // What the last render (this view) drew: its planes, and in 2D the stack's spacing.
+        row.SlicesDrawn = slicer->GetLastSliceCount();
+        const int axis = slicer->GetLastStackAxis();
+        if (axis >= 0)
+        {
+          row.SampleDistance = scene.Volume->GetSpacing()[axis];
+        }
+      }
       row.MedianMilliseconds = frame.MedianMilliseconds;
       row.Error = CompareImages(frame.Image, this->ReferenceImages.at(view.Name));
       this->Rows.push_back(row);
@@ -275,11 +385,18 @@ void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& pres
         WritePNG(
           frame.Image, this->ImagePath(scene.Name, view.Name, mapper + "-" + setting.FileTag));
       }
-      std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper << " " << setting.Label
-                << " (" << Number(step) << " mm): median " << Number(row.MedianMilliseconds, "%.1f")
-                << " ms, RMSE " << Number(row.Error.RMSE) << ", max "
-                << Number(row.Error.MaxAbsError) << ", SSIM " << Number(row.Error.SSIM, "%.4f")
-                << std::endl;
+      std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper << " " << setting.Label;
+      if (row.SampleDistance > 0.0)
+      {
+        std::cout << " (" << Number(row.SampleDistance) << " mm)";
+      }
+      if (row.SlicesDrawn > 0)
+      {
+        std::cout << " (" << row.SlicesDrawn << " slices drawn)";
+      }
+      std::cout << ": median " << Number(row.MedianMilliseconds, "%.1f") << " ms, RMSE "
+                << Number(row.Error.RMSE) << ", max " << Number(row.Error.MaxAbsError) << ", SSIM "
+                << Number(row.Error.SSIM, "%.4f") << std::endl;
     }
   }
   catch (const lumen::Error& e)
@@ -295,7 +412,8 @@ void lumen::BenchSuite::WriteOutputs() const
   const std::string& out = this->Options.OutputDirectory;
   WriteResultsCSV(out + "/results.csv", this->Rows);
   WriteReferenceCSV(out + "/reference.csv", this->References);
-  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References, this->Labels);
+  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References, this->Labels,
+    this->NotApplicable);
   for (const auto& scene : this->Run.Scenes)
   {
     if (!scene.Skipped)

@@ -20,8 +20,8 @@ class RenderingMethodRegistry;
 
 /**
  * The benchmark's loop: for each scene the reference images of every view, then every mapper
- * at every setting, timed and compared with them. Progress lines go to stdout, failures to
- * stderr; a failed scene or mapper does not stop the others. Needs an X display.
+ * at every setting (SettingsFor), timed and compared with them. Progress lines go to stdout,
+ * failures to stderr; a failed scene or mapper does not stop the others. Needs an X display.
  */
 class BenchSuite
 {
@@ -38,6 +38,8 @@ public:
   std::vector<BenchRow> Rows;
   std::vector<ReferenceRow> References;
   std::vector<LabelRow> Labels;
+  /** Settings a scene's preset rules out (pre-integration with gradient opacity). */
+  std::vector<NotApplicableRow> NotApplicable;
   /** True once a scene or rendering failed (missing data is a skip, not a failure). */
   bool Failed = false;
 
@@ -45,6 +47,14 @@ private:
   void RenderReferences(const BenchScene& scene, const Preset& preset);
   /** The phantom with and without its labels (lumen-raycast at spacing/2), interleaved per view. */
   void RenderLabels(const BenchScene& scene, const Preset& preset);
+  /**
+   * For a preset with gradient opacity, which pre-integration refuses: the scene again as
+   * SCENE-no-gradient-opacity with the preset's gradient opacity removed, its own references,
+   * and the methods with pre-integration (and lumen-raycast when listed) at all their settings.
+   */
+  void RunWithoutGradientOpacity(const BenchScene& scene, const Preset& preset);
+  /** Sample distances, slice counts or voxel planes, by the method's capabilities. */
+  std::vector<BenchSetting> SettingsFor(const std::string& mapper) const;
   void RenderMapper(const BenchScene& scene, const Preset& preset, const std::string& mapper,
     const BenchSetting& setting);
   std::string ImagePath(
