@@ -40,6 +40,7 @@ lumen::Preset ThreePoints()
   p.Name = "three";
   p.Color = { { 0, 0, 0, 0 }, { 100, 1, 0, 0 }, { 200, 1, 1, 1 } };
   p.Opacity = { { 0, 0 }, { 100, 0.5 }, { 200, 1 } };
+  p.GradientOpacity = { { 0, 0.2 }, { 100, 1 } }; // kept by every edit here
   return p;
 }
 
