@@ -33,6 +33,19 @@ struct ScalarHistogram
  */
 ScalarHistogram ComputeScalarHistogram(
   vtkImageData* image, int bins, vtkImageData* labels = nullptr, std::uint16_t label = 0);
+
+/**
+ * The histogram of the gradient magnitudes |∇f| of `image`'s single-component scalars, in value
+ * per mm (the unit of a preset's gradient_opacity values): central differences over the
+ * spacing, one-sided on the outer voxels, 0 along an axis one voxel thick (the direction matrix
+ * is a rotation and leaves the magnitude alone). Low is 0 and High the `quantile` (in (0, 1])
+ * of the finite magnitudes (the smallest magnitude that at least that fraction of them does not
+ * exceed), so that a few sharp edges do not squeeze the axis; magnitudes above High are not
+ * counted. A magnitude next to a NaN or infinite value is not counted. Throws lumen::Error as
+ * ComputeScalarHistogram does, and for a quantile outside (0, 1]. Holds one float a voxel while
+ * it runs.
+ */
+ScalarHistogram ComputeGradientMagnitudeHistogram(vtkImageData* image, int bins, double quantile);
 }
 
 #endif

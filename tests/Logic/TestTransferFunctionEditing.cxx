@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -319,4 +320,60 @@ TEST(ScalarHistogram, BadInputIsAnError)
   rgb->SetDimensions(3, 3, 3);
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   EXPECT_THROW(lumen::ComputeScalarHistogram(rgb, 8), lumen::Error);
+}
+
+TEST(GradientMagnitudeHistogram, CentralAndOneSidedDifferencesOverTheSpacing)
+{
+  // One row of 10 voxels, 0.5 mm apart: values 0 0 0 10 20 30 30 30 30 30. In value per mm,
+  // central differences (f[i+1] - f[i-1]) / 1 mm inside and one-sided (f[1] - f[0]) / 0.5 mm,
+  // (f[9] - f[8]) / 0.5 mm at the ends: 0 0 10 20 20 10 0 0 0 0.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(10, 1, 1);
+  image->SetSpacing(0.5, 3, 7);
+  image->AllocateScalars(VTK_SHORT, 1);
+  const short values[10] = { 0, 0, 0, 10, 20, 30, 30, 30, 30, 30 };
+  std::copy(values, values + 10, static_cast<short*>(image->GetScalarPointer()));
+  // All of them: [0, 20] in 4 bins of 5; 0 x 6, 10 x 2, 20 x 2 (the top, in the last bin).
+  const lumen::ScalarHistogram all = lumen::ComputeGradientMagnitudeHistogram(image, 4, 1.0);
+  EXPECT_EQ(all.Low, 0.0);
+  EXPECT_EQ(all.High, 20.0);
+  EXPECT_EQ(all.Counts, (std::vector<std::size_t>{ 6, 0, 2, 2 }));
+  EXPECT_EQ(all.Total, 10u);
+  // The 0.8 quantile of 0 0 0 0 0 0 10 10 20 20 is the 8th smallest: 10; the 20s are left out.
+  const lumen::ScalarHistogram most = lumen::ComputeGradientMagnitudeHistogram(image, 2, 0.8);
+  EXPECT_EQ(most.High, 10.0);
+  EXPECT_EQ(most.Counts, (std::vector<std::size_t>{ 6, 2 }));
+  EXPECT_EQ(most.Total, 8u);
+}
+
+TEST(GradientMagnitudeHistogram, AxesCombineAndNaNIsLeftOut)
+{
+  // f = 3 x + 4 y (x, y in mm): |grad f| = 5 everywhere, one-sided differences included.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 5, 3);
+  image->SetSpacing(0.5, 2, 1);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* v = static_cast<float*>(image->GetScalarPointer());
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int j = 0; j < 5; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        v[i + 4 * (j + 5 * k)] = static_cast<float>(3 * 0.5 * i + 4 * 2.0 * j);
+      }
+    }
+  }
+  const lumen::ScalarHistogram h = lumen::ComputeGradientMagnitudeHistogram(image, 3, 1.0);
+  EXPECT_NEAR(h.High, 5.0, 1e-5);
+  EXPECT_EQ(h.Counts, (std::vector<std::size_t>{ 0, 0, 60 }));
+  // A NaN at the inner voxel (1, 1, 1) spoils the magnitudes of its 6 neighbours, whose
+  // differences (central, or one-sided on the faces) reach it; its own central differences do
+  // not use it. 54 of 60 are counted.
+  v[1 + 4 * (1 + 5 * 1)] = std::numeric_limits<float>::quiet_NaN();
+  image->Modified();
+  EXPECT_EQ(lumen::ComputeGradientMagnitudeHistogram(image, 3, 1.0).Total, 54u);
+  EXPECT_THROW(lumen::ComputeGradientMagnitudeHistogram(image, 3, 0.0), lumen::Error);
+  EXPECT_THROW(lumen::ComputeGradientMagnitudeHistogram(image, 3, 1.5), lumen::Error);
+  EXPECT_THROW(lumen::ComputeGradientMagnitudeHistogram(nullptr, 3, 1.0), lumen::Error);
 }
