@@ -153,7 +153,7 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   form->addRow(QString(), this->Shade);
   this->Editor = new lumenTransferFunctionEditor(tf);
   this->Editor->setObjectName("SegmentTransferFunctionEditor");
-  this->Editor->setMinimumHeight(170);
+  this->Editor->setMinimumHeight(230);
   form->addRow(this->Editor);
   this->HistogramNote = new QLabel(tf);
   this->HistogramNote->setObjectName("SegmentHistogramNote");
@@ -400,6 +400,25 @@ void lumenSegmentPanel::RefreshHistogram()
   }
   this->Editor->setHistogram(histogram);
   this->HistogramNote->setText(note);
+  // The gradient row: the whole volume's magnitudes (up to their 0.99 quantile), once a volume.
+  if (image != this->GradientImage || (image && image->GetMTime() != this->GradientImageTime))
+  {
+    this->GradientImage = image;
+    this->GradientImageTime = image ? image->GetMTime() : 0;
+    lumen::ScalarHistogram gradient;
+    try
+    {
+      if (image)
+      {
+        gradient = lumen::ComputeGradientMagnitudeHistogram(image, 128, 0.99);
+      }
+    }
+    catch (const lumen::Error&)
+    {
+      // The scalar histogram above reported the same problem.
+    }
+    this->Editor->setGradientHistogram(gradient);
+  }
 }
 
 void lumenSegmentPanel::EditPoints(const lumen::Preset& edited)
@@ -416,6 +435,7 @@ void lumenSegmentPanel::EditPoints(const lumen::Preset& edited)
   }
   s->TransferFunction.Color = edited.Color;
   s->TransferFunction.Opacity = edited.Opacity;
+  s->TransferFunction.GradientOpacity = edited.GradientOpacity;
   this->Model.SetTable(table, "transfer function of " + s->Name);
 }
 

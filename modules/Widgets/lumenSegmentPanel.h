@@ -3,6 +3,8 @@
 
 #include <QWidget>
 
+#include <vtkType.h>
+
 #include <cstdint>
 
 class QAction;
@@ -13,6 +15,7 @@ class QPushButton;
 class QSlider;
 class QTableWidget;
 class lumenTransferFunctionEditor;
+class vtkImageData;
 
 namespace lumen
 {
@@ -32,7 +35,8 @@ struct Preset;
  *   Lower to Upper (lumen::SetOpacityRamp: editing it replaces the opacity points by the ramp),
  *   shading on or off, and its colour and opacity points in a lumenTransferFunctionEditor over
  *   the histogram of the segment's voxels (on the whole volume's value axis; the whole volume's
- *   when the segment has none). An editor gesture (a drag, once released; an add, a removal, a
+ *   when the segment has none) and its gradient-opacity points over the whole volume's gradient
+ *   magnitudes. An editor gesture (a drag, once released; an add, a removal, a
  *   colour) is one undo step; the list's display colour stays as it is.
  * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
  *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
@@ -99,6 +103,8 @@ private:
   lumenTransferFunctionEditor* Editor = nullptr;
   QLabel* HistogramNote = nullptr;
   std::uint16_t HistogramSegment = 0;
+  vtkImageData* GradientImage = nullptr; // whose gradient histogram the editor shows
+  vtkMTimeType GradientImageTime = 0;
   QSlider* Overlay = nullptr;
   QCheckBox* Resample = nullptr;
   QLabel* Status = nullptr;

@@ -16,13 +16,15 @@ namespace
 using lumen::TransferFunctionCurve;
 namespace Editing = lumen::TransferFunctionEditing;
 
-constexpr double Margin = 8.0;     // left and right
-constexpr double TextRow = 18.0;   // the cursor's value at the top
-constexpr double BarHeight = 18.0; // the colour bar
-constexpr double Gap = 6.0;        // between the opacity area and the bar
-constexpr double AxisRow = 16.0;   // the axis labels at the bottom
-constexpr double Handle = 8.0;     // a handle's side in pixels
-constexpr double PickRadius = 6.0; // how near a handle a click must be, in pixels
+constexpr double Margin = 8.0;           // left and right
+constexpr double TextRow = 18.0;         // the cursor's value at the top
+constexpr double BarHeight = 18.0;       // the colour bar
+constexpr double Gap = 6.0;              // between the opacity area and the bar
+constexpr double AxisRow = 16.0;         // the value axis's labels
+constexpr double GradientRow = 44.0;     // the gradient-opacity row
+constexpr double GradientAxisRow = 14.0; // its axis labels at the bottom
+constexpr double Handle = 8.0;           // a handle's side in pixels
+constexpr double PickRadius = 6.0;       // how near a handle a click must be, in pixels
 
 QColor ToQColor(const std::array<double, 3>& c, double alpha = 1.0)
 {
@@ -52,12 +54,12 @@ lumenTransferFunctionEditor::~lumenTransferFunctionEditor() = default;
 
 QSize lumenTransferFunctionEditor::sizeHint() const
 {
-  return { 360, 200 };
+  return { 360, 260 };
 }
 
 QSize lumenTransferFunctionEditor::minimumSizeHint() const
 {
-  return { 200, 140 };
+  return { 200, 200 };
 }
 
 void lumenTransferFunctionEditor::setPreset(const lumen::Preset& preset)
@@ -81,8 +83,22 @@ void lumenTransferFunctionEditor::setHistogram(const lumen::ScalarHistogram& his
   this->update();
 }
 
+void lumenTransferFunctionEditor::setGradientHistogram(const lumen::ScalarHistogram& histogram)
+{
+  this->GradientHistogram = histogram;
+  this->UpdateAxis();
+  this->update();
+}
+
 void lumenTransferFunctionEditor::UpdateAxis()
 {
+  double top = this->GradientHistogram.Total > 0 ? this->GradientHistogram.High : 0.0;
+  for (const lumen::OpacityPoint& p : this->Preset.GradientOpacity)
+  {
+    top = std::max(top, p.Value);
+  }
+  this->GradientHigh = top > 0.0 ? top : 1.0;
+
   double low = HUGE_VAL, high = -HUGE_VAL;
   if (this->Histogram.Total > 0)
   {
@@ -115,7 +131,7 @@ void lumenTransferFunctionEditor::UpdateAxis()
 
 QRectF lumenTransferFunctionEditor::opacityArea() const
 {
-  const double bottom = this->height() - AxisRow - BarHeight - Gap;
+  const double bottom = this->height() - GradientAxisRow - GradientRow - AxisRow - BarHeight - Gap;
   return { Margin, TextRow, std::max(1.0, this->width() - 2 * Margin),
     std::max(1.0, bottom - TextRow) };
 }
@@ -124,6 +140,50 @@ QRectF lumenTransferFunctionEditor::colorBar() const
 {
   const QRectF area = this->opacityArea();
   return { area.left(), area.bottom() + Gap, area.width(), BarHeight };
+}
+
+QRectF lumenTransferFunctionEditor::gradientArea() const
+{
+  const QRectF bar = this->colorBar();
+  return { bar.left(), bar.bottom() + AxisRow, bar.width(), GradientRow };
+}
+
+QRectF lumenTransferFunctionEditor::AreaOf(TransferFunctionCurve curve) const
+{
+  return curve == TransferFunctionCurve::GradientOpacity ? this->gradientArea()
+                                                         : this->opacityArea();
+}
+
+double lumenTransferFunctionEditor::CurveValueOfX(TransferFunctionCurve curve, double x) const
+{
+  if (curve != TransferFunctionCurve::GradientOpacity)
+  {
+    return this->valueOfX(x);
+  }
+  const QRectF area = this->gradientArea();
+  return std::clamp((x - area.left()) / area.width(), 0.0, 1.0) * this->GradientHigh;
+}
+
+double lumenTransferFunctionEditor::CurveAlphaOfY(TransferFunctionCurve curve, double y) const
+{
+  const QRectF area = this->AreaOf(curve);
+  return std::clamp((area.bottom() - y) / area.height(), 0.0, 1.0);
+}
+
+QPointF lumenTransferFunctionEditor::CurvePoint(
+  TransferFunctionCurve curve, double value, double alpha) const
+{
+  const QRectF area = this->AreaOf(curve);
+  const double x = curve == TransferFunctionCurve::GradientOpacity
+    ? area.left() + value / this->GradientHigh * area.width()
+    : this->xOfValue(value);
+  return { x, area.bottom() - alpha * area.height() };
+}
+
+QPointF lumenTransferFunctionEditor::gradientHandle(std::size_t index) const
+{
+  const lumen::OpacityPoint& p = this->Preset.GradientOpacity.at(index);
+  return this->CurvePoint(TransferFunctionCurve::GradientOpacity, p.Value, p.Alpha);
 }
 
 double lumenTransferFunctionEditor::xOfValue(double value) const
@@ -192,7 +252,24 @@ lumenTransferFunctionEditor::Hit lumenTransferFunctionEditor::HitTest(const QPoi
     hit.Index = index ? static_cast<int>(*index) : -1;
     return hit;
   }
-  hit.Index = -2; // outside both
+  const QRectF gradient = this->gradientArea();
+  if (gradient.adjusted(grab.left(), grab.top(), grab.right(), grab.bottom()).contains(position) &&
+    position.y() > bar.bottom() + Gap / 2)
+  {
+    hit.Curve = TransferFunctionCurve::GradientOpacity;
+    if (this->Preset.GradientOpacity.empty())
+    {
+      return hit;
+    }
+    const double perPixel = this->GradientHigh / gradient.width();
+    const auto index = Editing::PickOpacityPoint(this->Preset,
+      TransferFunctionCurve::GradientOpacity, (position.x() - gradient.left()) * perPixel,
+      (gradient.bottom() - position.y()) / gradient.height(), PickRadius * perPixel,
+      PickRadius / gradient.height());
+    hit.Index = index ? static_cast<int>(*index) : -1;
+    return hit;
+  }
+  hit.Index = -2; // outside the three
   return hit;
 }
 
@@ -263,8 +340,9 @@ void lumenTransferFunctionEditor::mouseMoveEvent(QMouseEvent* event)
     }
     else
     {
-      Editing::MoveOpacityPoint(
-        this->Preset, this->SelectedCurve, index, value, this->alphaOfY(pos.y()));
+      Editing::MoveOpacityPoint(this->Preset, this->SelectedCurve, index,
+        this->CurveValueOfX(this->SelectedCurve, pos.x()),
+        this->CurveAlphaOfY(this->SelectedCurve, pos.y()));
     }
     this->Dragged = true;
     this->Edited(false);
@@ -316,13 +394,12 @@ void lumenTransferFunctionEditor::mouseDoubleClickEvent(QMouseEvent* event)
     this->Select(hit);
     return;
   }
-  const double value = this->valueOfX(pos.x());
   Hit added;
   added.Curve = hit.Curve;
   added.Index = static_cast<int>(hit.Curve == TransferFunctionCurve::Color
-      ? Editing::AddColorPoint(this->Preset, value)
-      : Editing::AddOpacityPoint(
-          this->Preset, TransferFunctionCurve::Opacity, value, this->alphaOfY(pos.y())));
+      ? Editing::AddColorPoint(this->Preset, this->valueOfX(pos.x()))
+      : Editing::AddOpacityPoint(this->Preset, hit.Curve, this->CurveValueOfX(hit.Curve, pos.x()),
+          this->CurveAlphaOfY(hit.Curve, pos.y())));
   this->Select(added);
   this->Edited(true);
 }
@@ -350,8 +427,16 @@ void lumenTransferFunctionEditor::UpdateCursorText(const QPointF& position)
   const QRectF area = this->opacityArea();
   const QRectF bar = this->colorBar();
   QString text;
-  if (position.x() >= area.left() && position.x() <= area.right() && position.y() >= area.top() &&
-    position.y() <= bar.bottom())
+  const QRectF gradient = this->gradientArea();
+  if (gradient.contains(position))
+  {
+    text =
+      tr("gradient %1 /mm   opacity %2")
+        .arg(FormatValue(this->CurveValueOfX(TransferFunctionCurve::GradientOpacity, position.x())))
+        .arg(this->CurveAlphaOfY(TransferFunctionCurve::GradientOpacity, position.y()), 0, 'f', 3);
+  }
+  else if (position.x() >= area.left() && position.x() <= area.right() &&
+    position.y() >= area.top() && position.y() <= bar.bottom())
   {
     const double value = this->valueOfX(position.x());
     text = tr("value %1").arg(FormatValue(value));
@@ -383,6 +468,7 @@ void lumenTransferFunctionEditor::paintEvent(QPaintEvent*)
   this->PaintOpacity(painter, area);
   this->PaintColorBar(painter, this->colorBar());
   this->PaintAxis(painter, area);
+  this->PaintGradient(painter, this->gradientArea());
 
   painter.setPen(this->palette().color(QPalette::WindowText));
   QString top = this->CursorText;
@@ -501,4 +587,64 @@ void lumenTransferFunctionEditor::PaintAxis(QPainter& painter, const QRectF& are
   painter.drawText(row, Qt::AlignRight | Qt::AlignVCenter, FormatValue(this->High));
   painter.drawText(
     row, Qt::AlignHCenter | Qt::AlignVCenter, FormatValue(0.5 * (this->Low + this->High)));
+}
+
+void lumenTransferFunctionEditor::PaintGradient(QPainter& painter, const QRectF& area) const
+{
+  painter.fillRect(area, QColor(28, 28, 30));
+  const auto& counts = this->GradientHistogram.Counts;
+  if (this->GradientHistogram.Total > 0 && !counts.empty())
+  {
+    const double top =
+      std::log1p(static_cast<double>(*std::max_element(counts.begin(), counts.end())));
+    const double width = this->GradientHistogram.High / counts.size();
+    for (std::size_t b = 0; b < counts.size(); ++b)
+    {
+      if (!counts[b])
+      {
+        continue;
+      }
+      const double x0 = this->CurvePoint(TransferFunctionCurve::GradientOpacity, b * width, 0).x();
+      const double x1 = std::max(
+        x0 + 1.0, this->CurvePoint(TransferFunctionCurve::GradientOpacity, (b + 1) * width, 0).x());
+      const double h = std::log1p(static_cast<double>(counts[b])) / top * area.height();
+      painter.fillRect(QRectF(x0, area.bottom() - h, x1 - x0, h), QColor(95, 95, 100));
+    }
+  }
+  const auto& points = this->Preset.GradientOpacity;
+  painter.setPen(this->palette().color(QPalette::WindowText));
+  const QRectF labels(area.left(), area.bottom(), area.width(), GradientAxisRow);
+  painter.drawText(labels, Qt::AlignLeft | Qt::AlignVCenter, "0");
+  painter.drawText(labels, Qt::AlignRight | Qt::AlignVCenter, FormatValue(this->GradientHigh));
+  painter.drawText(labels, Qt::AlignHCenter | Qt::AlignVCenter,
+    tr("gradient magnitude (value/mm): opacity factor"));
+  if (points.empty())
+  {
+    painter.setPen(QColor(200, 200, 200));
+    painter.drawText(area, Qt::AlignCenter, tr("no gradient modulation: double-click to add"));
+    return;
+  }
+  QPainterPath line;
+  line.moveTo(area.left(), this->gradientHandle(0).y());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    line.lineTo(this->gradientHandle(i));
+  }
+  line.lineTo(area.right(), this->gradientHandle(points.size() - 1).y());
+  painter.save();
+  painter.setClipRect(area.adjusted(-Handle, -Handle, Handle, Handle));
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setPen(QPen(QColor(240, 240, 240), 1.5));
+  painter.setBrush(Qt::NoBrush);
+  painter.drawPath(line);
+  painter.restore();
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const bool selected = this->SelectedCurve == TransferFunctionCurve::GradientOpacity &&
+      this->Selected == static_cast<int>(i);
+    const QPointF c = this->gradientHandle(i);
+    painter.setPen(QPen(Qt::black, 1));
+    painter.setBrush(selected ? QColor(255, 160, 0) : QColor(235, 235, 235));
+    painter.drawRect(QRectF(c.x() - Handle / 2, c.y() - Handle / 2, Handle, Handle));
+  }
 }

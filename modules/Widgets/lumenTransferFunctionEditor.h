@@ -27,9 +27,13 @@
  *   written in the top row, as cursorText() returns it. A preset whose opacity comes from its
  *   2D transfer function or iso-contour says so there: its points here do not classify.
  *
+ * - The gradient-opacity row at the bottom: the gradient-opacity points over the gradient
+ *   magnitude (value per mm, from 0 to the gradient histogram's top or the last point), over
+ *   the histogram of setGradientHistogram, edited as the opacity points are; removing the last
+ *   one leaves no gradient modulation, and a double-click adds one back.
+ *
  * Signals: changed() after every edit, with each mouse move of a drag (live); editFinished()
- * once per gesture (a drag's release when it moved, an add, a removal, a colour). The
- * gradient-opacity points are kept as they are.
+ * once per gesture (a drag's release when it moved, an add, a removal, a colour).
  */
 class lumenTransferFunctionEditor : public QWidget
 {
@@ -46,8 +50,11 @@ public:
   /** The histogram behind the opacity function (empty counts: none). */
   void setHistogram(const lumen::ScalarHistogram& histogram);
   const lumen::ScalarHistogram& histogram() const { return this->Histogram; }
+  /** The gradient magnitudes' histogram behind the gradient-opacity row (and its axis). */
+  void setGradientHistogram(const lumen::ScalarHistogram& histogram);
+  const lumen::ScalarHistogram& gradientHistogram() const { return this->GradientHistogram; }
 
-  /** The selected point: its curve (Opacity or Color) and index, -1 when none. */
+  /** The selected point: its curve and index, -1 when none. */
   lumen::TransferFunctionCurve selectedCurve() const { return this->SelectedCurve; }
   int selectedPoint() const { return this->Selected; }
 
@@ -57,17 +64,21 @@ public:
   /** The value axis, low and high end. */
   double axisLow() const { return this->Low; }
   double axisHigh() const { return this->High; }
+  /** The gradient row's axis runs from 0 to this (value per mm). */
+  double gradientAxisHigh() const { return this->GradientHigh; }
   /** Widget coordinates of a value and alpha, and back (for the tests and the paint code). */
   double xOfValue(double value) const;
   double valueOfX(double x) const;
   double yOfAlpha(double alpha) const;
   double alphaOfY(double y) const;
-  /** The opacity area and the colour bar, in widget coordinates. */
+  /** The opacity area, the colour bar and the gradient row, in widget coordinates. */
   QRectF opacityArea() const;
   QRectF colorBar() const;
-  /** The centre of an opacity point's handle and of a colour point's handle. */
+  QRectF gradientArea() const;
+  /** The centre of an opacity, colour or gradient-opacity point's handle. */
   QPointF opacityHandle(std::size_t index) const;
   QPointF colorHandle(std::size_t index) const;
+  QPointF gradientHandle(std::size_t index) const;
   /** The top row's text: the value (and alpha) under the cursor, or "". */
   QString cursorText() const { return this->CursorText; }
 
@@ -103,11 +114,19 @@ private:
   void PaintOpacity(QPainter& painter, const QRectF& area) const;
   void PaintColorBar(QPainter& painter, const QRectF& bar) const;
   void PaintAxis(QPainter& painter, const QRectF& area) const;
+  void PaintGradient(QPainter& painter, const QRectF& area) const;
+  /** Pixel <-> (curve value, alpha) in the area of an opacity-like curve. */
+  QRectF AreaOf(lumen::TransferFunctionCurve curve) const;
+  double CurveValueOfX(lumen::TransferFunctionCurve curve, double x) const;
+  double CurveAlphaOfY(lumen::TransferFunctionCurve curve, double y) const;
+  QPointF CurvePoint(lumen::TransferFunctionCurve curve, double value, double alpha) const;
 
   lumen::Preset Preset;
   lumen::ScalarHistogram Histogram;
+  lumen::ScalarHistogram GradientHistogram;
   double Low = 0.0;
   double High = 1.0;
+  double GradientHigh = 1.0;
   lumen::TransferFunctionCurve SelectedCurve = lumen::TransferFunctionCurve::Opacity;
   int Selected = -1;
   bool Dragging = false;

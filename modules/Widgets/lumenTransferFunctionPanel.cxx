@@ -13,6 +13,13 @@
 
 #include <fstream>
 
+namespace
+{
+// The gradient row's axis ends at this quantile of the magnitudes: the few sharpest edges
+// would squeeze the rest into its first pixels.
+constexpr double GradientQuantile = 0.99;
+}
+
 lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
   : QWidget(parent)
 {
@@ -20,7 +27,7 @@ lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
   layout->setContentsMargins(4, 2, 4, 2);
   this->Editor = new lumenTransferFunctionEditor(this);
   this->Editor->setObjectName("VolumeTransferFunctionEditor");
-  this->Editor->setMinimumHeight(150);
+  this->Editor->setMinimumHeight(210);
   layout->addWidget(this->Editor, 1);
   auto* buttons = new QVBoxLayout;
   auto* load = new QPushButton(tr("Load preset…"), this);
@@ -92,12 +99,13 @@ const lumen::Preset& lumenTransferFunctionPanel::preset() const
 
 void lumenTransferFunctionPanel::setImage(vtkImageData* image)
 {
-  lumen::ScalarHistogram histogram;
+  lumen::ScalarHistogram histogram, gradient;
   if (image)
   {
     try
     {
       histogram = lumen::ComputeScalarHistogram(image, 256);
+      gradient = lumen::ComputeGradientMagnitudeHistogram(image, 128, GradientQuantile);
     }
     catch (const lumen::Error& e)
     {
@@ -105,6 +113,7 @@ void lumenTransferFunctionPanel::setImage(vtkImageData* image)
     }
   }
   this->Editor->setHistogram(histogram);
+  this->Editor->setGradientHistogram(gradient);
 }
 
 void lumenTransferFunctionPanel::Apply(const lumen::Preset& preset)

@@ -13,7 +13,8 @@ class vtkImageData;
 
 /**
  * The main window's "Transfer function" dock: a lumenTransferFunctionEditor on the 3D view's
- * preset over the histogram of the volume's scalars (256 bins, lumen::ComputeScalarHistogram),
+ * preset over the histogram of the volume's scalars (256 bins, lumen::ComputeScalarHistogram)
+ * and of its gradient magnitudes up to their 0.99 quantile (128 bins),
  * with Save preset… (lumen::WritePreset; ParsePreset reads it back, lumen-render --preset and
  * the shipped-preset loader take the file) and Load preset… (lumen::ReadPresetFile).
  *

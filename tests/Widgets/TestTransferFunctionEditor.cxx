@@ -289,6 +289,58 @@ TEST(TransferFunctionEditor, DoubleClickOnAColourHandleOpensTheColourDialog)
   EXPECT_NEAR(c.B, 1.0, 1e-4);
 }
 
+TEST(TransferFunctionEditor, GradientRowEditsTheGradientOpacityPoints)
+{
+  EditorFixture f;
+  lumen::ScalarHistogram g;
+  g.High = 400; // value per mm
+  g.Counts = { 500, 20, 3, 1 };
+  g.Total = 524;
+  f.Editor.setGradientHistogram(g);
+  EXPECT_EQ(f.Editor.gradientAxisHigh(), 400.0);
+  Recorder r(f.Editor);
+  const QRectF area = f.Editor.gradientArea();
+  const auto gradientAt = [&area](const QPointF& p)
+  { return (p.x() - area.left()) / area.width() * 400; };
+  const auto alphaAt = [&area](const QPointF& p)
+  { return (area.bottom() - p.y()) / area.height(); };
+  // The point at 100 /mm, alpha 1, dragged left and down.
+  const QPointF from = f.Editor.gradientHandle(1);
+  EXPECT_NEAR(from.x(), area.left() + area.width() / 4, 1e-9);
+  EXPECT_NEAR(from.y(), area.top(), 1e-9);
+  const QPointF to = from + QPointF(-20.3, 15.2);
+  Drag(f.Editor, from, to);
+  lumen::Preset expected = ThreePoints();
+  Editing::MoveOpacityPoint(
+    expected, TransferFunctionCurve::GradientOpacity, 1, gradientAt(to), alphaAt(to));
+  ASSERT_EQ(r.Finished.size(), 1u);
+  EXPECT_EQ(Json(f.Editor.preset()), Json(expected));
+  EXPECT_EQ(f.Editor.selectedCurve(), TransferFunctionCurve::GradientOpacity);
+
+  // A double-click adds a point there; Delete removes down to none (no modulation) and a
+  // double-click adds one back.
+  const QPointF add(area.left() + area.width() * 0.7, area.center().y());
+  DoubleClick(f.Editor, add);
+  Editing::AddOpacityPoint(
+    expected, TransferFunctionCurve::GradientOpacity, gradientAt(add), alphaAt(add));
+  EXPECT_EQ(Json(f.Editor.preset()), Json(expected));
+  ASSERT_EQ(f.Editor.preset().GradientOpacity.size(), 3u);
+  for (int n = 3; n > 0; --n)
+  {
+    Click(f.Editor, f.Editor.gradientHandle(0));
+    Key(f.Editor, Qt::Key_Delete);
+    EXPECT_EQ(f.Editor.preset().GradientOpacity.size(), static_cast<std::size_t>(n - 1));
+  }
+  EXPECT_NO_THROW(lumen::ParsePreset(Json(f.Editor.preset()), "no gradient modulation"));
+  DoubleClick(f.Editor, add);
+  ASSERT_EQ(f.Editor.preset().GradientOpacity.size(), 1u);
+  EXPECT_NEAR(f.Editor.preset().GradientOpacity[0].Value, 280, 1e-9);
+  EXPECT_NEAR(f.Editor.preset().GradientOpacity[0].Alpha, 0.5, 1e-9);
+  // The scalar opacity and colour points were not touched.
+  EXPECT_EQ(f.Editor.preset().Opacity.size(), 3u);
+  EXPECT_EQ(f.Editor.preset().Color.size(), 3u);
+}
+
 TEST(TransferFunctionEditor, ShowsTheValueUnderTheCursor)
 {
   EditorFixture f;
@@ -434,6 +486,13 @@ TEST(SegmentPanel, TransferFunctionEditorWritesIntoTheSegmentTable)
   DoubleClick(editor, QPointF(editor.colorHandle(0).x() + 40, editor.colorBar().center().y()));
   EXPECT_EQ(model.GetTable().Find(2)->TransferFunction.Color.size(), 4u);
   EXPECT_EQ(model.UndoCount(), steps + 2);
+
+  // The gradient row writes the segment's gradient-opacity points.
+  Click(editor, editor.gradientHandle(0), Qt::RightButton);
+  EXPECT_EQ(model.GetTable().Find(2)->TransferFunction.GradientOpacity.size(), 1u);
+  EXPECT_EQ(model.UndoCount(), steps + 3);
+  panel.undoAction()->trigger();
+  EXPECT_EQ(model.GetTable().Find(2)->TransferFunction.GradientOpacity.size(), 2u);
 
   panel.undoAction()->trigger();
   EXPECT_EQ(model.GetTable().Find(2)->TransferFunction.Color.size(), 3u);
