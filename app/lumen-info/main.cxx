@@ -172,6 +172,9 @@ void PrintText(const Json::Value& root, const std::string& path, std::size_t ski
   }
   if (root["selected"].isNull())
   {
+    // With a series selected, the skipped files are among its warnings.
+    for (const auto& f : root["skipped"])
+      std::cout << "skipped: " << f["file"].asString() << ": " << f["reason"].asString() << "\n";
     if (list.size() > 1)
       std::cout << "choose a series with --series UID|INDEX for its geometry\n";
     return;
@@ -207,6 +210,7 @@ int Run(const Arguments& a)
   Json::Value root;
   root["series"] = Json::Value(Json::arrayValue);
   root["selected"] = Json::Value(Json::nullValue);
+  root["skipped"] = Json::Value(Json::arrayValue);
   std::size_t skipped = 0;
   std::error_code ec;
   if (lumen::IsVolumeFileName(a.Path) && !std::filesystem::is_directory(a.Path, ec))
@@ -232,6 +236,13 @@ int Run(const Arguments& a)
   {
     const lumen::DICOMScanResult scan = lumen::ScanDICOM(a.Path);
     skipped = scan.Skipped.size();
+    for (const auto& f : scan.Skipped)
+    {
+      Json::Value j;
+      j["file"] = f.File;
+      j["reason"] = f.Reason;
+      root["skipped"].append(j);
+    }
     for (const auto& s : scan.Series)
       root["series"].append(SeriesJson(s));
     if (!a.Series.empty() || scan.Series.size() == 1 || scan.Series.empty())

@@ -84,10 +84,18 @@ TEST(DICOMCommands, InfoJsonListsAndReportsTheSelectedSeries)
     RunProgram("lumen-info", { dir, "--json", "--series", "1.2.826.0.1.3680043.2.1125.7.2" });
   ASSERT_EQ(byUID.ExitCode, 0) << byUID.Err;
   EXPECT_EQ(Parse(byUID.Out)["selected"].asInt(), 1);
-  // Several series and none chosen: a list, nothing selected.
+  // Several series and none chosen: a list, nothing selected, the skipped files with reasons.
   const ProcessResult list = RunProgram("lumen-info", { dir, "--json" });
   ASSERT_EQ(list.ExitCode, 0) << list.Err;
-  EXPECT_TRUE(Parse(list.Out)["selected"].isNull());
+  const Json::Value listed = Parse(list.Out);
+  EXPECT_TRUE(listed["selected"].isNull());
+  ASSERT_EQ(listed["skipped"].size(), 1u);
+  EXPECT_EQ(listed["skipped"][0]["file"].asString(), dir + "/readme.txt");
+  EXPECT_NE(listed["skipped"][0]["reason"].asString().find("not a DICOM file"), std::string::npos);
+  const ProcessResult text = RunProgram("lumen-info", { dir });
+  ASSERT_EQ(text.ExitCode, 0) << text.Err;
+  EXPECT_NE(text.Out.find("skipped: " + dir + "/readme.txt: not a DICOM file"), std::string::npos)
+    << text.Out;
 }
 
 TEST(DICOMCommands, InfoText)
