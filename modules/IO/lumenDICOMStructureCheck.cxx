@@ -41,10 +41,13 @@ bool KnownVR(const std::uint8_t* p)
     std::begin(vrs), std::end(vrs), [p](const char* vr) { return p[0] == vr[0] && p[1] == vr[1]; });
 }
 
+// The VRs with a 4-byte length (after 2 reserved bytes) in explicit syntaxes, PS3.5 7.1.2; GDCM's
+// VR::VL32 is the same set. SV was missing here until the fuzz target found that GDCM asserts on an
+// SV element written with a 2-byte length.
 bool LongForm(const std::string& vr)
 {
-  static const char* const vrs[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ", "UC", "UN", "UR",
-    "UT", "UV" };
+  static const char* const vrs[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN",
+    "UR", "UT", "UV" };
   return std::any_of(std::begin(vrs), std::end(vrs), [&vr](const char* v) { return vr == v; });
 }
 

@@ -65,7 +65,8 @@ struct Encoder
     }
     this->Out.insert(this->Out.end(), { std::uint8_t(vr[0]), std::uint8_t(vr[1]) });
     const std::string v = vr;
-    if (v == "OB" || v == "OW" || v == "SQ" || v == "UN" || v == "UT")
+    if (v == "OB" || v == "OW" || v == "SQ" || v == "UN" || v == "UT" || v == "SV" || v == "UV" ||
+      v == "OV")
     {
       this->U16(0);
       this->U32(length);
@@ -317,6 +318,37 @@ Bytes Deflate(const Bytes& in)
   out.resize(z.total_out);
   deflateEnd(&z);
   return rc == Z_STREAM_END ? out : Bytes{};
+}
+
+// Found by libFuzzer (docs/dicom.md): these 8 bytes, element (5555,0043) with VR SV and a 2-byte
+// length 0, passed the check (SV was taken for a short-form VR) and GDCM, which reads SV with a
+// 4-byte length, aborted in gdcm::ExplicitDataElement::ReadPreValue.
+TEST(DICOMStructureCheck, VeryLongVRsHaveFourByteLengths)
+{
+  const Bytes found{ 0x55, 0x55, 0x43, 0x00, 'S', 'V', 0x00, 0x00 };
+  EXPECT_TRUE(HasProblem(found, "not a DICOM file"));
+  const std::string dir = lumen::test::FreshDirectory("sv-short");
+  WriteFile(dir + "/found.dcm", found);
+  const lumen::DICOMScanResult scan = lumen::ScanDICOM(dir);
+  EXPECT_TRUE(scan.Series.empty());
+  ASSERT_EQ(scan.Skipped.size(), 1u);
+  EXPECT_NE(scan.Skipped[0].Reason.find("not a DICOM file"), std::string::npos)
+    << scan.Skipped[0].Reason;
+  // After a meta group and a sound element the same header is a truncated one.
+  const Bytes meta = Meta("1.2.840.10008.1.2.1");
+  Encoder cut;
+  cut.Text(0x0008, 0x0060, "CS", "CT");
+  cut.Out.insert(cut.Out.end(), found.begin(), found.end());
+  EXPECT_TRUE(HasProblem(Join(meta, cut.Out), "truncated element (5555,0043) header"));
+  // The same VRs in their long form are sound.
+  for (const char* vr : { "SV", "UV", "OV" })
+  {
+    Encoder e;
+    e.Text(0x0008, 0x0060, "CS", "CT");
+    e.Header(0x5555, 0x0043, vr, 8);
+    e.Out.insert(e.Out.end(), 8, 0x7F);
+    EXPECT_EQ(Check(Join(meta, e.Out)), "") << vr;
+  }
 }
 
 TEST(DICOMStructureCheck, DeflatedDataSetIsInflatedAndWalked)
