@@ -3,6 +3,7 @@ lumen_add_module(Rendering
   SOURCES
     lumenClassifier.cxx
     lumenEmptySpaceMap.cxx
+    lumenImageQuad.cxx
     lumenPreIntegration.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
@@ -18,7 +19,7 @@ lumen_add_module(Rendering
     VTK::glew OpenGL::GL)
 include(LumenShaders)
 lumen_embed_shaders(lumenRendering shaders/lumenSliceVS.glsl shaders/lumenSliceFS.glsl
-  shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl)
+  shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl shaders/lumenImageFS.glsl)
 include(LumenCpu)
 lumen_cpu_flags(lumen_rendering_cpu_flags)
 target_compile_options(lumenRendering PRIVATE ${lumen_rendering_cpu_flags})

@@ -2,6 +2,7 @@
 
 #include "lumenClassifier.h"
 #include "lumenEmptySpaceMap.h"
+#include "lumenImageQuad.h"
 #include "lumenLabelField.h"
 #include "lumenRayIntegrator.h"
 #include "lumenSceneLights.h"
@@ -20,7 +21,6 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkRayCastImageDisplayHelper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSMPTools.h>
@@ -127,10 +127,9 @@ struct lumenRayCastMapper::Internals
   int EmptySpaceMode = -1;
   float EmptySpaceIso = 0.f;
 
-  vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
+  lumen::ImageQuad Display;
   // Per-frame buffers, kept so that a frame of the same size allocates nothing.
   std::vector<unsigned char> Texture;
-  int TextureSize[2] = { 0, 0 }; // the image part of Texture
   std::vector<float> Depth;
   std::vector<float> WindowDepth;
   std::vector<float> Pixels;
@@ -986,60 +985,28 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   rgba.resize(4 * static_cast<size_t>(width) * height);
   this->CastRays(frame, rgba.data());
 
-  // Premultiplied RGBA8 in a power-of-two texture, drawn over the viewport in front of the
-  // geometry (the rays already stopped at it).
-  int memory[2] = { 1, 1 };
-  while (memory[0] < width)
-  {
-    memory[0] *= 2;
-  }
-  while (memory[1] < height)
-  {
-    memory[1] *= 2;
-  }
-  // The padding beyond the image stays zero; the image part is rewritten every frame.
-  const size_t textureSize = 4 * static_cast<size_t>(memory[0]) * memory[1];
-  if (impl.Texture.size() != textureSize || impl.TextureSize[0] != width ||
-    impl.TextureSize[1] != height)
-  {
-    impl.Texture.assign(textureSize, 0);
-    impl.TextureSize[0] = width;
-    impl.TextureSize[1] = height;
-  }
+  // Premultiplied RGBA8, drawn over the viewport in front of the geometry (the rays already
+  // stopped at it), each texel centre where its ray was cast.
+  impl.Texture.resize(4 * static_cast<size_t>(width) * height);
   vtkSMPTools::For(0, height,
     [&](vtkIdType y0, vtkIdType y1)
     {
-      for (vtkIdType y = y0; y < y1; ++y)
+      const size_t from = 4 * static_cast<size_t>(y0) * width;
+      const size_t to = 4 * static_cast<size_t>(y1) * width;
+      for (size_t c = from; c < to; ++c)
       {
-        const float* in = &rgba[4 * static_cast<size_t>(y) * width];
-        unsigned char* out = &impl.Texture[4 * static_cast<size_t>(y) * memory[0]];
         // Rounded to nearest (the values are in [0, 255] after the clamp).
-        for (int c = 0; c < 4 * width; ++c)
-        {
-          out[c] = static_cast<unsigned char>(std::clamp(in[c], 0.f, 1.f) * 255.f + 0.5f);
-        }
+        impl.Texture[c] = static_cast<unsigned char>(std::clamp(rgba[c], 0.f, 1.f) * 255.f + 0.5f);
       }
     });
-  if (!impl.Display)
+  const char* error = impl.Display.Draw(ren, width, height, impl.Texture.data());
+  if (*error)
   {
-    impl.Display =
-      vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
-    if (!impl.Display)
-    {
-      vtkErrorMacro("no OpenGL display helper (is RenderingVolumeOpenGL2 initialised?)");
-      return;
-    }
-    impl.Display->SetPreMultipliedColors(1);
+    vtkErrorMacro(<< error);
   }
-  int inUse[2] = { width, height };
-  int origin[2] = { 0, 0 };
-  impl.Display->RenderTexture(vol, ren, memory, inUse, inUse, origin, 1e-4f, impl.Texture.data());
 }
 
 void lumenRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Impl->Display)
-  {
-    this->Impl->Display->ReleaseGraphicsResources(window);
-  }
+  this->Impl->Display.ReleaseGraphicsResources(window);
 }

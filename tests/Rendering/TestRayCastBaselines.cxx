@@ -101,26 +101,85 @@ void ExpectAgreesWithGPU(const std::string& preset, lumen::RenderSettings settin
 }
 
 // Tolerances per channel, in [0, 1], on llvmpipe, from the measurements
-// (docs/ray-caster-accuracy.md) with margin: mean |diff| < 0.005 (measured 0.0017 to 0.0031), max
-// |diff| ≤ 0.35 (measured 0.055 to 0.24) and fewer than 1 % of the pixels off by more than 0.1 in
-// any channel (measured 0.10 % to 0.59 %). The differences sit on silhouettes and in the noise
+// (docs/ray-caster-accuracy.md) with margin: mean |diff| < 0.003 (measured 0.00023 to 0.0014),
+// max |diff| ≤ 0.2 (measured 0.008 to 0.11) and fewer than 0.2 % of the pixels off by more than
+// 0.1 in any channel (measured 0 to 0.009 %). The differences sit on silhouettes and in the noise
 // texture, where the GPU's 8-bit transfer-function textures and its own sampling of the ray differ
 // most.
 TEST(RayCastAgreement, PhantomCompositeAnteriorMatchesGPU)
 {
-  ExpectAgreesWithGPU("ct-angio", lumen::test::BaselineSettings(""), 0.005, 0.35, 0.01);
+  ExpectAgreesWithGPU("ct-angio", lumen::test::BaselineSettings(""), 0.003, 0.2, 0.002);
 }
 
 TEST(RayCastAgreement, PhantomBoneLateralMatchesGPU)
 {
   auto settings = lumen::test::BaselineSettings("");
   settings.Camera.Azimuth = 90;
-  ExpectAgreesWithGPU("ct-bone", settings, 0.005, 0.35, 0.01);
+  ExpectAgreesWithGPU("ct-bone", settings, 0.003, 0.2, 0.002);
 }
 
 TEST(RayCastAgreement, PhantomSoftTissueMatchesGPU)
 {
-  ExpectAgreesWithGPU("ct-soft-tissue", lumen::test::BaselineSettings(""), 0.005, 0.35, 0.01);
+  ExpectAgreesWithGPU("ct-soft-tissue", lumen::test::BaselineSettings(""), 0.003, 0.2, 0.002);
+}
+
+namespace
+{
+// The intensity-weighted centre, in pixels, of the image's red channel over columns [x0, x1).
+std::array<double, 2> Centroid(vtkImageData* image, int x0, int x1)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double sx = 0, sy = 0, sum = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      const double v = *static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+      sx += v * x;
+      sy += v * y;
+      sum += v;
+    }
+  }
+  return { { sum > 0 ? sx / sum : -1.0, sum > 0 ? sy / sum : -1.0 } };
+}
+}
+
+// Each image pixel shows the ray cast through its centre: two one-voxel lines seen end-on land
+// where vtk-gpu draws them, within 0.05 pixel (measured: 0.017 at most). (VTK's
+// vtkRayCastImageDisplayHelper maps the first and last texel centres onto the viewport's edges,
+// which stretched the image by W/(W − 1) and moved these spots by 0.11 and 0.19 pixel.)
+TEST(RayCastAgreement, ImagePixelsLandWhereTheirRaysWereCast)
+{
+  auto volume = lumen::test::MakeVolume({ 32, 32, 32 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int)
+    { return (i == 10 && j == 20) ? 255.0 : (i == 25 && j == 5 ? 200.0 : 0.0); });
+  auto preset = lumen::PresetLibrary().Load("mip");
+  preset.InterpolationMode = lumen::Interpolation::Nearest;
+  lumen::RenderSettings settings;
+  settings.Size = { { 64, 64 } };
+  settings.Camera.Parallel = true;
+  settings.SampleDistance = 0.25;
+  std::array<std::array<double, 2>, 2> spots[2];
+  int m = 0;
+  for (const char* mapper : { "lumen-raycast", "vtk-gpu" })
+  {
+    settings.Mapper = mapper;
+    lumen::test::EnsureDisplay();
+    auto image =
+      lumen::RenderScene(volume, preset, settings, lumen::BuiltinRenderingMethods()).Image;
+    spots[m][0] = Centroid(image, 0, 32);
+    spots[m][1] = Centroid(image, 32, 64);
+    ++m;
+  }
+  for (int s = 0; s < 2; ++s)
+  {
+    ASSERT_GE(spots[1][s][0], 0.0) << "vtk-gpu shows spot " << s;
+    for (int a = 0; a < 2; ++a)
+    {
+      EXPECT_NEAR(spots[0][s][a], spots[1][s][a], 0.05) << "spot " << s << " axis " << a;
+    }
+  }
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomComposite)

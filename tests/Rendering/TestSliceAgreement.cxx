@@ -57,26 +57,25 @@ void ExpectAgreesWithRayCast(const std::string& mapper, const lumen::Preset& pre
 
 // 3D mode at 0.35 mm (half the smallest spacing) against the ray caster at 0.35 mm: the same
 // integral sampled on planes instead of along rays. Tolerances from the measurements with margin
-// (docs/slice-mapper.md).
+// (docs/slice-mapper.md: mean 0.00006 to 0.00056, max 0.004 to 0.10).
 TEST(SliceAgreement, ThreeDimensionalCompositeMatchesTheRayCaster)
 {
   auto settings = lumen::test::BaselineSettings("");
   settings.SampleDistance = 0.35;
-  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.004, 0.25);
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.0015, 0.15);
 }
 
 TEST(SliceAgreement, ThreeDimensionalProjectionsMatchTheRayCaster)
 {
   auto settings = lumen::test::BaselineSettings("");
   settings.SampleDistance = 0.35;
-  // The maximum of the phantom's noise along a ray depends on where the samples fall: a few
-  // silhouette pixels differ by up to 0.33 (measured), the mean by 0.002.
-  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("mip"), settings, 0.004, 0.4);
-  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::AverageTestPreset(), settings, 0.004, 0.25);
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("mip"), settings, 0.0015, 0.15);
   ExpectAgreesWithRayCast(
-    "lumen-slice3d", lumen::test::AdditiveTestPreset(), settings, 0.004, 0.25);
+    "lumen-slice3d", lumen::test::AverageTestPreset(), settings, 0.0015, 0.15);
+  ExpectAgreesWithRayCast(
+    "lumen-slice3d", lumen::test::AdditiveTestPreset(), settings, 0.0015, 0.15);
   settings.Camera.Elevation = 0;
-  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::MinIPTestPreset(), settings, 0.004, 0.25);
+  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::MinIPTestPreset(), settings, 0.0015, 0.15);
 }
 
 TEST(SliceAgreement, ThreeDimensionalPreClassificationMatchesTheRayCaster)
@@ -84,7 +83,7 @@ TEST(SliceAgreement, ThreeDimensionalPreClassificationMatchesTheRayCaster)
   auto settings = lumen::test::BaselineSettings("");
   settings.SampleDistance = 0.35;
   settings.ClassificationMode = lumen::Classification::Pre;
-  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.004, 0.25);
+  ExpectAgreesWithRayCast("lumen-slice3d", Shipped("ct-angio"), settings, 0.0015, 0.15);
 }
 
 namespace
@@ -256,6 +255,53 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
   ReportMeasured("2D mean |diff|, post-classified", plain);
   ReportMeasured("2D mean |diff|, pre-integrated", integrated);
   EXPECT_LT(integrated, 0.5 * plain);
+}
+
+// Shaded, a pre-integrated slab takes the mean of its front and back gradients: at a ball's
+// surface the slabs begin in the constant background (zero gradient) and would otherwise be lit
+// by the ambient term alone, darker than the reference (found by lumen-bench on the aneurysm).
+TEST(SlicePreIntegration, ShadedSlabsAreLitLikeTheReference)
+{
+  auto volume = lumen::test::MakeVolume({ 64, 64, 64 }, { 0.5, 0.5, 0.5 }, { 0, 0, 0 }, VTK_FLOAT,
+    [](int i, int j, int k)
+    {
+      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
+      // 1000 inside r = 10 mm, 0 outside, over a 1 mm edge.
+      return 1000.0 * std::clamp(10.5 - std::sqrt(x * x + y * y + z * z), 0.0, 1.0);
+    });
+  lumen::Preset preset;
+  preset.Name = "ball-surface";
+  preset.Color = { { 0, 1, 0.8, 0.5 }, { 1000, 0.5, 0.8, 1 } };
+  preset.Opacity = { { 300, 0 }, { 500, 0.9 }, { 700, 0 } };
+  preset.InterpolationMode = lumen::Interpolation::Linear;
+  preset.Shade = true;
+  preset.Ambient = 0.2;
+  preset.Diffuse = 0.7;
+  preset.Specular = 0.3;
+  auto settings = lumen::test::SmallParallel("lumen-raycast", 128);
+  settings.Camera.Azimuth = 20;
+  settings.Camera.Elevation = 30;
+  settings.SampleDistance = 0.02;
+  const auto reference = lumen::test::RenderVolume(volume, preset, settings);
+  settings.SampleDistance.reset();
+  for (const char* mapper : { "lumen-slice3d", "lumen-slice2d" })
+  {
+    settings.Mapper = mapper;
+    settings.Slices.reset();
+    if (settings.Mapper == "lumen-slice3d")
+    {
+      settings.Slices = 24;
+    }
+    settings.PreIntegration = false;
+    const double plain =
+      lumen::test::Difference(lumen::test::RenderVolume(volume, preset, settings), reference).Mean;
+    settings.PreIntegration = true;
+    const double integrated =
+      lumen::test::Difference(lumen::test::RenderVolume(volume, preset, settings), reference).Mean;
+    ReportMeasured(std::string(mapper) + " shaded mean |diff|, post-classified", plain);
+    ReportMeasured(std::string(mapper) + " shaded mean |diff|, pre-integrated", integrated);
+    EXPECT_LT(integrated, 0.5 * plain) << mapper;
+  }
 }
 
 // A volume whose direction matrix turns and mirrors it renders, in both modes, where the ray

@@ -137,10 +137,11 @@ void main()
   // The slab's back: where this fragment's ray meets the next plane away from the eye.
   vec3 back = texCoord + worldToTexture * (ray * (slabSpacing * stretch));
 #ifdef LUMEN_2D
-  float backValue = texture(volumeBack, back.xy).r;
+  vec4 backVoxel = texture(volumeBack, back.xy);
 #else
-  float backValue = texture(volume, back).r;
+  vec4 backVoxel = texture(volume, back);
 #endif
+  float backValue = backVoxel.r;
   // Table positions of the front and back values, at texel centres of the N x N table.
   vec2 at = clamp((vec2(voxel.r, backValue) - tableMinimum) * tableScale / float(tableLast), 0.0,
     1.0);
@@ -159,7 +160,14 @@ void main()
 #endif
 
 #ifdef LUMEN_LATTICE
+#ifdef LUMEN_PREINTEGRATE
+  // A slab is shaded with the mean of the gradients at its front and back: its opacity may come
+  // from its back alone (a surface inside the slab), where the front's gradient is that of the
+  // empty space before it.
+  vec3 g = gradientToWorld * (0.5 * (voxel.gba + backVoxel.gba));
+#else
   vec3 g = gradientToWorld * voxel.gba;
+#endif
 #endif
 #ifdef LUMEN_GRADIENT_OPACITY
   alpha *= GradientFactor(length(g));
