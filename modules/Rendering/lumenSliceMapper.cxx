@@ -29,6 +29,7 @@
 #include <vtkOpenGLVertexArrayObject.h>
 #include <vtkPointData.h>
 #include <vtkRenderer.h>
+#include <vtkSMPTools.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
 #include <vtkVolume.h>
@@ -459,16 +460,20 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (this->PreClassification && impl.PreClassifiedKey != preKey)
   {
     impl.PreClassified.resize(4 * impl.Voxels.size());
-    for (size_t i = 0; i < impl.Voxels.size(); ++i)
-    {
-      float* out = &impl.PreClassified[4 * i];
-      const float a = impl.Tables.Opacity(impl.Voxels[i]);
-      impl.Tables.Color(impl.Voxels[i], out);
-      out[0] *= a;
-      out[1] *= a;
-      out[2] *= a;
-      out[3] = a;
-    }
+    vtkSMPTools::For(0, static_cast<vtkIdType>(impl.Voxels.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          float* out = &impl.PreClassified[4 * static_cast<size_t>(i)];
+          const float a = impl.Tables.Opacity(impl.Voxels[i]);
+          impl.Tables.Color(impl.Voxels[i], out);
+          out[0] *= a;
+          out[1] *= a;
+          out[2] *= a;
+          out[3] = a;
+        }
+      });
     impl.PreClassifiedKey = preKey;
   }
   const float* volumeData = gradient ? impl.Lattice.data() : impl.Voxels.data();
