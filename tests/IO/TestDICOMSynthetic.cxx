@@ -323,6 +323,42 @@ TEST(DICOMSynthetic, EnhancedMultiFrameUsesPerFrameGroups)
   ExpectGeometry(v.Image, { { 1, 2, 3 } }, { { 0.75, 0.5, 1.25 } }, direction);
 }
 
+TEST(DICOMSynthetic, EnhancedMRUsesPerFrameGroups)
+{
+  // Enhanced MR Image Storage: orientation and position per frame, no Pixel Value
+  // Transformation (stored values are the output), unsigned 12-bit, frames shuffled.
+  SyntheticSeries s;
+  s.Directory = FreshDirectory("enhanced-mr");
+  s.MultiFrame = true;
+  s.Modality = "MR";
+  s.ImageType = "ORIGINAL\\PRIMARY\\M\\NONE";
+  s.BitsStored = 12;
+  s.HighBit = 11;
+  s.Signed = false;
+  s.Columns = 6;
+  s.Rows = 9;
+  s.RowSpacing = 0.9;
+  s.ColumnSpacing = 1.1;
+  s.Orientation = Oblique();
+  const auto direction = DirectionOf(s.Orientation);
+  const std::array<double, 3> normal{ { direction[2], direction[5], direction[8] } };
+  s.Positions.clear();
+  for (int k = 0; k < 6; ++k)
+    s.Positions.push_back(Add({ { -40.5, 12.25, 7 } }, normal, 3.3 * k));
+  s.WriteOrder = { 4, 1, 5, 0, 3, 2 };
+  WriteSyntheticSeries(s);
+  const DICOMSeries series = OnlySeries(s.Directory);
+  EXPECT_EQ(series.Modality, "MR");
+  EXPECT_NE(series.SOPClass.find("Enhanced MR"), std::string::npos) << series.SOPClass;
+  EXPECT_EQ(series.NumberOfFiles, 1);
+  EXPECT_EQ(series.Frames.size(), 6u);
+  const DICOMVolume v = LoadDICOMSeries(series);
+  EXPECT_TRUE(v.Warnings.empty());
+  EXPECT_EQ(v.Image->GetScalarType(), VTK_UNSIGNED_SHORT);
+  ExpectSlices(v, s, { 0, 1, 2, 3, 4, 5 });
+  ExpectGeometry(v.Image, { { -40.5, 12.25, 7 } }, { { 1.1, 0.9, 3.3 } }, direction);
+}
+
 TEST(DICOMSynthetic, Monochrome1IsInverted)
 {
   SyntheticSeries s;

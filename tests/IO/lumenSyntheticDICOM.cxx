@@ -131,18 +131,26 @@ void SetCommon(gdcm::DataSet& ds, const SyntheticSeries& s, const std::string& s
 }
 
 // Geometry and rescale of a multi-frame object, only in its functional groups.
+// Enhanced CT: orientation and pixel measures shared, position and rescale (Pixel Value
+// Transformation) per frame. Enhanced MR: pixel measures shared, orientation and position per
+// frame, an MR echo per frame, and a Pixel Value Transformation only when Slopes or Intercepts
+// are given (MR has no rescale by default).
 void SetFunctionalGroups(
   gdcm::DataSet& ds, const SyntheticSeries& s, const std::vector<int>& slices)
 {
+  const bool mr = s.Modality == "MR";
   // Geometry and rescale only in functional groups; GDCM must not write its own.
   gdcm::DataSet measures;
   const double spacing[2] = { s.RowSpacing, s.ColumnSpacing };
   measures.Insert(Text(gdcm::Tag(0x0028, 0x0030), gdcm::VR::DS, Join(spacing, 2)));
   measures.Insert(Text(gdcm::Tag(0x0018, 0x0050), gdcm::VR::DS, "1"));
+  const gdcm::DataElement orientation = Sequence(gdcm::Tag(0x0020, 0x9116),
+    { One(Text(gdcm::Tag(0x0020, 0x0037), gdcm::VR::DS, Join(s.Orientation.data(), 6))) });
   gdcm::DataSet shared;
   shared.Insert(Sequence(gdcm::Tag(0x0028, 0x9110), { measures }));
-  shared.Insert(Sequence(gdcm::Tag(0x0020, 0x9116),
-    { One(Text(gdcm::Tag(0x0020, 0x0037), gdcm::VR::DS, Join(s.Orientation.data(), 6))) }));
+  if (!mr)
+    shared.Insert(orientation);
+  const bool rescale = !mr || !s.Slopes.empty() || !s.Intercepts.empty();
   std::vector<gdcm::DataSet> perFrame;
   for (size_t f = 0; f < slices.size(); ++f)
   {
@@ -150,11 +158,26 @@ void SetFunctionalGroups(
     gdcm::DataSet frame;
     frame.Insert(Sequence(gdcm::Tag(0x0020, 0x9113),
       { One(Text(gdcm::Tag(0x0020, 0x0032), gdcm::VR::DS, Join(s.Positions[k].data(), 3))) }));
-    gdcm::DataSet values;
-    values.Insert(Text(gdcm::Tag(0x0028, 0x1052), gdcm::VR::DS, DS(Intercept(s, k))));
-    values.Insert(Text(gdcm::Tag(0x0028, 0x1053), gdcm::VR::DS, DS(Slope(s, k))));
-    values.Insert(Text(gdcm::Tag(0x0028, 0x1054), gdcm::VR::LO, "HU"));
-    frame.Insert(Sequence(gdcm::Tag(0x0028, 0x9145), { values }));
+    if (mr)
+    {
+      frame.Insert(orientation);
+      gdcm::DataElement echo(gdcm::Tag(0x0018, 0x9082)); // EffectiveEchoTime, the same for all
+      const double echoTime = 12.5;
+      echo.SetVR(gdcm::VR::FD);
+      echo.SetByteValue(reinterpret_cast<const char*>(&echoTime), sizeof echoTime); // LE host
+      frame.Insert(Sequence(gdcm::Tag(0x0018, 0x9114), { One(echo) }));
+      gdcm::DataSet frameType;
+      frameType.Insert(Text(gdcm::Tag(0x0008, 0x9007), gdcm::VR::CS, "ORIGINAL\\PRIMARY\\M\\NONE"));
+      frame.Insert(Sequence(gdcm::Tag(0x0018, 0x9226), { frameType }));
+    }
+    if (rescale)
+    {
+      gdcm::DataSet values;
+      values.Insert(Text(gdcm::Tag(0x0028, 0x1052), gdcm::VR::DS, DS(Intercept(s, k))));
+      values.Insert(Text(gdcm::Tag(0x0028, 0x1053), gdcm::VR::DS, DS(Slope(s, k))));
+      values.Insert(Text(gdcm::Tag(0x0028, 0x1054), gdcm::VR::LO, mr ? "US" : "HU"));
+      frame.Insert(Sequence(gdcm::Tag(0x0028, 0x9145), { values }));
+    }
     gdcm::DataSet content;
     content.Insert(Text(gdcm::Tag(0x0020, 0x9056), gdcm::VR::SH, "1"));
     frame.Insert(Sequence(gdcm::Tag(0x0020, 0x9111), { content }));
@@ -189,7 +212,8 @@ void WriteImage(const SyntheticSeries& s, const std::vector<int>& slices, const 
 
   gdcm::DataSet& ds = writer.GetFile().GetDataSet();
   SetCommon(ds, s, series, study, instance,
-    multi ? "1.2.840.10008.5.1.4.1.1.2.1" : "1.2.840.10008.5.1.4.1.1.2");
+    s.Modality == "MR" ? (multi ? "1.2.840.10008.5.1.4.1.1.4.1" : "1.2.840.10008.5.1.4.1.1.4")
+                       : (multi ? "1.2.840.10008.5.1.4.1.1.2.1" : "1.2.840.10008.5.1.4.1.1.2"));
   if (!multi)
   {
     const int k = slices.front();

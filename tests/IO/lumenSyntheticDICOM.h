@@ -34,8 +34,10 @@ struct SyntheticSeries
   std::string SeriesUID; // empty: generated
   std::string StudyUID;  // empty: generated
   std::string FrameOfReferenceUID = "1.2.826.0.1.3680043.2.1125.1.42";
-  bool EmptyUIDs = false;  // Study, Series and SOP Instance UIDs written empty
-  bool MultiFrame = false; // one enhanced CT file, geometry in per-frame functional groups
+  bool EmptyUIDs = false; // Study, Series and SOP Instance UIDs written empty
+  // One enhanced file, geometry in functional groups: Enhanced CT, or Enhanced MR when
+  // Modality is "MR" (orientation per frame, no rescale unless Slopes or Intercepts are given).
+  bool MultiFrame = false;
   std::string ImageType = "ORIGINAL\\PRIMARY\\AXIAL";
   std::string Modality = "CT";
   int SeriesNumber = 1;
