@@ -388,43 +388,20 @@ void ExpectBaseline(const char* mapper, lumen::BlendMode blend)
 }
 }
 
-TEST(SliceBaseline, TestSlice2DPhantomComposite)
-{
-  ExpectBaseline("lumen-slice2d", lumen::BlendMode::Composite);
-}
-TEST(SliceBaseline, TestSlice2DPhantomMIP)
-{
-  ExpectBaseline("lumen-slice2d", lumen::BlendMode::MaximumIntensity);
-}
-TEST(SliceBaseline, TestSlice2DPhantomMinIP)
-{
-  ExpectBaseline("lumen-slice2d", lumen::BlendMode::MinimumIntensity);
-}
-TEST(SliceBaseline, TestSlice2DPhantomAverage)
-{
-  ExpectBaseline("lumen-slice2d", lumen::BlendMode::AverageIntensity);
-}
-TEST(SliceBaseline, TestSlice2DPhantomAdditive)
-{
-  ExpectBaseline("lumen-slice2d", lumen::BlendMode::Additive);
-}
-TEST(SliceBaseline, TestSlice3DPhantomComposite)
-{
-  ExpectBaseline("lumen-slice3d", lumen::BlendMode::Composite);
-}
-TEST(SliceBaseline, TestSlice3DPhantomMIP)
-{
-  ExpectBaseline("lumen-slice3d", lumen::BlendMode::MaximumIntensity);
-}
-TEST(SliceBaseline, TestSlice3DPhantomMinIP)
-{
-  ExpectBaseline("lumen-slice3d", lumen::BlendMode::MinimumIntensity);
-}
-TEST(SliceBaseline, TestSlice3DPhantomAverage)
-{
-  ExpectBaseline("lumen-slice3d", lumen::BlendMode::AverageIntensity);
-}
-TEST(SliceBaseline, TestSlice3DPhantomAdditive)
-{
-  ExpectBaseline("lumen-slice3d", lumen::BlendMode::Additive);
-}
+// One baseline per mode and blend, named TestSlice<mode>Phantom<blend>.
+#define LUMEN_SLICE_BASELINE(mode, mapper, blendName, blend)                                       \
+  TEST(SliceBaseline, TestSlice##mode##Phantom##blendName)                                         \
+  {                                                                                                \
+    ExpectBaseline(mapper, lumen::BlendMode::blend);                                               \
+  }
+
+LUMEN_SLICE_BASELINE(2D, "lumen-slice2d", Composite, Composite)
+LUMEN_SLICE_BASELINE(2D, "lumen-slice2d", MIP, MaximumIntensity)
+LUMEN_SLICE_BASELINE(2D, "lumen-slice2d", MinIP, MinimumIntensity)
+LUMEN_SLICE_BASELINE(2D, "lumen-slice2d", Average, AverageIntensity)
+LUMEN_SLICE_BASELINE(2D, "lumen-slice2d", Additive, Additive)
+LUMEN_SLICE_BASELINE(3D, "lumen-slice3d", Composite, Composite)
+LUMEN_SLICE_BASELINE(3D, "lumen-slice3d", MIP, MaximumIntensity)
+LUMEN_SLICE_BASELINE(3D, "lumen-slice3d", MinIP, MinimumIntensity)
+LUMEN_SLICE_BASELINE(3D, "lumen-slice3d", Average, AverageIntensity)
+LUMEN_SLICE_BASELINE(3D, "lumen-slice3d", Additive, Additive)

@@ -34,6 +34,19 @@ double Dot(const double* a, const float* b)
 }
 
 // The area of a draw's triangles.
+double Area(const lumen::SliceStack& s, const lumen::SliceDraw& d);
+
+// The area of every draw's triangles.
+double TotalArea(const lumen::SliceStack& s)
+{
+  double area = 0;
+  for (const auto& d : s.Draws)
+  {
+    area += Area(s, d);
+  }
+  return area;
+}
+
 double Area(const lumen::SliceStack& s, const lumen::SliceDraw& d)
 {
   double area = 0;
@@ -143,18 +156,12 @@ TEST(SliceGeometry, BrickedPlanesCoverTheSameArea)
   EXPECT_EQ(one.Slices, 24);
   EXPECT_EQ(many.Slices, 24);
   EXPECT_EQ(one.Polygons, many.Polygons);
-  double areaOne = 0, areaMany = 0;
-  for (const auto& d : one.Draws)
-  {
-    areaOne += Area(one, d);
-  }
   for (const auto& d : many.Draws)
   {
-    areaMany += Area(many, d);
     EXPECT_GE(d.Texture, 0);
     EXPECT_LT(d.Texture, static_cast<int>(bricks.size()));
   }
-  EXPECT_NEAR(areaMany, areaOne, 1e-4 * areaOne);
+  EXPECT_NEAR(TotalArea(many), TotalArea(one), 1e-4 * TotalArea(one));
 }
 
 TEST(SliceGeometry, TheStackFacingTheViewIsChosen)
@@ -199,14 +206,8 @@ TEST(SliceGeometry, TiledPlanesCoverThePlane)
   const auto one = lumen::ObjectAlignedSlices(m, dims, view);
   const auto many = lumen::ObjectAlignedSlices(m, dims, view, tiles);
   ASSERT_EQ(many.Draws.size(), one.Draws.size() * tiles.size());
-  double areaOne = 0, areaMany = 0;
-  for (const auto& d : one.Draws)
-  {
-    areaOne += Area(one, d);
-  }
   for (const auto& d : many.Draws)
   {
-    areaMany += Area(many, d);
     // Back: the next plane away from the eye in the same tile (-1 for the farthest plane).
     if (d.Back >= 0)
     {
@@ -218,5 +219,5 @@ TEST(SliceGeometry, TiledPlanesCoverThePlane)
       EXPECT_EQ(d.Texture % dims[2], 0);
     }
   }
-  EXPECT_NEAR(areaMany, areaOne, 1e-4 * areaOne);
+  EXPECT_NEAR(TotalArea(many), TotalArea(one), 1e-4 * TotalArea(one));
 }
