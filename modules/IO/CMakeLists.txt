@@ -12,6 +12,7 @@ lumen_add_module(IO
     lumenDICOMStructureCheck.cxx
     lumenDICOMTags.cxx
     lumenParallelFor.cxx
+    lumenStderrCapture.cxx
     lumenVolumeFileReader.cxx
     lumenVolumeFileWriter.cxx
     lumenVolumeLoader.cxx

@@ -7,6 +7,7 @@
 #include "lumenError.h"
 #include "lumenParallelFor.h"
 #include "lumenSliceStackResampler.h"
+#include "lumenStderrCapture.h"
 
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkImageData.h>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -476,10 +478,12 @@ struct Loader
 };
 }
 
-lumen::DICOMVolume lumen::LoadDICOMSeries(
-  const DICOMSeries& series, const DICOMLoadOptions& options, const DICOMProgress& progress)
+namespace
 {
-  InitializeDICOMLibrary();
+lumen::DICOMVolume LoadSeries(const DICOMSeries& series, const lumen::DICOMLoadOptions& options,
+  const lumen::DICOMProgress& progress)
+{
+  using namespace lumen;
   if (!series.Loadable)
     throw Error(SeriesName(series) + ": cannot be loaded as a volume: " + series.NotLoadableReason);
   if (series.Frames.empty() || series.Columns <= 0 || series.Rows <= 0)
@@ -544,5 +548,45 @@ lumen::DICOMVolume lumen::LoadDICOMSeries(
       break;
     }
   }
+  return volume;
+}
+}
+
+lumen::DICOMVolume lumen::LoadDICOMSeries(
+  const DICOMSeries& series, const DICOMLoadOptions& options, const DICOMProgress& progress)
+{
+  InitializeDICOMLibrary();
+  // What the decoders inside GDCM print on stderr (on every thread) joins the error or the
+  // warnings as one line, so that a command's output stays one line.
+  StderrCapture capture;
+  DICOMVolume volume;
+  try
+  {
+    volume = LoadSeries(series, options, progress);
+  }
+  catch (const Cancelled&)
+  {
+    const std::string said = OneLine(capture.Finish());
+    if (!said.empty())
+      std::cerr << SeriesName(series) << ": the decoder reported: " << said << "\n";
+    throw;
+  }
+  catch (const Error& e)
+  {
+    const std::string said = OneLine(capture.Finish());
+    if (said.empty())
+      throw;
+    throw Error(std::string(e.what()) + " (the decoder reported: " + said + ")");
+  }
+  catch (...)
+  {
+    const std::string said = OneLine(capture.Finish());
+    if (!said.empty())
+      std::cerr << SeriesName(series) << ": the decoder reported: " << said << "\n";
+    throw;
+  }
+  const std::string said = OneLine(capture.Finish());
+  if (!said.empty())
+    volume.Warnings.push_back(SeriesName(series) + ": the decoder reported: " + said);
   return volume;
 }

@@ -41,6 +41,9 @@ struct DICOMVolume
  * are integral (int16, else int32), float otherwise. The window is the middle slice's
  * WindowCenter/Width, if any.
  *
+ * What GDCM's decoders print to stderr meanwhile (all threads) is captured (lumenStderrCapture.h)
+ * and attached as one line to the error, or to Warnings when the series loads.
+ *
  * Throws lumen::Error naming the file and the problem on a file that cannot be read or decoded,
  * a frame whose size or pixel format differs from the series, or a series that is not loadable;
  * Cancelled when progress asks to stop. Nothing partial is ever returned.

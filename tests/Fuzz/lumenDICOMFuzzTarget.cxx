@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,6 +28,10 @@ void LumenDICOMFuzzOutcomes(long long& volumes, long long& skipped, long long& e
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
+  // The loader's stderr capture off: AddressSanitizer's reports end the process without a
+  // signal, so they must go to stderr directly.
+  static const bool captureOff = setenv("LUMEN_STDERR_CAPTURE", "0", 0) == 0;
+  (void)captureOff;
   namespace fs = std::filesystem;
   const fs::path dir =
     fs::temp_directory_path() / ("lumen-dicom-fuzz-" + std::to_string(::getpid()));

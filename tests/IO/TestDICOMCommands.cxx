@@ -1,5 +1,6 @@
 // lumen-info, lumen-convert and lumen-render --input on DICOM folders (ARCHITECTURE.md contract).
 #include "lumenDICOMTestSupport.h"
+#include "lumenStderrCapture.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeFileReader.h"
 
@@ -8,8 +9,15 @@
 #include <vtkMatrix3x3.h>
 #include <vtk_jsoncpp.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <memory>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
 
 using namespace lumen;
 using namespace lumen::test;
@@ -49,6 +57,33 @@ Json::Value Parse(const std::string& text)
 int Lines(const std::string& text)
 {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// A one-slice series in `syntax` whose codestream (found by `marker`) has 30 bytes overwritten
+// with 0xFF 60 bytes after its start: the file stays structurally whole, and the decoder inside
+// GDCM (OpenJPEG, libjpeg) fails on it and prints its own lines to stderr.
+std::string CorruptCodestream(
+  const std::string& name, const char* syntax, const std::string& marker)
+{
+  SyntheticSeries s;
+  s.Directory = FreshDirectory(name);
+  s.Columns = 40;
+  s.Rows = 33;
+  s.Positions = { { { 0, 0, 0 } } };
+  s.TransferSyntax = syntax;
+  const std::string file = WriteSyntheticSeries(s).front();
+  std::ostringstream contents;
+  contents << std::ifstream(file, std::ios::binary).rdbuf();
+  std::string bytes = contents.str();
+  const std::size_t at = bytes.find(marker);
+  EXPECT_NE(at, std::string::npos) << file;
+  EXPECT_GT(bytes.size(), at + 90) << file;
+  if (at == std::string::npos || bytes.size() <= at + 90)
+    return file;
+  std::fill(bytes.begin() + static_cast<std::ptrdiff_t>(at + 60),
+    bytes.begin() + static_cast<std::ptrdiff_t>(at + 90), '\xff');
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  return file;
 }
 }
 
@@ -176,4 +211,89 @@ TEST(DICOMCommands, RenderTakesADICOMFolder)
   EXPECT_NE(bad.Err.find("holds 2 series"), std::string::npos) << bad.Err;
   const ProcessResult noInput = RunProgram("lumen-render", { "--series", "0", "--out", png });
   EXPECT_EQ(noInput.ExitCode, 2);
+}
+
+TEST(DICOMCommands, DecoderOutputJoinsTheOneLineError)
+{
+  struct Codestream
+  {
+    const char* Name;
+    const char* Syntax;
+    std::string Marker;
+  };
+  const std::vector<Codestream> codestreams = {
+    { "corrupt-j2k", "1.2.840.10008.1.2.4.90", std::string("\xff\x4f\xff\x51", 4) },
+    { "corrupt-jpeg", "1.2.840.10008.1.2.4.70", std::string("\xff\xd8\xff", 3) },
+  };
+  for (const auto& c : codestreams)
+  {
+    const std::string file = CorruptCodestream(c.Name, c.Syntax, c.Marker);
+    const std::string dir = file.substr(0, file.find_last_of('/'));
+    const std::string png = OutputDirectory() + "/dicom/" + c.Name + ".png";
+    const std::vector<std::pair<const char*, std::vector<std::string>>> runs = {
+      { "lumen-info", { dir } },
+      { "lumen-convert", { dir, OutputDirectory() + "/dicom/" + c.Name + ".mha" } },
+      { "lumen-render", { "--input", dir, "--out", png, "--size", "32x32" } },
+    };
+    for (const auto& run : runs)
+    {
+      const ProcessResult r = RunProgram(run.first, run.second);
+      EXPECT_EQ(r.ExitCode, 1) << c.Name << " " << run.first << ": " << r.Err;
+      EXPECT_EQ(r.Signal, 0);
+      EXPECT_EQ(Lines(r.Err), 1) << c.Name << " " << run.first << ": " << r.Err;
+      EXPECT_NE(r.Err.find(file), std::string::npos) << r.Err;
+      EXPECT_NE(r.Err.find("cannot be decoded"), std::string::npos) << r.Err;
+      // The decoder's own text is kept, inside the one line.
+      EXPECT_NE(r.Err.find("(the decoder reported: "), std::string::npos) << r.Err;
+    }
+  }
+}
+
+TEST(DICOMCommands, StderrCaptureSpansThreadsAndIsOneLine)
+{
+  std::string text;
+  {
+    StderrCapture capture;
+    ASSERT_TRUE(capture.Active());
+    StderrCapture nested; // one capture at a time: this one does nothing
+    EXPECT_FALSE(nested.Active());
+    EXPECT_EQ(nested.Finish(), "");
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k)
+      threads.emplace_back(
+        [k]()
+        {
+          const std::string line = "thread " + std::to_string(k) + "\n";
+          EXPECT_EQ(write(2, line.data(), line.size()), static_cast<ssize_t>(line.size()));
+        });
+    for (auto& t : threads)
+      t.join();
+    std::cerr << "  repeated  \n\nrepeated\n";
+    text = capture.Finish();
+    EXPECT_FALSE(capture.Active());
+    EXPECT_EQ(capture.Finish(), "");
+  }
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NE(text.find("thread " + std::to_string(k) + "\n"), std::string::npos) << text;
+  const std::string line = OneLine(text);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_NE(line.find("; repeated"), std::string::npos) << line;
+  EXPECT_EQ(line.find("repeated; repeated"), std::string::npos) << line;
+  EXPECT_EQ(OneLine(std::string(1000, 'x'), 50), std::string(47, 'x') + "...");
+  // stderr is back: a new capture works again.
+  StderrCapture again;
+  EXPECT_TRUE(again.Active());
+}
+
+TEST(DICOMCommands, StderrCaptureKeepsACrashMessage)
+{
+  // A crash (a GDCM assertion aborts) while capturing: the captured text reaches stderr.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+    {
+      StderrCapture capture;
+      std::cerr << "gdcm: assertion failed before the crash\n";
+      std::abort();
+    },
+    "assertion failed before the crash");
 }
