@@ -156,6 +156,18 @@ lumen_add_test_executable(lumenWidgetsTests SOURCES
   LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
   PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 target_include_directories(lumenWidgetsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
+
+# The main window's File > Open DICOM, driven headless (offscreen Qt, its modal dialogs answered
+# by a timer).
+lumen_add_test_executable(lumenMainWindowTests SOURCES
+  app/TestMainWindowDICOM.cxx
+  IO/lumenDICOMTestSupport.cxx
+  ${PROJECT_SOURCE_DIR}/app/lumen/lumenMainWindow.cxx
+  LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
+  PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+set_target_properties(lumenMainWindowTests PROPERTIES AUTOMOC ON)
+target_include_directories(lumenMainWindowTests PRIVATE ${PROJECT_SOURCE_DIR}/app/lumen
+  ${CMAKE_CURRENT_SOURCE_DIR}/Widgets)
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
 
 # The DICOM fuzz target (series assembly and decoding). With LUMEN_ENABLE_FUZZING (clang) it is a
