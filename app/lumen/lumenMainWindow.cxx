@@ -40,6 +40,7 @@
 #include <vtkImageData.h>
 
 #include <atomic>
+#include <iostream>
 #include <new>
 #include <utility>
 
@@ -52,7 +53,8 @@ struct lumenMainWindow::LoadResult
   bool HasWindow = false; // a DICOM series' WindowWidth/WindowCenter
   double WindowCenter = 0.0;
   double WindowWidth = 0.0;
-  lumen::DICOMScanResult Scan; // Open DICOM's scan
+  lumen::DICOMScanResult Scan;       // Open DICOM's scan
+  std::vector<std::string> Warnings; // the DICOM loader's (tilt, spacing, decoder output, ...)
   bool Cancelled = false;
   std::atomic<bool> Cancel{ false };
   std::atomic<int> Permille{ -1 }; // -1: no percentage known
@@ -73,6 +75,7 @@ struct lumenMainWindow::LoadResult
     this->HasWindow = volume.HasWindow && volume.WindowWidth > 0;
     this->WindowCenter = volume.WindowCenter;
     this->WindowWidth = volume.WindowWidth;
+    this->Warnings = volume.Warnings;
   }
 };
 
@@ -528,6 +531,12 @@ void lumenMainWindow::FinishLoad()
     this->ReportError(error, result->ReportInDialog);
     emit this->loadFinished(false, error);
     return;
+  }
+  // The loader's warnings (its stderr capture holds what the decoders printed) go to the
+  // terminal, one line each, as lumen-convert writes them.
+  for (const std::string& warning : result->Warnings)
+  {
+    std::cerr << "lumen: warning: " << warning << "\n";
   }
   if (result->HasWindow)
   {

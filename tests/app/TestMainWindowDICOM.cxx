@@ -7,6 +7,7 @@
 #include "lumenQtTestApplication.h"
 #include "lumenSliceScene.h"
 #include "lumenSliceViewWidget.h"
+#include "lumenStderrCapture.h"
 
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -158,4 +159,23 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
   EXPECT_EQ(answers.Messages.size(), 1);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.windowTitle(), title);
+
+  // A tilted series loads with the loader's warning on the terminal, one line.
+  SyntheticSeries tilted;
+  tilted.Directory = FreshDirectory("mainwindow-tilted");
+  tilted.Positions = { { { 0, 0, 0 } }, { { 0, 0.5, 2 } }, { { 0, 1.0, 4 } } };
+  WriteSyntheticSeries(tilted);
+  answers.Choice = 0;
+  std::string terminal;
+  {
+    lumen::StderrCapture capture;
+    ASSERT_TRUE(capture.Active());
+    window.OpenDICOM(QString::fromStdString(tilted.Directory));
+    const bool ended = RunUntil([&] { return finished == 3; }, answers);
+    terminal = capture.Finish();
+    ASSERT_TRUE(ended) << terminal;
+  }
+  EXPECT_TRUE(lastOk) << lastError.toStdString();
+  EXPECT_NE(window.GetLabelModel().GetImage(), first);
+  EXPECT_NE(terminal.find("lumen: warning: sheared stack"), std::string::npos) << terminal;
 }
