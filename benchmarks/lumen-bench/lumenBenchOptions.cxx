@@ -77,7 +77,12 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
         const auto& known = BenchSceneNames();
         if (std::find(known.begin(), known.end(), scene) == known.end())
         {
-          throw lumen::Error("--scenes: unknown scene '" + scene + "' (phantom, aneurism, aorta)");
+          std::string names;
+          for (const auto& name : known)
+          {
+            names += (names.empty() ? "" : ", ") + name;
+          }
+          throw lumen::Error("--scenes: unknown scene '" + scene + "' (" + names + ")");
         }
       }
     }
@@ -161,12 +166,15 @@ std::string lumen::BenchUsage()
         "\n"
         "Options:\n"
         "  --out DIR             where the results go (created; required)\n"
-        "  --scenes LIST         comma-separated, default phantom,aneurism,aorta:\n"
+        "  --scenes LIST         comma-separated, default phantom,aneurism,aorta,abdomen:\n"
         "                          phantom   lumen::MakePhantom(), preset ct-angio\n"
         "                          aneurism  DATA/aneurism.vti, preset ra-vessels\n"
         "                          aorta     aorta.mha from DATA/vessel-aorta-vmtk.tar.xz\n"
         "                                    (extracted with tar -xJf into DIR/data), preset\n"
         "                                    cta-aorta\n"
+        "                          abdomen   the DICOM series in DATA/ct-abdomen-totalseg.tar.xz\n"
+        "                                    (extracted likewise, loaded with Lumen's DICOM\n"
+        "                                    loader), preset ct-soft-tissue\n"
         "                        a scene whose data is missing is skipped with a message\n"
         "  --mappers LIST        rendering-method registry names, default\n"
         "                        lumen-raycast,vtk-fixed,vtk-gpu; the texture slicers\n"
@@ -190,7 +198,9 @@ std::string lumen::BenchUsage()
         "\n"
         "Settings: each mapper with a sample distance renders at 4, 2, 1, 1/2 (the default\n"
         "of lumen-render) and 1/4 of the volume's smallest voxel spacing, labelled spacing*4,\n"
-        "spacing*2, spacing/1, spacing/2 and spacing/4. Everything else comes from the\n"
+        "spacing*2, spacing/1, spacing/2 and spacing/4; lumen-raycast also at 16 and 8 times\n"
+        "it (spacing*16, spacing*8): its error per step is lower, and the speed-up at equal\n"
+        "or lower error takes its fastest setting of any step. Everything else comes from the\n"
         "preset. A volume with a direction matrix is rendered with the identity instead (same\n"
         "origin and spacing), since vtk-fixed ignores it in VTK 9.1 and the mappers must see\n"
         "the same scene.\n"

@@ -11,7 +11,7 @@ namespace lumen
 struct BenchOptions
 {
   std::string OutputDirectory; // --out, required
-  std::vector<std::string> Scenes{ "phantom", "aneurism", "aorta" };
+  std::vector<std::string> Scenes{ "phantom", "aneurism", "aorta", "abdomen" };
   std::vector<std::string> Mappers{ "lumen-raycast", "vtk-fixed", "vtk-gpu" };
   std::array<int, 2> Size{ { 512, 512 } };
   int Frames = 5;

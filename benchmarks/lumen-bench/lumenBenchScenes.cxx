@@ -1,5 +1,7 @@
 #include "lumenBenchScenes.h"
 
+#include "lumenDICOMScanner.h"
+#include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
 #include "lumenPhantom.h"
 #include "lumenVolumeFileReader.h"
@@ -55,24 +57,35 @@ void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
   }
 }
 
+namespace
+{
+// The settings of the given divisors: spacing*N for divisors below 1, spacing/N otherwise.
+std::vector<lumen::BenchSetting> SpacingSettings(const std::vector<double>& divisors)
+{
+  std::vector<lumen::BenchSetting> v;
+  for (const double divisor : divisors)
+  {
+    lumen::BenchSetting s;
+    const std::string n = std::to_string(int((divisor < 1.0 ? 1.0 / divisor : divisor) + 0.5));
+    s.Label = std::string("spacing") + (divisor < 1.0 ? "*" : "/") + n;
+    s.FileTag = (divisor < 1.0 ? "sx" : "s") + n;
+    s.Divisor = divisor;
+    v.push_back(s);
+  }
+  return v;
+}
+}
+
 const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
 {
-  static const std::vector<BenchSetting> settings = []
-  {
-    const std::pair<const char*, double> steps[] = { { "*4", 0.25 }, { "*2", 0.5 }, { "/1", 1.0 },
-      { "/2", 2.0 }, { "/4", 4.0 } };
-    std::vector<BenchSetting> v;
-    for (const auto& step : steps)
-    {
-      BenchSetting s;
-      s.Label = std::string("spacing") + step.first;
-      s.FileTag = step.second < 1.0 ? "sx" + std::to_string(int(1.0 / step.second + 0.5))
-                                    : "s" + std::to_string(int(step.second + 0.5));
-      s.Divisor = step.second;
-      v.push_back(s);
-    }
-    return v;
-  }();
+  static const std::vector<BenchSetting> settings = SpacingSettings({ 0.25, 0.5, 1.0, 2.0, 4.0 });
+  return settings;
+}
+
+const std::vector<lumen::BenchSetting>& lumen::LumenRaycastBenchSettings()
+{
+  static const std::vector<BenchSetting> settings =
+    SpacingSettings({ 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0 });
   return settings;
 }
 
@@ -141,7 +154,7 @@ double lumen::SmallestSpacing(vtkImageData* image)
 
 const std::vector<std::string>& lumen::BenchSceneNames()
 {
-  static const std::vector<std::string> names = { "phantom", "aneurism", "aorta" };
+  static const std::vector<std::string> names = { "phantom", "aneurism", "aorta", "abdomen" };
   return names;
 }
 
@@ -234,6 +247,30 @@ lumen::BenchScene lumen::LoadBenchScene(
       return scene;
     }
     scene.Volume = ReadVolumeFile(scene.Source);
+  }
+  else if (name == "abdomen")
+  {
+    scene.PresetName = "ct-soft-tissue";
+    const std::string archive = dataDirectory + "/ct-abdomen-totalseg.tar.xz";
+    if (!vtksys::SystemTools::FileExists(archive, true))
+    {
+      scene.Note = archive + " not found";
+      return scene;
+    }
+    const std::string why = Extract(archive, workDirectory);
+    if (!why.empty())
+    {
+      scene.Note = why;
+      return scene;
+    }
+    scene.Source = workDirectory + "/ct-abdomen-totalseg/dicom";
+    if (!vtksys::SystemTools::FileIsDirectory(scene.Source))
+    {
+      scene.Note = archive + " holds no ct-abdomen-totalseg/dicom/";
+      return scene;
+    }
+    const DICOMScanResult scan = ScanDICOM(scene.Source);
+    scene.Volume = LoadDICOMSeries(SelectDICOMSeries(scan, "", scene.Source)).Image;
   }
   else
   {

@@ -52,6 +52,13 @@ struct BenchSetting
  */
 const std::vector<BenchSetting>& BenchSettings();
 
+/**
+ * lumen-raycast's sweep: spacing*16 and spacing*8, then BenchSettings(). Its error per step is
+ * lower than vtk-fixed's, so its coarser steps may match vtk-fixed's error at vtk-fixed's
+ * coarse settings; the speed-up at equal or lower error considers all of them.
+ */
+const std::vector<BenchSetting>& LumenRaycastBenchSettings();
+
 /** The default of --slices: 32, 64, 128, 256, 512, 1024. */
 const std::vector<int>& DefaultBenchSliceCounts();
 
@@ -73,7 +80,7 @@ constexpr double ReferenceDivisor = 16.0;
 
 double SmallestSpacing(vtkImageData* image);
 
-/** The scenes --scenes accepts, in the default order. */
+/** The scenes --scenes accepts, in the default order (phantom, aneurism, aorta, abdomen). */
 const std::vector<std::string>& BenchSceneNames();
 
 struct BenchScene
@@ -88,8 +95,10 @@ struct BenchScene
 };
 
 /**
- * Loads a scene's volume: phantom (lumen::MakePhantom), aneurism (DATA/aneurism.vti) or aorta
- * (DATA/vessel-aorta-vmtk.tar.xz, extracted with tar into workDir). Missing data gives a scene
+ * Loads a scene's volume: phantom (lumen::MakePhantom), aneurism (DATA/aneurism.vti), aorta
+ * (DATA/vessel-aorta-vmtk.tar.xz, extracted with tar into workDir) or abdomen
+ * (DATA/ct-abdomen-totalseg.tar.xz extracted likewise, its dicom/ folder loaded with ScanDICOM,
+ * SelectDICOMSeries and LoadDICOMSeries). Missing data gives a scene
  * without a volume and a note; a file that exists but cannot be read throws lumen::Error.
  * A volume with a non-identity direction matrix is given the identity (see the .cxx for why).
  */

@@ -103,7 +103,7 @@ std::vector<lumen::BenchSetting> lumen::BenchSuite::SettingsFor(const std::strin
   {
     return VoxelPlaneSettings(c.PreIntegration, c.OpacityCorrectionSwitch);
   }
-  return BenchSettings();
+  return mapper == "lumen-raycast" ? LumenRaycastBenchSettings() : BenchSettings();
 }
 
 void lumen::BenchSuite::RunScene(const std::string& name)
