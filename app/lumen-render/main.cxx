@@ -64,7 +64,8 @@ int main(int argc, char* argv[])
     {
       lumen::ReadSegmentTableFile(lumen::SegmentTablePath(settings.Segments));
     }
-    const auto volume = lumen::LoadSceneVolume(settings);
+    std::vector<std::string> warnings;
+    const auto volume = lumen::LoadSceneVolume(settings, &warnings);
     const lumen::SceneLabels labels = lumen::LoadSceneLabels(settings, volume);
     lumen::HeadlessDisplay display;
     const lumen::BatchResult result =
@@ -77,6 +78,11 @@ int main(int argc, char* argv[])
     if (settings.Frames > 0)
     {
       std::cout << "median_frame_ms=" << result.MedianFrameMilliseconds << "\n";
+    }
+    // The loader's warnings, once the render succeeded (an error stays one line).
+    for (const std::string& warning : warnings)
+    {
+      std::cerr << "lumen-render: warning: " << warning << "\n";
     }
     return 0;
   }

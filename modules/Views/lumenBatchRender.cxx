@@ -20,13 +20,19 @@
 #include <algorithm>
 #include <chrono>
 
-vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(const RenderSettings& settings)
+vtkSmartPointer<vtkImageData> lumen::LoadSceneVolume(
+  const RenderSettings& settings, std::vector<std::string>* warnings)
 {
   if (settings.Input.empty())
   {
     return MakePhantom().Image;
   }
-  return LoadVolume(settings.Input, settings.Series).Image;
+  LoadedVolume loaded = LoadVolume(settings.Input, settings.Series);
+  if (warnings)
+  {
+    *warnings = loaded.Warnings;
+  }
+  return loaded.Image;
 }
 
 lumen::SceneLabels lumen::LoadSceneLabels(const RenderSettings& settings, vtkImageData* volume)

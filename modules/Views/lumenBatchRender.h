@@ -15,8 +15,13 @@ class vtkRenderWindow;
 
 namespace lumen
 {
-/** The volume a scene names: the file in settings.Input, or the default phantom. */
-vtkSmartPointer<vtkImageData> LoadSceneVolume(const RenderSettings& settings);
+/**
+ * The volume a scene names: the file in settings.Input, or the default phantom. The loader's
+ * warnings (tilt and uneven spacing resampled, missing or duplicate slices, skipped files,
+ * decoder messages) go to `warnings` when given.
+ */
+vtkSmartPointer<vtkImageData> LoadSceneVolume(
+  const RenderSettings& settings, std::vector<std::string>* warnings = nullptr);
 
 /** A label map on the scene's grid with its segments. */
 struct SceneLabels

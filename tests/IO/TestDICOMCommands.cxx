@@ -205,6 +205,16 @@ TEST(DICOMCommands, RenderTakesADICOMFolder)
   const ProcessResult r = RunProgram(
     "lumen-render", { "--input", dir, "--series", "0", "--out", png, "--size", "64x64" });
   ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  // The folder's text file is reported as skipped; the axial series itself has no warning.
+  EXPECT_NE(r.Err.find("lumen-render: warning: "), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("readme.txt: skipped"), std::string::npos) << r.Err;
+  EXPECT_EQ(r.Err.find("sheared"), std::string::npos) << r.Err;
+  // The tilted series renders resampled, and says so.
+  const ProcessResult tilted = RunProgram(
+    "lumen-render", { "--input", dir, "--series", "1", "--out", png, "--size", "64x64" });
+  ASSERT_EQ(tilted.ExitCode, 0) << tilted.Err;
+  EXPECT_NE(tilted.Err.find("lumen-render: warning: sheared stack"), std::string::npos)
+    << tilted.Err;
   const ProcessResult bad =
     RunProgram("lumen-render", { "--input", dir, "--out", png, "--size", "64x64" });
   EXPECT_EQ(bad.ExitCode, 1);
