@@ -1,10 +1,9 @@
 #include "lumenBenchScenes.h"
 
-#include "lumenDICOMScanner.h"
-#include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
 #include "lumenPhantom.h"
 #include "lumenVolumeFileReader.h"
+#include "lumenVolumeLoader.h"
 
 #include <vtkCamera.h>
 #include <vtkImageData.h>
@@ -186,6 +185,58 @@ std::string Extract(const std::string& archive, const std::string& directory)
   return "";
 }
 
+// The scenes whose data comes from an archive in DATA.
+struct ArchivedScene
+{
+  const char* Name;
+  const char* Archive;
+  const char* Member; // the file or folder the scene loads, inside the archive
+  const char* Preset;
+};
+
+const ArchivedScene* FindArchivedScene(const std::string& name)
+{
+  // The vmtk aorta angiogram; the upper-abdomen CT (DICOM, JPEG 2000) shows its organs and body
+  // wall with ct-soft-tissue (ct-angio leaves little but ribs and spine).
+  static const ArchivedScene scenes[] = {
+    { "aorta", "vessel-aorta-vmtk.tar.xz", "vessel-aorta-vmtk/aorta.mha", "cta-aorta" },
+    { "abdomen", "ct-abdomen-totalseg.tar.xz", "ct-abdomen-totalseg/dicom", "ct-soft-tissue" },
+  };
+  for (const ArchivedScene& s : scenes)
+  {
+    if (name == s.Name)
+    {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+// Extracts DATA/`archive` into `workDirectory` and returns the path of `member` in it, or "" with
+// why not in `note` (the archive missing, tar failing, the member absent).
+std::string ExtractMember(const std::string& dataDirectory, const std::string& archive,
+  const std::string& member, const std::string& workDirectory, std::string& note)
+{
+  const std::string path = dataDirectory + "/" + archive;
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    note = path + " not found";
+    return "";
+  }
+  note = Extract(path, workDirectory);
+  if (!note.empty())
+  {
+    return "";
+  }
+  const std::string extracted = workDirectory + "/" + member;
+  if (!vtksys::SystemTools::FileExists(extracted))
+  {
+    note = path + " holds no " + member;
+    return "";
+  }
+  return extracted;
+}
+
 // vtkFixedPointVolumeRayCastMapper in VTK 9.1 ignores vtkImageData's direction matrix while
 // the other mappers honour it, so they would render different scenes. The benchmark compares
 // mappers, not anatomy: every mapper gets the same axis-aligned grid (same origin and spacing).
@@ -225,52 +276,17 @@ lumen::BenchScene lumen::LoadBenchScene(
     }
     scene.Volume = ReadVolumeFile(scene.Source);
   }
-  else if (name == "aorta")
+  else if (const ArchivedScene* archived = FindArchivedScene(name))
   {
-    scene.PresetName = "cta-aorta";
-    const std::string archive = dataDirectory + "/vessel-aorta-vmtk.tar.xz";
-    if (!vtksys::SystemTools::FileExists(archive, true))
+    scene.PresetName = archived->Preset;
+    scene.Source =
+      ExtractMember(dataDirectory, archived->Archive, archived->Member, workDirectory, scene.Note);
+    if (scene.Source.empty())
     {
-      scene.Note = archive + " not found";
       return scene;
     }
-    const std::string why = Extract(archive, workDirectory);
-    if (!why.empty())
-    {
-      scene.Note = why;
-      return scene;
-    }
-    scene.Source = workDirectory + "/vessel-aorta-vmtk/aorta.mha";
-    if (!vtksys::SystemTools::FileExists(scene.Source, true))
-    {
-      scene.Note = archive + " holds no vessel-aorta-vmtk/aorta.mha";
-      return scene;
-    }
-    scene.Volume = ReadVolumeFile(scene.Source);
-  }
-  else if (name == "abdomen")
-  {
-    scene.PresetName = "ct-soft-tissue";
-    const std::string archive = dataDirectory + "/ct-abdomen-totalseg.tar.xz";
-    if (!vtksys::SystemTools::FileExists(archive, true))
-    {
-      scene.Note = archive + " not found";
-      return scene;
-    }
-    const std::string why = Extract(archive, workDirectory);
-    if (!why.empty())
-    {
-      scene.Note = why;
-      return scene;
-    }
-    scene.Source = workDirectory + "/ct-abdomen-totalseg/dicom";
-    if (!vtksys::SystemTools::FileIsDirectory(scene.Source))
-    {
-      scene.Note = archive + " holds no ct-abdomen-totalseg/dicom/";
-      return scene;
-    }
-    const DICOMScanResult scan = ScanDICOM(scene.Source);
-    scene.Volume = LoadDICOMSeries(SelectDICOMSeries(scan, "", scene.Source)).Image;
+    // A MetaImage file, or a DICOM folder through Lumen's DICOM loader.
+    scene.Volume = LoadVolume(scene.Source).Image;
   }
   else
   {

@@ -737,6 +737,29 @@ std::string lumen::CheckDICOMStructure(const std::uint8_t* data, std::size_t siz
   return walker.Problem;
 }
 
+namespace
+{
+// Opens a file read-only; its size goes to `size`. -1 with `problem` set when it cannot.
+int OpenForReading(const std::string& path, std::size_t& size, std::string& problem)
+{
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+  {
+    problem = "cannot be opened";
+    return -1;
+  }
+  struct stat st;
+  if (::fstat(fd, &st) != 0)
+  {
+    ::close(fd);
+    problem = "cannot be read";
+    return -1;
+  }
+  size = static_cast<std::size_t>(st.st_size);
+  return fd;
+}
+}
+
 std::string lumen::CheckDICOMFileStructure(const std::string& path, const DICOMExpectedImage* image,
   bool* headerSound, DICOMNativePixels* native)
 {
@@ -744,16 +767,11 @@ std::string lumen::CheckDICOMFileStructure(const std::string& path, const DICOME
     *native = DICOMNativePixels();
   if (headerSound)
     *headerSound = false;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  std::size_t size = 0;
+  std::string problem;
+  const int fd = OpenForReading(path, size, problem);
   if (fd < 0)
-    return "cannot be opened";
-  struct stat st;
-  if (::fstat(fd, &st) != 0)
-  {
-    ::close(fd);
-    return "cannot be read";
-  }
-  const std::size_t size = static_cast<std::size_t>(st.st_size);
+    return problem;
   if (size == 0)
   {
     ::close(fd);
@@ -763,7 +781,7 @@ std::string lumen::CheckDICOMFileStructure(const std::string& path, const DICOME
   ::close(fd);
   if (map == MAP_FAILED)
     return "cannot be read (mmap failed)";
-  const std::string problem =
+  problem =
     CheckDICOMStructure(static_cast<const std::uint8_t*>(map), size, image, headerSound, native);
   ::munmap(map, size);
   return problem;
@@ -774,16 +792,11 @@ std::string lumen::CheckDICOMHeaderStructure(const std::string& path, bool& head
   headerSound = false;
   constexpr std::size_t prefixSize = 64 * 1024;
   thread_local std::vector<std::uint8_t> prefix;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  std::size_t size = 0;
+  std::string opening;
+  const int fd = OpenForReading(path, size, opening);
   if (fd < 0)
-    return "cannot be opened";
-  struct stat st;
-  if (::fstat(fd, &st) != 0)
-  {
-    ::close(fd);
-    return "cannot be read";
-  }
-  const std::size_t size = static_cast<std::size_t>(st.st_size);
+    return opening;
   prefix.resize(std::min(size, prefixSize));
   std::size_t done = 0;
   while (done < prefix.size())

@@ -51,16 +51,7 @@ void lumen::test::Pixel(vtkImageData* image, int i, int j, double rgb[3])
 lumen::test::RGBDifference lumen::test::Difference(vtkImageData* a, vtkImageData* b)
 {
   RGBDifference d;
-  const auto* pa = static_cast<const unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
-  const vtkIdType n = 3 * a->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double e = std::abs(pa[i] - pb[i]) / 255.0;
-    d.Mean += e;
-    d.Max = std::max(d.Max, e);
-  }
-  d.Mean /= static_cast<double>(n);
+  d.Mean = MeanAbsoluteDifference(a, b, &d.Max);
   return d;
 }
 
