@@ -1,7 +1,6 @@
 #include "lumenSliceMapper.h"
 
 #include "lumenClassifier.h"
-#include "lumenOpacityCorrection.h"
 #include "lumenPreIntegration.h"
 #include "lumenSceneLights.h"
 #include "lumenSliceGeometry.h"
@@ -170,9 +169,11 @@ struct lumenSliceMapper::Internals
   void TableTexels(int mode, double ratio, std::vector<float>& texels)
   {
     const double span = this->Range[1] - this->Range[0];
-    const int entries = std::max(
-      static_cast<int>(std::lround(this->Tables.Position(static_cast<float>(this->Range[1])))) + 1,
-      2);
+    const int entries = std::max(this->Tables.GetTableSize(), 2);
+    if (mode == 1)
+    {
+      this->Tables.CorrectFor(ratio);
+    }
     this->TableEntries = entries;
     texels.assign(4 * static_cast<size_t>(entries), 0.f);
     for (int i = 0; i < entries; ++i)
@@ -181,11 +182,8 @@ struct lumenSliceMapper::Internals
         static_cast<float>(this->Range[0] + (span > 0.0 ? span * i / (entries - 1) : 0.0));
       float* texel = &texels[4 * static_cast<size_t>(i)];
       this->Tables.Color(value, texel);
-      const float alpha = this->Tables.Opacity(value);
       // 0: uncorrected (projections, or correction off); 1: corrected for the slab.
-      texel[3] = mode == 1
-        ? static_cast<float>(lumen::CorrectOpacity(static_cast<double>(alpha), ratio))
-        : alpha;
+      texel[3] = mode == 1 ? this->Tables.CorrectedOpacity(value) : this->Tables.Opacity(value);
     }
   }
 };
