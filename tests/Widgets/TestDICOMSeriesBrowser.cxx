@@ -3,6 +3,7 @@
 // look at.
 #include "lumenDICOMScanner.h"
 #include "lumenDICOMSeriesBrowser.h"
+#include "lumenQtTestApplication.h"
 #include "lumenSyntheticDICOM.h"
 #include "lumenTestSupport.h"
 
@@ -29,11 +30,7 @@ std::string Folder()
 
 QApplication& App()
 {
-  static int argc = 1;
-  static char name[] = "TestDICOMSeriesBrowser";
-  static char* argv[] = { name, nullptr };
-  static QApplication app(argc, argv);
-  return app;
+  return lumen::test::QtApplication();
 }
 }
 

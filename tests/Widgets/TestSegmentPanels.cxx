@@ -6,6 +6,7 @@
 #include "lumenLabelMap.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
+#include "lumenQtTestApplication.h"
 #include "lumenSegmentPanel.h"
 #include "lumenSegmentationTool.h"
 #include "lumenSegmentationToolPanel.h"
@@ -43,13 +44,7 @@ using lumen::test::Values;
 
 QApplication& App()
 {
-  static int argc = 1;
-  static char name[] = "TestSegmentPanels";
-  static char* argv[] = { name, nullptr };
-  static QApplication* app = qobject_cast<QApplication*>(QCoreApplication::instance())
-    ? qobject_cast<QApplication*>(QCoreApplication::instance())
-    : new QApplication(argc, argv);
-  return *app;
+  return lumen::test::QtApplication();
 }
 
 const std::array<int, 3> Dims{ { 40, 36, 30 } };
