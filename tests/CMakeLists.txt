@@ -79,7 +79,8 @@ lumen_add_test_executable(lumenSliceTests SOURCES
   Rendering/TestSliceGeometry.cxx
   Rendering/TestSliceMapper.cxx
   Rendering/TestSliceAgreement.cxx
-  LINK lumen::Rendering
+  Rendering/TestSliceLabels.cxx
+  LINK lumen::Rendering lumen::LabelMap
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
 # Label maps: the segment table and label files (no display), and rendering with segments

@@ -213,4 +213,9 @@ void lumen::RenderingMethodRegistry::ValidateLabels(
     throw lumen::Error("label maps need a 1D transfer function for the volume; preset " +
       effective.Name + " has a 2D or iso-contour one");
   }
+  if (settings.PreIntegration)
+  {
+    throw lumen::Error("label maps do not combine with --pre-integration (one slab table per "
+                       "segment is not implemented)");
+  }
 }

@@ -91,7 +91,8 @@ public:
   /**
    * Throws lumen::Error when the method cannot render these labels with this preset: labels at
    * all, the label map's type (uint16 needs WideLabels), the blend, pre-classification, cubic
-   * interpolation, 2D or iso-contour transfer functions. `wide`: the map is uint16.
+   * interpolation, 2D or iso-contour transfer functions, pre-integration. `wide`: the map is
+   * uint16.
    */
   static void ValidateLabels(const RenderingMethod& method, const Preset& effective,
     const RenderSettings& settings, bool wide);

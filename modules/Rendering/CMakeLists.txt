@@ -8,7 +8,9 @@ lumen_add_module(Rendering
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
     lumenSceneLights.cxx
+    lumenSegmentClasses.cxx
     lumenSliceGeometry.cxx
+    lumenSliceLabels.cxx
     lumenSliceMapper.cxx
     lumenSliceTextures.cxx
     lumenVolumeGrid.cxx
@@ -19,7 +21,8 @@ lumen_add_module(Rendering
     VTK::glew OpenGL::GL)
 include(LumenShaders)
 lumen_embed_shaders(lumenRendering shaders/lumenSliceVS.glsl shaders/lumenSliceFS.glsl
-  shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl shaders/lumenImageFS.glsl)
+  shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl shaders/lumenSliceLabelClassify.glsl
+  shaders/lumenImageFS.glsl)
 include(LumenCpu)
 lumen_cpu_flags(lumen_rendering_cpu_flags)
 target_compile_options(lumenRendering PRIVATE ${lumen_rendering_cpu_flags})

@@ -3,6 +3,8 @@
 
 #include "lumenClassifier.h"
 
+#include <vtkType.h>
+
 #include <cstdint>
 #include <vector>
 

@@ -6,7 +6,7 @@
 #include "lumenLabelField.h"
 #include "lumenRayIntegrator.h"
 #include "lumenSceneLights.h"
-#include "lumenSegmentTable.h"
+#include "lumenSegmentClasses.h"
 #include "lumenVolumePropertyBuilder.h"
 
 #include <vtkCamera.h>
@@ -101,28 +101,14 @@ struct lumenRayCastMapper::Internals
   vtkMTimeType GradientTime = 0;
   int GradientMode = -1;
 
-  // Labels: the map as uint16 voxels, the segments' tables and the field the integrator reads.
-  vtkSmartPointer<vtkImageData> LabelMap;
-  lumen::SegmentTable Segments;
-  unsigned long SegmentsVersion = 0; // bumped by SetSegments
-  std::vector<std::uint16_t> LabelVoxels;
-  vtkImageData* LabelSource = nullptr;
-  vtkMTimeType LabelTime = 0;
-  std::vector<lumen::Classifier> SegmentTables;
-  unsigned long SegmentTablesVersion = 0;
-  vtkMTimeType SegmentTablesRangeTime = 0;
-  std::vector<lumen::LabelClass> Classes;
-  std::vector<std::uint32_t> ClassOf;
-  lumen::LabelField Field;
-  // Changes whenever the labels or their classes do (the empty-space flags follow it).
-  unsigned long LabelState = 0;
+  // Labels: the map, its segments and the field the integrator reads (shared with the slicer).
+  lumen::SegmentClasses Labels;
 
   lumen::EmptySpaceMap EmptySpace;
   vtkMTimeType EmptySpaceDataTime = 0;
   const std::uint16_t* EmptySpaceLabels = nullptr; // the labels BuildLabels saw
   unsigned long EmptySpaceLabelVoxelsState = 0;
   unsigned long EmptySpaceLabelState = 0;
-  unsigned long LabelVoxelsState = 0;
   vtkMTimeType EmptySpaceClassTime = 0;
   int EmptySpaceMode = -1;
   float EmptySpaceIso = 0.f;
@@ -161,28 +147,26 @@ void lumenRayCastMapper::SetIsoContourOpacity(
 
 void lumenRayCastMapper::SetLabelMap(vtkImageData* labels)
 {
-  if (this->Impl->LabelMap != labels)
+  if (this->Impl->Labels.SetLabelMap(labels))
   {
-    this->Impl->LabelMap = labels;
     this->Modified();
   }
 }
 
 vtkImageData* lumenRayCastMapper::GetLabelMap()
 {
-  return this->Impl->LabelMap;
+  return this->Impl->Labels.GetLabelMap();
 }
 
 void lumenRayCastMapper::SetSegments(const lumen::SegmentTable& table)
 {
-  this->Impl->Segments = table;
-  ++this->Impl->SegmentsVersion;
+  this->Impl->Labels.SetSegments(table);
   this->Modified();
 }
 
 const lumen::SegmentTable& lumenRayCastMapper::GetSegments() const
 {
-  return this->Impl->Segments;
+  return this->Impl->Labels.GetSegments();
 }
 
 void lumenRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
@@ -204,8 +188,8 @@ void lumenRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackToFront: " << this->BackToFront << "\n";
   os << indent << "DoublePrecision: " << this->DoublePrecision << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
-  os << indent << "LabelMap: " << this->Impl->LabelMap.Get() << " ("
-     << this->Impl->Segments.Segments.size() << " segments)\n";
+  os << indent << "LabelMap: " << this->Impl->Labels.GetLabelMap() << " ("
+     << this->Impl->Labels.GetSegments().Segments.size() << " segments)\n";
   os << indent << "NearestLabels: " << this->NearestLabels << "\n";
   const auto& iso = this->Impl->IsoContour;
   os << indent << "IsoContourOpacity: ";
@@ -538,13 +522,13 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   const bool skippable = blend == lumen::BlendMode::Composite ||
     blend == lumen::BlendMode::Additive || blend == lumen::BlendMode::IsoSurface;
   setup.Labels = nullptr;
-  if (impl.LabelMap)
+  if (impl.Labels.GetLabelMap())
   {
     if (!this->PrepareLabels(input, property, sampleDistance))
     {
       return false;
     }
-    setup.Labels = &impl.Field;
+    setup.Labels = &impl.Labels.GetField();
   }
   if (this->EmptySpaceSkipping && skippable && !impl.IsoContour)
   {
@@ -556,14 +540,15 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
       impl.EmptySpaceMode = -1;
       impl.EmptySpaceLabels = nullptr;
     }
-    const unsigned long labelState = setup.Labels ? impl.LabelState : 0;
+    const unsigned long labelState = setup.Labels ? impl.Labels.GetVersion() : 0;
+    const std::uint16_t* labelVoxels = impl.Labels.GetVoxels().data();
     if (setup.Labels &&
-      (impl.EmptySpaceLabels != impl.LabelVoxels.data() ||
-        impl.EmptySpaceLabelVoxelsState != impl.LabelVoxelsState))
+      (impl.EmptySpaceLabels != labelVoxels ||
+        impl.EmptySpaceLabelVoxelsState != impl.Labels.GetVoxelsVersion()))
     {
-      impl.EmptySpace.BuildLabels(impl.Grid, impl.LabelVoxels.data());
-      impl.EmptySpaceLabels = impl.LabelVoxels.data();
-      impl.EmptySpaceLabelVoxelsState = impl.LabelVoxelsState;
+      impl.EmptySpace.BuildLabels(impl.Grid, labelVoxels);
+      impl.EmptySpaceLabels = labelVoxels;
+      impl.EmptySpaceLabelVoxelsState = impl.Labels.GetVoxelsVersion();
       impl.EmptySpaceMode = -1;
     }
     if (impl.EmptySpaceLabelState != labelState)
@@ -584,7 +569,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
       }
       else if (setup.Labels)
       {
-        impl.EmptySpace.ClassifyLabelled(impl.Field);
+        impl.EmptySpace.ClassifyLabelled(impl.Labels.GetField());
       }
       else
       {
@@ -728,24 +713,10 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   return true;
 }
 
-namespace
-{
-template <typename T>
-void WidenLabels(const T* in, vtkIdType count, std::vector<std::uint16_t>& out)
-{
-  out.resize(static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    out[i] = static_cast<std::uint16_t>(in[i]);
-  }
-}
-}
-
 bool lumenRayCastMapper::PrepareLabels(
   vtkImageData* input, vtkVolumeProperty* property, double sampleDistance)
 {
   Internals& impl = *this->Impl;
-  vtkImageData* map = impl.LabelMap;
   if (this->BlendMode != COMPOSITE_BLEND && this->BlendMode != ADDITIVE_BLEND)
   {
     vtkErrorMacro("labels need the composite or additive blend");
@@ -762,96 +733,16 @@ bool lumenRayCastMapper::PrepareLabels(
                   "opacity)");
     return false;
   }
-  vtkDataArray* scalars = map->GetPointData()->GetScalars();
-  const int type = scalars ? scalars->GetDataType() : VTK_VOID;
-  if (!scalars || scalars->GetNumberOfComponents() != 1 ||
-    (type != VTK_UNSIGNED_CHAR && type != VTK_UNSIGNED_SHORT))
-  {
-    vtkErrorMacro("the label map must have one-component uint8 or uint16 scalars");
-    return false;
-  }
-  int dims[3], labelDims[3];
+  int dims[3];
   input->GetDimensions(dims);
-  map->GetDimensions(labelDims);
-  if (dims[0] != labelDims[0] || dims[1] != labelDims[1] || dims[2] != labelDims[2])
+  const std::string error = impl.Labels.Prepare(dims, impl.Tables, property->GetShade() != 0,
+    impl.Range, impl.IntegerData, impl.VoxelTime, sampleDistance,
+    this->NearestLabels ? lumen::LabelField::Lookup::Nearest : lumen::LabelField::Lookup::Smooth);
+  if (!error.empty())
   {
-    vtkErrorMacro("the label map has " << labelDims[0] << "x" << labelDims[1] << "x" << labelDims[2]
-                                       << " voxels, the volume " << dims[0] << "x" << dims[1] << "x"
-                                       << dims[2]);
+    vtkErrorMacro(<< error);
     return false;
   }
-  const vtkMTimeType labelTime = std::max(map->GetMTime(), scalars->GetMTime());
-  if (impl.LabelSource != map || impl.LabelTime != labelTime)
-  {
-    if (type == VTK_UNSIGNED_CHAR)
-    {
-      WidenLabels(static_cast<const std::uint8_t*>(scalars->GetVoidPointer(0)),
-        scalars->GetNumberOfTuples(), impl.LabelVoxels);
-    }
-    else
-    {
-      WidenLabels(static_cast<const std::uint16_t*>(scalars->GetVoidPointer(0)),
-        scalars->GetNumberOfTuples(), impl.LabelVoxels);
-    }
-    impl.LabelSource = map;
-    impl.LabelTime = labelTime;
-    ++impl.LabelVoxelsState;
-    ++impl.LabelState;
-  }
-
-  // Each segment's tables over the volume's range, rebuilt when the table or the range change.
-  const auto& segments = impl.Segments.Segments;
-  if (impl.SegmentTablesVersion != impl.SegmentsVersion ||
-    impl.SegmentTablesRangeTime != impl.VoxelTime || impl.SegmentTables.size() != segments.size())
-  {
-    impl.SegmentTables.assign(segments.size(), lumen::Classifier());
-    for (size_t i = 0; i < segments.size(); ++i)
-    {
-      vtkNew<vtkVolumeProperty> own;
-      lumen::ApplyPreset(segments[i].TransferFunction, own);
-      impl.SegmentTables[i].Build(own, impl.Range, impl.IntegerData);
-    }
-    impl.ClassOf.clear();
-    for (size_t i = 0; i < segments.size(); ++i)
-    {
-      const std::uint16_t id = segments[i].Id;
-      if (impl.ClassOf.size() <= id)
-      {
-        impl.ClassOf.resize(static_cast<size_t>(id) + 1, 0);
-      }
-      impl.ClassOf[id] =
-        segments[i].Visible ? static_cast<std::uint32_t>(i + 1) : lumen::LabelField::Hidden;
-    }
-    impl.SegmentTablesVersion = impl.SegmentsVersion;
-    impl.SegmentTablesRangeTime = impl.VoxelTime;
-    ++impl.LabelState;
-  }
-  if (impl.Classes.size() != segments.size() + 1 || impl.Classes.empty() ||
-    impl.Classes[0].Shade != (property->GetShade() != 0) || impl.Classes[0].Tables != &impl.Tables)
-  {
-    ++impl.LabelState; // the volume's class changed with the property
-  }
-  impl.Classes.resize(segments.size() + 1);
-  impl.Classes[0] = { &impl.Tables, property->GetShade() != 0,
-    property->GetShade() != 0 || impl.Tables.UsesGradientOpacity() };
-  bool anyGradient = impl.Classes[0].Gradient;
-  for (size_t i = 0; i < segments.size(); ++i)
-  {
-    lumen::Classifier& tables = impl.SegmentTables[i];
-    tables.CorrectFor(sampleDistance / tables.GetUnitDistance());
-    const bool shade = segments[i].TransferFunction.Shade;
-    impl.Classes[i + 1] = { &tables, shade, shade || tables.UsesGradientOpacity() };
-    anyGradient = anyGradient || (segments[i].Visible && impl.Classes[i + 1].Gradient);
-  }
-  lumen::LabelField& field = impl.Field;
-  field.Labels = impl.LabelVoxels.data();
-  field.ClassOf = impl.ClassOf.data();
-  field.ClassOfSize = impl.ClassOf.size();
-  field.Classes = impl.Classes.data();
-  field.ClassCount = static_cast<int>(impl.Classes.size());
-  field.Mode =
-    this->NearestLabels ? lumen::LabelField::Lookup::Nearest : lumen::LabelField::Lookup::Smooth;
-  field.AnyGradient = anyGradient;
   return true;
 }
 

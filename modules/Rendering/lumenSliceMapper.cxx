@@ -3,12 +3,15 @@
 #include "lumenClassifier.h"
 #include "lumenPreIntegration.h"
 #include "lumenSceneLights.h"
+#include "lumenSegmentClasses.h"
 #include "lumenSliceGeometry.h"
+#include "lumenSliceLabels.h"
 #include "lumenSliceTextures.h"
 #include "lumenVolumeGrid.h"
 
 #include "lumenSliceClassify.h"
 #include "lumenSliceFS.h"
+#include "lumenSliceLabelClassify.h"
 #include "lumenSliceResolveFS.h"
 #include "lumenSliceVS.h"
 
@@ -72,13 +75,15 @@ std::string Key(std::initializer_list<double> parts)
   return s.str();
 }
 
-// A fragment shader's source with the shared classification code and the defines put in.
+// A fragment shader's source with the shared classification code, the segment classification
+// and the defines put in.
 std::string WithClassify(const char* shader, const std::string& defines)
 {
   std::string source = shader;
   for (const auto& [marker, text] :
     { std::pair<std::string, std::string>("//LUMEN::Defines", defines),
-      std::pair<std::string, std::string>("//LUMEN::Classify", lumenSliceClassify) })
+      std::pair<std::string, std::string>("//LUMEN::Classify", lumenSliceClassify),
+      std::pair<std::string, std::string>("//LUMEN::Labels", lumenSliceLabelClassify) })
   {
     const size_t at = source.find(marker);
     if (at != std::string::npos)
@@ -125,6 +130,7 @@ struct lumenSliceMapper::Internals
   double TableVersion = 0;
   lumen::PreIntegrationTable PreIntegrated;
   std::string PreIntegratedKey;
+  lumen::SegmentClasses Labels;
 
   // GPU side.
   vtkOpenGLRenderWindow* Context = nullptr;
@@ -138,6 +144,7 @@ struct lumenSliceMapper::Internals
   int GradientWidth = 0, GradientEntries = 0;
   vtkNew<vtkTextureObject> PreTable;
   std::string PreTableKey;
+  lumen::SliceLabels LabelTextures;
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkTextureObject> Target;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
@@ -210,6 +217,30 @@ int lumenSliceMapper::GetLastStackAxis() const
   return this->Impl->LastAxis;
 }
 
+void lumenSliceMapper::SetLabelMap(vtkImageData* labels)
+{
+  if (this->Impl->Labels.SetLabelMap(labels))
+  {
+    this->Modified();
+  }
+}
+
+vtkImageData* lumenSliceMapper::GetLabelMap()
+{
+  return this->Impl->Labels.GetLabelMap();
+}
+
+void lumenSliceMapper::SetSegments(const lumen::SegmentTable& table)
+{
+  this->Impl->Labels.SetSegments(table);
+  this->Modified();
+}
+
+const lumen::SegmentTable& lumenSliceMapper::GetSegments() const
+{
+  return this->Impl->Labels.GetSegments();
+}
+
 void lumenSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -224,6 +255,9 @@ void lumenSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "GradientMode: " << (this->GradientMode == CENTRAL_DIFFERENCES ? "central" : "forward")
      << "\n";
   os << indent << "MaximumTextureMemory: " << this->MaximumTextureMemory << " MiB\n";
+  os << indent << "LabelMap: " << this->Impl->Labels.GetLabelMap() << " ("
+     << this->Impl->Labels.GetSegments().Segments.size() << " segments)\n";
+  os << indent << "NearestLabels: " << this->NearestLabels << "\n";
 }
 
 void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -308,6 +342,17 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("pre-classification and pre-integration exclude each other");
     return;
   }
+  const bool labelled = impl.Labels.GetLabelMap() != nullptr;
+  if (labelled && !emission)
+  {
+    vtkErrorMacro("labels need the composite or additive blend");
+    return;
+  }
+  if (labelled && (this->PreClassification || this->PreIntegration))
+  {
+    vtkErrorMacro("labels need post-classification without pre-integration");
+    return;
+  }
   if (this->PreIntegration && !this->OpacityCorrection)
   {
     vtkErrorMacro("pre-integration integrates over the true slab length; it needs opacity "
@@ -342,9 +387,21 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     impl.TableRange[1] = impl.Range[1];
     impl.TableVersion += 1;
   }
-  const bool shade = emission && property->GetShade() != 0;
-  const bool gradientOpacity = emission && impl.Tables.UsesGradientOpacity();
-  const bool gradient = shade || gradientOpacity;
+  // Without labels the property says what needs the gradient; with labels, the visible classes.
+  bool shade = emission && property->GetShade() != 0;
+  bool gradientOpacity = emission && impl.Tables.UsesGradientOpacity();
+  if (labelled)
+  {
+    const std::string error = impl.Labels.Prepare(impl.Dims, impl.Tables, shade, impl.Range,
+      impl.IntegerData, impl.VoxelTime, 0.0,
+      this->NearestLabels ? lumen::LabelField::Lookup::Nearest : lumen::LabelField::Lookup::Smooth);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return;
+    }
+  }
+  const bool gradient = labelled ? impl.Labels.GetField().AnyGradient : (shade || gradientOpacity);
   if (this->PreIntegration && gradientOpacity)
   {
     vtkErrorMacro("pre-integration does not implement gradient opacity (the slab table has no "
@@ -475,13 +532,15 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     impl.PreClassifiedKey = preKey;
   }
   const float* volumeData = gradient ? impl.Lattice.data() : impl.Voxels.data();
-  std::string volumeKey =
-    Key({ impl.DataVersion, double(components), gradient ? double(this->GradientMode) : -1.0 });
+  std::string partition;
   for (const lumen::SliceBrick& b : bricks)
   {
-    volumeKey += Key({ double(b.Lo[0]), double(b.Lo[1]), double(b.Lo[2]), double(b.Hi[0]),
+    partition += Key({ double(b.Lo[0]), double(b.Lo[1]), double(b.Lo[2]), double(b.Hi[0]),
       double(b.Hi[1]), double(b.Hi[2]) });
   }
+  const std::string volumeKey =
+    Key({ impl.DataVersion, double(components), gradient ? double(this->GradientMode) : -1.0 }) +
+    partition;
 
   // Textures.
   Resident& values = twoD ? impl.Stacks[stack.Axis] : impl.Bricks;
@@ -502,6 +561,11 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (error.empty() && this->PreClassification)
   {
     error = upload(classified, impl.PreClassified.data(), 4, volumeKey + preKey);
+  }
+  if (error.empty() && labelled)
+  {
+    error = impl.LabelTextures.UploadVoxels(
+      context, impl.Labels, impl.Dims, twoD, stack.Axis, bricks, partition);
   }
   if (!error.empty())
   {
@@ -533,7 +597,26 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     impl.TableKey = tableKey;
   }
-  if (gradientOpacity &&
+  if (labelled)
+  {
+    // Each visible class's table, corrected as the volume's (tableMode), over its own unit.
+    if (tableMode == 1)
+    {
+      impl.Tables.CorrectFor(ratio);
+      impl.Labels.CorrectFor(stack.Spacing);
+    }
+    error = impl.LabelTextures.UploadClasses(context, impl.Labels, tableMode == 1,
+      Key({ double(impl.Labels.GetVersion()), impl.TableVersion, double(tableMode),
+        tableMode ? stack.Spacing : 0.0 }));
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return;
+    }
+    shade = impl.LabelTextures.AnyShade();
+    gradientOpacity = impl.LabelTextures.AnyGradientOpacity();
+  }
+  if (gradientOpacity && !labelled &&
     (impl.GradientKey != Key({ impl.TableVersion }) || !impl.GradientTable->GetHandle()))
   {
     impl.GradientEntries = impl.Tables.GetGradientEntries();
@@ -641,6 +724,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   define(shade, "LUMEN_SHADE");
   define(gradientOpacity, "LUMEN_GRADIENT_OPACITY");
   define(this->OpacityCorrection, "LUMEN_CORRECT");
+  define(labelled, "LUMEN_LABELS");
   const std::string fragment = WithClassify(lumenSliceFS, defines);
 
   vtkOpenGLState* state = context->GetState();
@@ -718,7 +802,11 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double span = impl.Range[1] - impl.Range[0];
   const float tableScale = span > 0.0 ? static_cast<float>((impl.TableEntries - 1) / span) : 0.f;
   program->SetUniformf("tableScale", tableScale);
-  if (gradientOpacity)
+  if (labelled)
+  {
+    impl.LabelTextures.Activate(program, this->NearestLabels);
+  }
+  else if (gradientOpacity)
   {
     impl.GradientTable->Activate();
     program->SetUniformi("gradientTable", impl.GradientTable->GetTextureUnit());
@@ -831,6 +919,13 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       c->Activate();
       program->SetUniformi("classified", c->GetTextureUnit());
     }
+    vtkTextureObject* l =
+      labelled ? impl.LabelTextures.Texture(twoD, stack.Axis, draw.Texture) : nullptr;
+    if (l)
+    {
+      l->Activate();
+      program->SetUniformi("labels", l->GetTextureUnit());
+    }
     if (this->PreIntegration)
     {
       // World direction -> texture-coordinate step of this draw's texture.
@@ -860,6 +955,10 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       program->SetUniformMatrix3x3("worldToTexture", m);
     }
     glDrawArrays(GL_TRIANGLES, draw.First, draw.Count);
+    if (l)
+    {
+      l->Deactivate();
+    }
     if (c)
     {
       c->Deactivate();
@@ -875,7 +974,11 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     impl.PreTable->Deactivate();
   }
-  if (gradientOpacity)
+  if (labelled)
+  {
+    impl.LabelTextures.Deactivate();
+  }
+  else if (gradientOpacity)
   {
     impl.GradientTable->Deactivate();
   }
@@ -933,6 +1036,7 @@ void lumenSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.GradientKey.clear();
   impl.PreTable->ReleaseGraphicsResources(window);
   impl.PreTableKey.clear();
+  impl.LabelTextures.ReleaseGraphicsResources(window);
   impl.Depth->ReleaseGraphicsResources(window);
   impl.Target->ReleaseGraphicsResources(window);
   impl.Framebuffer->ReleaseGraphicsResources(window);

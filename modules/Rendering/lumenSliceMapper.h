@@ -5,6 +5,13 @@
 
 #include <memory>
 
+class vtkImageData;
+
+namespace lumen
+{
+struct SegmentTable;
+}
+
 /**
  * @class lumenSliceMapper
  * @brief Lumen's texture-slicing mapper on OpenGL: the object-order evaluation of the volume
@@ -48,12 +55,24 @@
  * is split into tiles that share a row of voxels (one quad per tile). All bricks and tiles stay
  * resident: the budget bounds each texture, not the total.
  *
+ * Segments (SetLabelMap, SetSegments): the shared core's label field (lumenLabelField.h,
+ * lumen::SegmentClasses), evaluated per fragment as the ray caster evaluates it per sample. The
+ * labels are uint16 integer textures beside the values (same bricks and tiles); each visible
+ * class's tables (colour, opacity corrected for the slab over its own unit distance, gradient
+ * opacity, shading on or off) are rows of one table texture, and each label id's class a lookup
+ * texture. A fragment blends the classifications of the classes of its eight (3D) or four (2D:
+ * its plane's bilinear cell) neighbouring voxels by their interpolation weights; NearestLabels
+ * takes the nearest voxel's class alone. Label 0 and ids without a segment use the property's
+ * functions; hidden segments have no table and are dropped without a lookup. Labels need the
+ * composite or additive blend and post-classification without pre-integration; anything else is
+ * an error. They cost 2 bytes per voxel of texture memory.
+ *
  * Defaults: 3D mode, SampleDistance 1 mm, NumberOfSlices 0 (use SampleDistance), opacity
  * correction on, post-classification, no pre-integration, central differences,
  * MaximumTextureMemory 1024 MiB, PreIntegrationTableSize 256.
  *
  * Limits (each an error naming it, never a silent fallback): one-component scalars; no
- * isosurface blend, 2D transfer functions, Levoy's iso-contour opacity or label maps;
+ * isosurface blend, 2D transfer functions or Levoy's iso-contour opacity;
  * pre-classification and pre-integration in the composite and additive blends only, and not
  * together; pre-integration needs opacity correction on and no gradient opacity. The context
  * must offer float textures and float render targets. At most MaximumSlices planes per frame.
@@ -116,6 +135,21 @@ public:
   vtkSetClampMacro(MaximumTextureMemory, double, 1e-6, 1e7);
   vtkGetMacro(MaximumTextureMemory, double);
 
+  /**
+   * The label map, uint8 or uint16 with the input's dimensions, taken to lie on the input's grid
+   * (lumen::PrepareLabelMap checks or resamples). nullptr (the default): no labels.
+   */
+  void SetLabelMap(vtkImageData* labels);
+  vtkImageData* GetLabelMap();
+  /** The segments of the label map: each one's transfer function, shading and visibility. */
+  void SetSegments(const lumen::SegmentTable& table);
+  const lumen::SegmentTable& GetSegments() const;
+
+  /** Classify by the nearest voxel's label instead of the smooth blend (to compare). Off. */
+  vtkSetMacro(NearestLabels, bool);
+  vtkGetMacro(NearestLabels, bool);
+  vtkBooleanMacro(NearestLabels, bool);
+
   /** The most slices one frame draws. */
   static constexpr int MaximumSlices = 16384;
 
@@ -142,6 +176,7 @@ protected:
   int PreIntegrationTableSize = 256;
   int GradientMode = CENTRAL_DIFFERENCES;
   double MaximumTextureMemory = 1024.0;
+  bool NearestLabels = false;
 
 private:
   lumenSliceMapper(const lumenSliceMapper&) = delete;

@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,11 +26,19 @@ using TextureList = std::vector<vtkSmartPointer<vtkTextureObject>>;
 std::string UploadBricks(vtkOpenGLRenderWindow* context, const float* voxels, int components,
   const int dims[3], const std::vector<SliceBrick>& bricks, TextureList& out);
 
+/** The same of a label map: one uint16 (R16UI) texture per brick, nearest. */
+std::string UploadBricks(vtkOpenGLRenderWindow* context, const std::uint16_t* labels,
+  const int dims[3], const std::vector<SliceBrick>& bricks, TextureList& out);
+
 /**
  * One float 2D texture per tile and voxel plane along `axis` (texture s, t: the tile's other
  * axes in order), tile t's plane k at t·dims[axis] + k; `tiles` as lumen::PartitionPlaneTiles.
  */
 std::string UploadStack(vtkOpenGLRenderWindow* context, const float* voxels, int components,
+  const int dims[3], int axis, const std::vector<SliceBrick>& tiles, TextureList& out);
+
+/** The same of a label map: one uint16 (R16UI) texture per tile and plane, nearest. */
+std::string UploadStack(vtkOpenGLRenderWindow* context, const std::uint16_t* labels,
   const int dims[3], int axis, const std::vector<SliceBrick>& tiles, TextureList& out);
 
 /**

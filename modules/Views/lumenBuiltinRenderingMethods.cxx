@@ -235,8 +235,17 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
     slice.Capabilities.Slices = threeD;
     slice.Capabilities.PreIntegration = true;
     slice.Capabilities.OpacityCorrectionSwitch = true;
+    slice.Capabilities.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
+    slice.Capabilities.WideLabels = true;
     slice.Create = []
     { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenSliceMapper>::New()); };
+    slice.ConfigureLabels =
+      [](vtkVolumeMapper* m, vtkVolumeProperty*, vtkImageData* labels, const SegmentTable& table)
+    {
+      auto* mapper = As<lumenSliceMapper>(m);
+      mapper->SetLabelMap(labels);
+      mapper->SetSegments(labels ? table : SegmentTable());
+    };
     slice.Configure = [threeD](vtkVolumeMapper* m, vtkVolumeProperty* property,
                         const Preset& preset, const RenderSettings& settings)
     {

@@ -221,14 +221,30 @@ TEST(RenderingMethodRegistry, TheRayCasterTakesEveryInterpolationClassificationA
   EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
 }
 
-// Labels reach the methods that render them (lumen-raycast; vtk-gpu for uint8 maps and the
-// composite blend); every other request is an error naming what is missing.
+// Labels reach the methods that render them (lumen-raycast and the slicers; vtk-gpu for uint8
+// maps and the composite blend); every other request is an error naming what is missing.
 TEST(RenderingMethodRegistry, LabelsOnlyWhereSupported)
 {
   lumen::RenderSettings s;
   s.Segments = "segments.json";
   EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), s), "");
   EXPECT_EQ(ErrorOf("vtk-gpu", Composite(), s), "");
+  for (const char* name : { "lumen-slice2d", "lumen-slice3d" })
+  {
+    EXPECT_EQ(ErrorOf(name, Composite(), s), "") << name;
+    lumen::RenderSettings t = s;
+    t.PreIntegration = true;
+    EXPECT_NE(
+      ErrorOf(name, Composite(), t).find("label maps do not combine with --pre-integration"),
+      std::string::npos)
+      << name;
+    t = s;
+    t.Blend = lumen::BlendMode::MaximumIntensity;
+    EXPECT_NE(ErrorOf(name, Composite(), t).find("label maps with --blend mip"), std::string::npos)
+      << name;
+    t.Blend = lumen::BlendMode::Additive;
+    EXPECT_EQ(ErrorOf(name, Composite(), t), "") << name;
+  }
   for (const char* name : { "vtk-fixed", "vtk-smart" })
   {
     EXPECT_NE(ErrorOf(name, Composite(), s).find("does not support label maps"), std::string::npos)
@@ -251,10 +267,14 @@ TEST(RenderingMethodRegistry, LabelsOnlyWhereSupported)
   contour.IsoContour = lumen::IsoContourSettings{ 100, 0.5, 1.0 };
   EXPECT_NE(ErrorOf("lumen-raycast", contour, s).find("1D transfer function"), std::string::npos);
 
-  // uint16 label maps: lumen-raycast only.
+  // uint16 label maps: Lumen's mappers only.
   const auto& registry = lumen::BuiltinRenderingMethods();
-  EXPECT_NO_THROW(lumen::RenderingMethodRegistry::ValidateLabels(
-    registry.Get("lumen-raycast"), Composite(), s, true));
+  for (const char* name : { "lumen-raycast", "lumen-slice2d", "lumen-slice3d" })
+  {
+    EXPECT_NO_THROW(
+      lumen::RenderingMethodRegistry::ValidateLabels(registry.Get(name), Composite(), s, true))
+      << name;
+  }
   try
   {
     lumen::RenderingMethodRegistry::ValidateLabels(registry.Get("vtk-gpu"), Composite(), s, true);

@@ -218,13 +218,7 @@ TEST(SliceMapperScene, BrickingLeavesTheImageUnchanged)
     // The same texels are read; what remains is the filter's fixed-point weights near the
     // shared planes and rows (measured on llvmpipe: 3D at most 2/255; 2D one seam pixel 7/255).
     const auto d = lumen::test::Difference(whole, bricked);
-    const auto* a = static_cast<const unsigned char*>(whole->GetScalarPointer());
-    const auto* b = static_cast<const unsigned char*>(bricked->GetScalarPointer());
-    int off = 0;
-    for (vtkIdType i = 0; i < 3 * whole->GetNumberOfPoints(); ++i)
-    {
-      off += std::abs(a[i] - b[i]) > 2 ? 1 : 0;
-    }
+    const int off = lumen::test::ChannelsOffBy(whole, bricked, 2);
     lumen::test::ReportMeasured(name + " bricked vs whole max |diff|", d.Max);
     lumen::test::ReportMeasured(name + " bricked vs whole mean |diff|", d.Mean);
     lumen::test::ReportMeasured(name + " bricked vs whole channels off by > 2/255", off);

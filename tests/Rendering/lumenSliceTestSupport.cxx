@@ -55,6 +55,18 @@ lumen::test::RGBDifference lumen::test::Difference(vtkImageData* a, vtkImageData
   return d;
 }
 
+int lumen::test::ChannelsOffBy(vtkImageData* a, vtkImageData* b, int steps)
+{
+  const auto* p = static_cast<const unsigned char*>(a->GetScalarPointer());
+  const auto* q = static_cast<const unsigned char*>(b->GetScalarPointer());
+  int off = 0;
+  for (vtkIdType i = 0; i < 3 * std::min(a->GetNumberOfPoints(), b->GetNumberOfPoints()); ++i)
+  {
+    off += std::abs(p[i] - q[i]) > steps ? 1 : 0;
+  }
+  return off;
+}
+
 namespace
 {
 void CollectError(vtkObject*, unsigned long, void* clientData, void* callData)

@@ -50,6 +50,9 @@ struct RGBDifference
 };
 RGBDifference Difference(vtkImageData* a, vtkImageData* b);
 
+/** How many RGB channels of two 8-bit images differ by more than `steps` steps. */
+int ChannelsOffBy(vtkImageData* a, vtkImageData* b, int steps);
+
 /**
  * A lumenSliceMapper in an offscreen window of its own (for what RenderScene cannot reach: the
  * mapper's own settings, opaque geometry, VTK's error reports): black background, a parallel

@@ -172,7 +172,7 @@ std::string OwnFile(const std::string& name)
 // renders labels: written, and different from the image without labels.
 TEST(LumenRender, RendersThePhantomsSegments)
 {
-  for (const char* mapper : { "lumen-raycast", "vtk-gpu" })
+  for (const char* mapper : { "lumen-raycast", "lumen-slice3d", "lumen-slice2d", "vtk-gpu" })
   {
     const std::string with = OwnFile(std::string(mapper) + "-segments.png");
     const std::string without = OwnFile(std::string(mapper) + "-plain.png");
@@ -199,6 +199,9 @@ TEST(LumenRender, LabelErrorsAreOneLine)
   ExpectOneLineError({ "--out", OwnFile("x.png"), "--mapper", "vtk-fixed", "--segments",
                        Segments("phantom-vessels") },
     "mapper vtk-fixed does not support label maps");
+  ExpectOneLineError({ "--out", OwnFile("x.png"), "--mapper", "lumen-slice3d", "--preset",
+                       "ct-bone", "--pre-integration", "--segments", Segments("phantom-vessels") },
+    "label maps do not combine with --pre-integration");
   ExpectOneLineError({ "--out", OwnFile("x.png"), "--segments", OwnFile("missing.json") },
     "missing.json: cannot open");
   {

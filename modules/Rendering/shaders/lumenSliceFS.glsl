@@ -12,6 +12,8 @@
 //   LUMEN_SHADE         Blinn-Phong with the renderer's lights
 //   LUMEN_GRADIENT_OPACITY  the property's gradient-magnitude opacity
 //   LUMEN_CORRECT       opacity correction for the slab's length along each ray
+//   LUMEN_LABELS        classification by the segments of a label map (lumenSliceLabelClassify.glsl);
+//                       LUMEN_SHADE and LUMEN_GRADIENT_OPACITY then say that some class uses them
 //LUMEN::Defines
 
 in vec3 texCoord;
@@ -113,6 +115,10 @@ vec3 Shade(vec3 rgb, vec3 g, vec3 view)
   return clamp(result, 0.0, 1.0);
 }
 
+#ifdef LUMEN_LABELS
+//LUMEN::Labels
+#endif
+
 void main()
 {
   // Opaque geometry in front of this sample hides it.
@@ -153,7 +159,7 @@ void main()
   vec4 pre = SAMPLE(classified, texCoord);
   float alpha = pre.a;
   vec3 rgb = alpha > 0.0 ? pre.rgb / alpha : vec3(0.0);
-#else
+#elif !defined(LUMEN_LABELS)
   vec4 entry = Classify(voxel.r);
   float alpha = clamp(entry.a, 0.0, 1.0);
   vec3 rgb = entry.rgb;
@@ -168,7 +174,17 @@ void main()
 #else
   vec3 g = gradientToWorld * voxel.gba;
 #endif
+#else
+  vec3 g = vec3(0.0);
 #endif
+#ifdef LUMEN_LABELS
+  vec4 labelled = ClassifyLabelled(texCoord, voxel.r, g, ray, stretch);
+  if (!(labelled.a > 0.0))
+  {
+    discard;
+  }
+  gl_FragData[0] = labelled;
+#else
 #ifdef LUMEN_GRADIENT_OPACITY
   alpha *= GradientFactor(length(g));
 #endif
@@ -183,5 +199,6 @@ void main()
   rgb = Shade(rgb, g, ray);
 #endif
   gl_FragData[0] = vec4(rgb * alpha, alpha);
+#endif
 #endif
 }

@@ -1,0 +1,456 @@
+// lumenSliceMapper with segments: each fragment classified by the transfer functions of the labels
+// around it (lumenLabelField.h, shaders/lumenSliceLabelClassify.glsl), in both modes, through
+// OpenGL (Mesa llvmpipe under Xvfb here). The same physics the ray caster's label tests check
+// (TestRayCastLabels.cxx), and agreement with the ray caster's label rendering on the phantom.
+#include "lumenBatchRender.h"
+#include "lumenBuiltinRenderingMethods.h"
+#include "lumenPresetLibrary.h"
+#include "lumenRayCastTestScene.h"
+#include "lumenSegmentTable.h"
+#include "lumenSliceTestSupport.h"
+#include "lumenTestSupport.h"
+#include "lumenVolumePropertyBuilder.h"
+
+#include "lumenPhantom.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace
+{
+using lumen::test::MakeVolume;
+using lumen::test::ReportMeasured;
+using lumen::test::Vec3;
+
+constexpr int N = 32;
+
+// Values vary smoothly (a ramp with a bump), so that gradients, shading and interpolation matter.
+vtkSmartPointer<vtkImageData> RampVolume()
+{
+  return MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_SHORT,
+    [](int i, int j, int k)
+    { return 100.0 + 4.0 * i + 2.0 * j + k + 30.0 * std::sin(0.4 * i) * std::cos(0.3 * k); });
+}
+
+double Distance(double i, double j, double k, const Vec3& c)
+{
+  return std::sqrt((i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]));
+}
+
+// Two touching balls: label `first` around (11, 16, 15), `second` around (20, 15.5, 16.5), each
+// voxel with the label of the nearer centre when within 7 voxels of it.
+vtkSmartPointer<vtkImageData> TwoBalls(int first = 1, int second = 2, int type = VTK_UNSIGNED_CHAR)
+{
+  const Vec3 a{ { 11.0, 16.0, 15.0 } }, b{ { 20.0, 15.5, 16.5 } };
+  return MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, type,
+    [&](int i, int j, int k)
+    {
+      const double da = Distance(i, j, k, a), db = Distance(i, j, k, b);
+      if (std::min(da, db) > 7.0)
+      {
+        return 0.0;
+      }
+      return static_cast<double>(da <= db ? first : second);
+    });
+}
+
+lumen::Preset RampPreset(double maximumOpacity, bool shade)
+{
+  lumen::Preset p;
+  p.Name = "test";
+  p.Color = { { 100, 0.2, 0.4, 0.9 }, { 250, 0.9, 0.5, 0.1 } };
+  p.Opacity = { { 100, 0.0 }, { 250, maximumOpacity } };
+  p.Shade = shade;
+  p.InterpolationMode = lumen::Interpolation::Linear;
+  return p;
+}
+
+lumen::Preset Transparent()
+{
+  lumen::Preset p = RampPreset(0.0, false);
+  p.Opacity = { { 0, 0.0 }, { 1000, 0.0 } };
+  return p;
+}
+
+lumen::Segment MakeSegment(std::uint16_t id, const lumen::Preset& tf, bool visible = true)
+{
+  lumen::Segment s;
+  s.Id = id;
+  s.Name = "segment " + std::to_string(id);
+  s.Visible = visible;
+  s.TransferFunction = tf;
+  return s;
+}
+
+lumen::SegmentTable Table(std::initializer_list<lumen::Segment> segments)
+{
+  lumen::SegmentTable t;
+  t.Segments = segments;
+  return t;
+}
+
+// The ramp volume seen obliquely with a parallel camera, the volume's own function `own`.
+struct LabelScene : lumen::test::SliceScene
+{
+  LabelScene(vtkImageData* volume, const lumen::Preset& own, int mode)
+    : SliceScene(volume, 96)
+  {
+    lumen::ApplyPreset(own, this->Property);
+    this->Mapper->SetSliceMode(mode);
+    this->Mapper->SetSampleDistance(0.5);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(15.5, 15.5, 15.5);
+    camera->SetPosition(15.5 - 0.3 * 100, 15.5 + 0.4 * 100, 15.5 + 1.0 * 100);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(17.0);
+  }
+
+  vtkSmartPointer<vtkImageData> With(vtkImageData* labels, const lumen::SegmentTable& table)
+  {
+    this->Mapper->SetLabelMap(labels);
+    this->Mapper->SetSegments(table);
+    return this->Render();
+  }
+};
+
+double MaxDifference(vtkImageData* a, vtkImageData* b)
+{
+  return lumen::test::Difference(a, b).Max;
+}
+
+// Pixels with some channel above `level`.
+int Covered(vtkImageData* image, double level = 0.05)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  int count = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      double rgb[3];
+      lumen::test::Pixel(image, i, j, rgb);
+      count += std::max({ rgb[0], rgb[1], rgb[2] }) > level ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+class SliceLabels : public ::testing::TestWithParam<int>
+{
+};
+
+std::string ModeName(const ::testing::TestParamInfo<int>& info)
+{
+  return info.param == lumenSliceMapper::SLICES_2D ? "TwoD" : "ThreeD";
+}
+}
+
+// "Without that segment's voxels": a segment of zero opacity must give, pixel for pixel, the
+// image whose label map has that segment's voxels set to 0, the volume's own function being
+// transparent (TestRayCastLabels.cxx explains why that is the image without them).
+TEST_P(SliceLabels, ZeroOpacitySegmentEqualsItsVoxelsRemoved)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, Transparent(), GetParam());
+  auto table = Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) });
+  const auto withZero = scene.With(TwoBalls(1, 2), table);
+  const auto removed = scene.With(TwoBalls(1, 0), table);
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  ASSERT_GT(Covered(removed), 200); // segment 1 is there
+  EXPECT_EQ(MaxDifference(withZero, removed), 0.0);
+
+  // And segment 2 at non-zero opacity does show: the test above can fail.
+  table.Segments[1] = MakeSegment(2, RampPreset(0.6, false));
+  EXPECT_GT(MaxDifference(scene.With(TwoBalls(1, 2), table), removed), 0.1);
+}
+
+// A hidden segment is a segment of zero opacity: the same image, pixel for pixel.
+TEST_P(SliceLabels, HiddenSegmentEqualsZeroOpacity)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.3, false), GetParam());
+  const auto hidden = scene.With(TwoBalls(),
+    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, true), false) }));
+  const auto zero = scene.With(
+    TwoBalls(), Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) }));
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  ASSERT_GT(Covered(hidden), 200);
+  EXPECT_EQ(MaxDifference(hidden, zero), 0.0);
+}
+
+// One segment whose transfer function is the volume's: the image without labels. Where a
+// fragment's cell holds one class its weight is exactly 1 and its table the volume's, entry for
+// entry; across the boundary with label 0 the weights of the two classes sum to 1 within float
+// rounding (1e-7), which the 8-bit image could show as a step of 1/255 at most. Measured: none.
+// Shaded, with gradient opacity, so that every part of the class's classification is compared.
+TEST_P(SliceLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
+{
+  auto volume = RampVolume();
+  lumen::Preset own = RampPreset(0.5, true);
+  own.GradientOpacity = { { 0.0, 0.2 }, { 6.0, 1.0 } };
+  LabelScene scene(volume, own, GetParam());
+  const auto without = scene.Render();
+  const auto with = scene.With(TwoBalls(), Table({ MakeSegment(1, own), MakeSegment(2, own) }));
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  ASSERT_GT(Covered(without), 1000);
+  const auto d = lumen::test::Difference(with, without);
+  ReportMeasured(lumen::test::CurrentTestName() + " max |diff|", d.Max);
+  EXPECT_LT(d.Mean, 1e-4);
+  EXPECT_LE(d.Max, 1.0 / 255.0 + 1e-9);
+}
+
+// Label ids above 255 (a uint16 map) classify as their segments do: the same image as the
+// uint8 map with ids 1 and 2.
+TEST_P(SliceLabels, WideIdsRenderAsNarrowOnes)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.2, false), GetParam());
+  const auto narrow = scene.With(TwoBalls(1, 2),
+    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, false)) }));
+  const auto wide = scene.With(TwoBalls(300, 40000, VTK_UNSIGNED_SHORT),
+    Table({ MakeSegment(300, RampPreset(0.6, true)), MakeSegment(40000, RampPreset(0.9, false)) }));
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  ASSERT_GT(Covered(narrow), 200);
+  EXPECT_EQ(MaxDifference(narrow, wide), 0.0);
+}
+
+// Bricks (3D) and plane tiles (2D) carry their labels: a budget that splits the textures gives
+// the image of the single texture, within what TestSliceMapper's BrickingLeavesTheImageUnchanged
+// allows for the filter's fixed-point weights near the shared planes (the label weights are
+// computed from the same texture coordinates, in each brick's own texels).
+TEST_P(SliceLabels, BrickedLabelsEqualOneTexture)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.2, false), GetParam());
+  const auto table =
+    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, false)) });
+  const auto whole = scene.With(TwoBalls(), table);
+  ASSERT_EQ(scene.Mapper->GetLastBrickCount(), 1);
+  scene.Mapper->SetMaximumTextureMemory(GetParam() == lumenSliceMapper::SLICES_2D ? 0.0008 : 0.03);
+  const auto split = scene.With(TwoBalls(), table);
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  EXPECT_GT(scene.Mapper->GetLastBrickCount(), 1);
+  const auto d = lumen::test::Difference(whole, split);
+  const int off = lumen::test::ChannelsOffBy(whole, split, 2);
+  ReportMeasured(lumen::test::CurrentTestName() + " max |diff|", d.Max);
+  ReportMeasured(lumen::test::CurrentTestName() + " mean |diff|", d.Mean);
+  ReportMeasured(lumen::test::CurrentTestName() + " channels off by > 2/255", off);
+  EXPECT_LE(off, 10); // measured on llvmpipe: 5 (2D), 2 (3D); max 4/255 in both
+  EXPECT_LE(d.Max, 8.0 / 255.0 + 1e-9);
+  EXPECT_LT(d.Mean, 1e-4);
+}
+
+// Labels the slicer cannot render are errors naming the problem, not fallbacks: nothing is drawn.
+TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
+{
+  auto volume = RampVolume();
+  LabelScene scene(volume, RampPreset(0.4, false), GetParam());
+  const auto table = Table({ MakeSegment(1, RampPreset(0.6, false)) });
+  ASSERT_GT(Covered(scene.With(TwoBalls(), table)), 100);
+  ASSERT_TRUE(scene.Errors.empty());
+  auto expectError = [&](const std::string& what)
+  {
+    scene.Errors.clear();
+    EXPECT_EQ(Covered(scene.Render(), 0.0), 0) << what;
+    ASSERT_FALSE(scene.Errors.empty()) << what;
+    for (const std::string& error : scene.Errors)
+    {
+      EXPECT_NE(error.find(what), std::string::npos) << error;
+    }
+  };
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  expectError("composite or additive");
+  scene.Mapper->SetBlendModeToComposite();
+  scene.Mapper->PreClassificationOn();
+  expectError("post-classification");
+  scene.Mapper->PreClassificationOff();
+  scene.Mapper->PreIntegrationOn();
+  expectError("pre-integration");
+  scene.Mapper->PreIntegrationOff();
+  auto small = MakeVolume({ { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_UNSIGNED_CHAR, [](int, int, int) { return 1.0; });
+  scene.Mapper->SetLabelMap(small);
+  expectError("8x8x8 voxels");
+  auto floats = MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_FLOAT,
+    [](int, int, int) { return 1.0; });
+  scene.Mapper->SetLabelMap(floats);
+  expectError("uint8 or uint16");
+  // What was set before stays usable: the same labels render again.
+  scene.Errors.clear();
+  EXPECT_GT(Covered(scene.With(TwoBalls(), table)), 100);
+  EXPECT_TRUE(scene.Errors.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, SliceLabels,
+  ::testing::Values(lumenSliceMapper::SLICES_2D, lumenSliceMapper::SLICES_3D), ModeName);
+
+namespace
+{
+// Opacity of a pixel against the analytic ball (white on black: each channel is the opacity):
+// the RMS error over the pixels whose rays pass within `band` voxels of the ball's silhouette,
+// and over the whole disk.
+struct BallError
+{
+  double Edge = 0.0;
+  double Disk = 0.0;
+};
+
+BallError MeasureBall(
+  vtkImageData* image, double pixelsPerVoxel, double radius, double alpha, double band)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double edge = 0.0, disk = 0.0;
+  int edgeCount = 0, diskCount = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const double x = (i + 0.5 - dims[0] / 2.0) / pixelsPerVoxel;
+      const double y = (j + 0.5 - dims[1] / 2.0) / pixelsPerVoxel;
+      const double r = std::sqrt(x * x + y * y);
+      if (r > radius + band)
+      {
+        continue;
+      }
+      const double chord = r < radius ? 2.0 * std::sqrt(radius * radius - r * r) : 0.0;
+      const double expected = 1.0 - std::pow(1.0 - alpha, chord);
+      double rgb[3];
+      lumen::test::Pixel(image, i, j, rgb);
+      const double e = rgb[1] - expected;
+      disk += e * e;
+      ++diskCount;
+      if (std::abs(r - radius) <= band)
+      {
+        edge += e * e;
+        ++edgeCount;
+      }
+    }
+  }
+  return { std::sqrt(edge / edgeCount), std::sqrt(disk / diskCount) };
+}
+}
+
+// Smooth boundaries, as TestRayCastLabels' ball: a ball label over a constant volume, its segment
+// of constant opacity α per mm (white), the volume's own function transparent, viewed along z at
+// 8 pixels per voxel with slices 0.1 mm apart. The smooth lookup's error near the silhouette must
+// be below 3/4 of the nearest lookup's, and smaller over the whole disk too.
+TEST(SliceLabelsBoundary, SmoothBoundariesBeatNearestLabelsOnASphere)
+{
+  const Vec3 centre{ { 15.3, 16.1, 15.7 } };
+  const double radius = 9.37, alpha = 0.05;
+  auto volume = MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_SHORT,
+    [](int, int, int) { return 200.0; });
+  auto ball =
+    MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR,
+      [&](int i, int j, int k) { return Distance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
+  const int size = 256;
+  const double halfHeight = 16.0; // voxels: 8 pixels per voxel
+  lumen::Preset white = RampPreset(alpha, false);
+  white.Color = { { 0, 1, 1, 1 }, { 1000, 1, 1, 1 } };
+  white.Opacity = { { 0, alpha }, { 1000, alpha } };
+  lumen::test::SliceScene scene(volume, size);
+  lumen::ApplyPreset(Transparent(), scene.Property);
+  scene.Mapper->SetSampleDistance(0.1);
+  scene.Mapper->SetLabelMap(ball);
+  scene.Mapper->SetSegments(Table({ MakeSegment(1, white) }));
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre[0], centre[1], centre[2]);
+  camera->SetPosition(centre[0], centre[1], centre[2] + 100.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(halfHeight);
+  BallError e[2];
+  for (int nearest = 0; nearest < 2; ++nearest)
+  {
+    scene.Mapper->SetNearestLabels(nearest == 1);
+    e[nearest] = MeasureBall(scene.Render(), size / (2.0 * halfHeight), radius, alpha, 1.5);
+  }
+  ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  ReportMeasured("slicer ball, smooth labels, RMS opacity error at the silhouette", e[0].Edge);
+  ReportMeasured("slicer ball, nearest labels, RMS opacity error at the silhouette", e[1].Edge);
+  ReportMeasured("slicer ball, smooth labels, RMS opacity error over the disk", e[0].Disk);
+  ReportMeasured("slicer ball, nearest labels, RMS opacity error over the disk", e[1].Disk);
+  EXPECT_LT(e[0].Edge, 0.75 * e[1].Edge);
+  EXPECT_LT(e[0].Disk, e[1].Disk);
+}
+
+namespace
+{
+const lumen::Phantom& PhantomWithLabels()
+{
+  static const lumen::Phantom phantom = []
+  {
+    lumen::PhantomParameters p;
+    p.Dimensions = { { 128, 128, 100 } };
+    return lumen::MakePhantom(p);
+  }();
+  return phantom;
+}
+
+vtkSmartPointer<vtkImageData> RenderPhantom(const std::string& mapper, const std::string& segments,
+  double sampleDistance, const lumen::SceneLabels* labels)
+{
+  lumen::test::EnsureDisplay();
+  lumen::RenderSettings settings = lumen::test::BaselineSettings(mapper);
+  if (sampleDistance > 0.0)
+  {
+    settings.SampleDistance = sampleDistance;
+  }
+  lumen::SceneLabels scene;
+  if (!segments.empty())
+  {
+    scene.Labels = PhantomWithLabels().Labels;
+    scene.Segments = lumen::ReadSegmentTableFile(
+      std::string(LUMEN_SOURCE_DIR) + "/resources/segments/" + segments + ".json");
+    labels = &scene;
+  }
+  return lumen::RenderScene(PhantomWithLabels().Image, lumen::PresetLibrary().Load("ct-angio"),
+    settings, lumen::BuiltinRenderingMethods(), labels)
+    .Image;
+}
+
+// Renders the phantom with the shipped segment table through `mapper` and through lumen-raycast
+// (as lumen-render does), writes both, and checks their agreement against the stated tolerance,
+// and that the labels changed the image by far more than the two mappers differ.
+void ExpectLabelsAgreeWithRayCast(const std::string& mapper, double sampleDistance,
+  double rayDistance, double meanTolerance, double maxTolerance)
+{
+  const auto slices = RenderPhantom(mapper, "phantom-vessels", sampleDistance, nullptr);
+  const auto rays = RenderPhantom("lumen-raycast", "phantom-vessels", rayDistance, nullptr);
+  const auto unlabelled = RenderPhantom(mapper, "", sampleDistance, nullptr);
+  const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName();
+  lumen::WritePNG(slices, stem + "-" + mapper + ".png");
+  lumen::WritePNG(rays, stem + "-lumen-raycast.png");
+  const auto between = lumen::test::Difference(slices, rays);
+  const auto effect = lumen::test::Difference(slices, unlabelled);
+  ReportMeasured(lumen::test::CurrentTestName() + " mean |diff|", between.Mean);
+  ReportMeasured(lumen::test::CurrentTestName() + " max |diff|", between.Max);
+  ReportMeasured(lumen::test::CurrentTestName() + " labels' effect, mean", effect.Mean);
+  EXPECT_LT(between.Mean, meanTolerance);
+  EXPECT_LE(between.Max, maxTolerance);
+  EXPECT_GT(effect.Mean, 10 * between.Mean);
+}
+}
+
+// The phantom with phantom-vessels.json (soft tissue hidden; bone, vessels and aneurysm shaded,
+// each with its own function) and ct-angio for the unlabelled voxels, the baselines' anterior view.
+// 3D mode at 0.35 mm against the ray caster at 0.35 mm. Tolerances from the measurements with
+// margin (measured on llvmpipe: mean 0.00013, max 0.039; docs/label-maps.md).
+TEST(SliceLabelsAgreement, ThreeDimensionalMatchesTheRayCaster)
+{
+  ExpectLabelsAgreeWithRayCast("lumen-slice3d", 0.35, 0.35, 0.001, 0.1);
+}
+
+// 2D mode: the planes of the stack facing the anterior view (y, 1.4 mm apart at this size),
+// against the ray caster at the same 1.4 mm. The two sample the integral at different depths, so
+// the tolerance is wider (measured: mean 0.0011, max 0.22).
+TEST(SliceLabelsAgreement, TwoDimensionalMatchesTheRayCaster)
+{
+  ExpectLabelsAgreeWithRayCast("lumen-slice2d", 0.0, 1.4, 0.004, 0.4);
+}
