@@ -119,3 +119,25 @@ std::array<double, 3> lumen::DefaultSegmentColor(int n)
       return { { v, p, q } };
   }
 }
+
+bool lumen::HasUniformColor(const Preset& preset)
+{
+  for (const auto& p : preset.Color)
+  {
+    const auto& first = preset.Color.front();
+    if (p.R != first.R || p.G != first.G || p.B != first.B)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void lumen::SetSegmentColor(Segment& segment, const std::array<double, 3>& color)
+{
+  segment.Color = color;
+  if (HasUniformColor(segment.TransferFunction))
+  {
+    SetUniformColor(segment.TransferFunction, color);
+  }
+}

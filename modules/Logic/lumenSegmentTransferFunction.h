@@ -2,6 +2,7 @@
 #define lumenSegmentTransferFunction_h
 
 #include "lumenPreset.h"
+#include "lumenSegmentTable.h"
 
 #include <array>
 
@@ -49,6 +50,17 @@ std::array<double, 3> DefaultSegmentColor(int n);
 
 /** Replaces the colour points with one colour for every value. */
 void SetUniformColor(Preset& preset, const std::array<double, 3>& color);
+
+/** Whether every colour point has the same colour (or there are none). */
+bool HasUniformColor(const Preset& preset);
+
+/**
+ * What the segment list's colour cell does: sets the display colour (list, MPR overlay) and,
+ * while the function's colour is one colour for every value, that colour too. A function whose
+ * colour points were edited into a ramp keeps them: the colour cell does not overwrite edits made
+ * in the transfer-function editor.
+ */
+void SetSegmentColor(Segment& segment, const std::array<double, 3>& color);
 }
 
 #endif

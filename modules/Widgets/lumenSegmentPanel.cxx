@@ -322,7 +322,11 @@ void lumenSegmentPanel::Refresh(unsigned changes)
     auto* color = new QTableWidgetItem;
     color->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
     color->setBackground(ToQColor(s.Color));
-    color->setToolTip(tr("Click to choose the colour"));
+    color->setToolTip(lumen::HasUniformColor(s.TransferFunction)
+        ? tr("Click to choose the colour (of the list, the slice overlay and the 3D rendering)")
+        : tr("Click to choose the colour of the list and the slice overlay; the 3D colours are "
+             "the transfer function's own points (edit them in the segment's function editor "
+             "below)"));
     auto* id = new QTableWidgetItem(QString::number(s.Id));
     id->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
     id->setData(Qt::UserRole, static_cast<unsigned>(s.Id));
@@ -493,8 +497,7 @@ void lumenSegmentPanel::setSegmentColor(std::uint16_t id, const QColor& color)
   {
     return;
   }
-  s->Color = { { color.redF(), color.greenF(), color.blueF() } };
-  lumen::SetUniformColor(s->TransferFunction, s->Color);
+  lumen::SetSegmentColor(*s, { { color.redF(), color.greenF(), color.blueF() } });
   this->Model.SetTable(table, "colour of " + s->Name);
 }
 

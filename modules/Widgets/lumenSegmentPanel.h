@@ -41,8 +41,8 @@ struct Preset;
  * - Undo and Redo (the model's history; the actions carry the step's name), the MPR overlay's
  *   opacity (overlayOpacityChanged), and Load/Save of segment tables (JSON) and label maps
  *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
- *   the table lacks, shown when the table was empty, else hidden; "resample" takes a map on another grid by nearest label, such as
- *   TotalSegmentator's NIfTI with its flipped rows and slices).
+ *   the table lacks, shown when the table was empty, else hidden; "resample" takes a map on another
+ * grid by nearest label, such as TotalSegmentator's NIfTI with its flipped rows and slices).
  */
 class lumenSegmentPanel : public QWidget
 {
@@ -57,7 +57,7 @@ public:
   /** Selects the row of this segment (no change when the id is not listed). */
   void selectSegment(std::uint16_t id);
 
-  /** What the colour dialog does for a row: the display colour and the function's colour. */
+  /** What the colour dialog does for a row: lumen::SetSegmentColor, one undo step. */
   void setSegmentColor(std::uint16_t id, const QColor& color);
 
   /** Load/Save without the file dialogs; each returns "" or the one-line error. */

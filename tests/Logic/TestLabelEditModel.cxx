@@ -315,6 +315,34 @@ TEST(LabelEditModel, MismatchedLabelsAreRefused)
   EXPECT_THROW(model.ApplyMask(HalfMask(), 1, lumen::ApplyMode::Add, "x"), lumen::Error);
 }
 
+// The colour cell recolours a uniform function and leaves edited colour points alone.
+TEST(SegmentTransferFunction, SegmentColorKeepsEditedColourPoints)
+{
+  lumen::Segment s;
+  s.TransferFunction = lumen::DefaultSegmentFunction(0, 1000, { { 1, 0, 0 } });
+  EXPECT_TRUE(lumen::HasUniformColor(s.TransferFunction));
+  lumen::SetSegmentColor(s, { { 0, 1, 0 } });
+  EXPECT_EQ(s.Color[1], 1);
+  ASSERT_FALSE(s.TransferFunction.Color.empty());
+  for (const auto& p : s.TransferFunction.Color)
+  {
+    EXPECT_EQ(p.R, 0);
+    EXPECT_EQ(p.G, 1);
+  }
+  s.TransferFunction.Color = { { 0, 1, 0, 0 }, { 400, 1, 1, 0 }, { 1000, 0, 0, 1 } };
+  EXPECT_FALSE(lumen::HasUniformColor(s.TransferFunction));
+  const auto edited = s.TransferFunction.Color;
+  lumen::SetSegmentColor(s, { { 0, 0, 1 } });
+  EXPECT_EQ(s.Color[2], 1);
+  ASSERT_EQ(s.TransferFunction.Color.size(), edited.size());
+  for (size_t i = 0; i < edited.size(); ++i)
+  {
+    EXPECT_EQ(s.TransferFunction.Color[i].Value, edited[i].Value);
+    EXPECT_EQ(s.TransferFunction.Color[i].R, edited[i].R);
+    EXPECT_EQ(s.TransferFunction.Color[i].B, edited[i].B);
+  }
+}
+
 TEST(SegmentTransferFunction, RampRoundTripsAndPeakScales)
 {
   lumen::Preset preset;

@@ -205,6 +205,18 @@ TEST(SegmentPanel, TransferFunctionControlsEditTheSelectedSegment)
   ASSERT_EQ(other.TransferFunction.Color.size(), 2u);
   EXPECT_NEAR(other.TransferFunction.Color[0].B, 0.75, 1e-4);
   EXPECT_EQ(model.UndoCount(), 5u); // opacity, lower, upper, shading, colour
+
+  // A function whose colour points were edited into a ramp keeps them; the display colour
+  // changes alone.
+  lumen::SegmentTable table = model.GetTable();
+  table.Find(3)->TransferFunction.Color = { { 0, 1, 0, 0 }, { 500, 0, 0, 1 } };
+  model.SetTable(table, "ramp");
+  panel.setSegmentColor(3, QColor::fromRgbF(0.1, 0.9, 0.1));
+  const lumen::Segment& ramped = *model.GetTable().Find(3);
+  EXPECT_NEAR(ramped.Color[1], 0.9, 1e-4);
+  ASSERT_EQ(ramped.TransferFunction.Color.size(), 2u);
+  EXPECT_EQ(ramped.TransferFunction.Color[0].R, 1);
+  EXPECT_EQ(ramped.TransferFunction.Color[1].B, 1);
 }
 
 TEST(SegmentPanel, AddRemoveAndFiles)
