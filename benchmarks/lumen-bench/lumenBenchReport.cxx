@@ -326,17 +326,17 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
       }
       if (!header)
       {
-        md << "Labels (lumen-raycast, the ground-truth label map; \"same\": every label with the "
-              "preset's function, the same image):\n\n"
-           << "| view | setting | without labels ms | labels, same image ms | max abs change | "
-              "labels, "
+        md << "Labels (Lumen's mappers, the ground-truth label map; \"same\": every label with "
+              "the preset's function, the same image):\n\n"
+           << "| view | mapper | setting | without labels ms | labels, same image ms | "
+              "max abs change | labels, "
            << l.SegmentsTable << " ms |\n"
-           << "|---|---|---:|---:|---:|---:|\n";
+           << "|---|---|---|---:|---:|---:|---:|\n";
         header = true;
       }
-      md << "| " << l.View << " | " << l.Setting << " | " << Fixed(l.WithoutMilliseconds, 1)
-         << " | " << Fixed(l.SameMilliseconds, 1) << " | " << Fixed(l.SameMaxAbsChange, 3) << " | "
-         << Fixed(l.SegmentsMilliseconds, 1) << " |\n";
+      md << "| " << l.View << " | " << l.Mapper << " | " << l.Setting << " | "
+         << Fixed(l.WithoutMilliseconds, 1) << " | " << Fixed(l.SameMilliseconds, 1) << " | "
+         << Fixed(l.SameMaxAbsChange, 3) << " | " << Fixed(l.SegmentsMilliseconds, 1) << " |\n";
     }
     if (header)
     {

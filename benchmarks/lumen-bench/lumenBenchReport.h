@@ -41,7 +41,7 @@ struct ReferenceRow
 /** Render cost with labels against without, on one scene and view at one setting. */
 struct LabelRow
 {
-  std::string Scene, View, Setting;
+  std::string Scene, View, Mapper, Setting;
   double SampleDistance = 0.0;
   double WithoutMilliseconds = 0.0;  // no labels
   double SameMilliseconds = 0.0;     // every label with the preset's function: the same image

@@ -157,11 +157,15 @@ void lumen::BenchSuite::RunScene(const std::string& name)
         this->RenderMapper(scene, preset, mapper, setting);
       }
     }
-    const auto& mappers = this->Options.Mappers;
-    if (name == "phantom" &&
-      std::find(mappers.begin(), mappers.end(), "lumen-raycast") != mappers.end())
+    if (name == "phantom")
     {
-      this->RenderLabels(scene, preset);
+      for (const auto& mapper : this->Options.Mappers)
+      {
+        if (mapper.rfind("lumen-", 0) == 0)
+        {
+          this->RenderLabels(scene, preset, mapper);
+        }
+      }
     }
     if (gradientOpacity)
     {
@@ -278,7 +282,8 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
   }
 }
 
-void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& preset)
+void lumen::BenchSuite::RenderLabels(
+  const BenchScene& scene, const Preset& preset, const std::string& mapper)
 {
   const std::string tablePath = SegmentTablePath("phantom-vessels");
   try
@@ -293,7 +298,9 @@ void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& pres
       same.Segments.push_back(s);
     }
     const SegmentTable segments = ReadSegmentTableFile(tablePath);
-    const double step = SmallestSpacing(scene.Volume) / 2.0;
+    // Half the smallest spacing; the 2D slicer's slices are the voxel planes.
+    const bool planes = mapper == "lumen-slice2d";
+    const double step = planes ? 0.0 : SmallestSpacing(scene.Volume) / 2.0;
     // Three scenes, each in its own window, rendered in turn per view: a load change on the
     // machine touches all three alike.
     VolumeScene plain(this->Registry), withSame(this->Registry), withSegments(this->Registry);
@@ -307,7 +314,12 @@ void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& pres
       {
         scenes[i]->SetLabels(phantom.Labels, *tables[i]);
       }
-      scenes[i]->Apply(preset, Settings("lumen-raycast", this->Options.Size, step));
+      RenderSettings settings = Settings(mapper, this->Options.Size, step);
+      if (planes)
+      {
+        settings.SampleDistance.reset();
+      }
+      scenes[i]->Apply(preset, settings);
       windows[i] = std::make_unique<BenchWindow>(*scenes[i], this->Options.Size);
     }
     for (const auto& view : this->Views)
@@ -320,7 +332,8 @@ void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& pres
       LabelRow row;
       row.Scene = scene.Name;
       row.View = view.Name;
-      row.Setting = "spacing/2";
+      row.Mapper = mapper;
+      row.Setting = planes ? "voxel-planes" : "spacing/2";
       row.SampleDistance = step;
       row.WithoutMilliseconds = frames[0].MedianMilliseconds;
       row.SameMilliseconds = frames[1].MedianMilliseconds;
@@ -328,18 +341,18 @@ void lumen::BenchSuite::RenderLabels(const BenchScene& scene, const Preset& pres
       row.SegmentsTable = vtksys::SystemTools::GetFilenameName(tablePath);
       row.SameMaxAbsChange = CompareImages(frames[1].Image, frames[0].Image).MaxAbsError;
       this->Labels.push_back(row);
-      WritePNG(frames[2].Image, this->ImagePath(scene.Name, view.Name, "lumen-raycast-labels"));
-      std::cout << "[" << scene.Name << "/" << view.Name
-                << "] lumen-raycast spacing/2 labels: " << Number(row.WithoutMilliseconds, "%.1f")
-                << " ms without, " << Number(row.SameMilliseconds, "%.1f")
-                << " ms same image (max change " << Number(row.SameMaxAbsChange) << "), "
-                << Number(row.SegmentsMilliseconds, "%.1f") << " ms " << row.SegmentsTable
-                << std::endl;
+      WritePNG(frames[2].Image, this->ImagePath(scene.Name, view.Name, mapper + "-labels"));
+      std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper << " " << row.Setting
+                << " labels: " << Number(row.WithoutMilliseconds, "%.1f") << " ms without, "
+                << Number(row.SameMilliseconds, "%.1f") << " ms same image (max change "
+                << Number(row.SameMaxAbsChange) << "), " << Number(row.SegmentsMilliseconds, "%.1f")
+                << " ms " << row.SegmentsTable << std::endl;
     }
   }
   catch (const lumen::Error& e)
   {
-    std::cerr << "lumen-bench: " << scene.Name << " labels: " << e.what() << std::endl;
+    std::cerr << "lumen-bench: " << scene.Name << " " << mapper << " labels: " << e.what()
+              << std::endl;
     this->Failed = true;
   }
 }

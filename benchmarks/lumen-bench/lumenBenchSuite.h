@@ -45,8 +45,11 @@ public:
 
 private:
   void RenderReferences(const BenchScene& scene, const Preset& preset);
-  /** The phantom with and without its labels (lumen-raycast at spacing/2), interleaved per view. */
-  void RenderLabels(const BenchScene& scene, const Preset& preset);
+  /**
+   * The phantom with and without its labels through one of Lumen's mappers (spacing/2; the 2D
+   * slicer's voxel planes), interleaved per view.
+   */
+  void RenderLabels(const BenchScene& scene, const Preset& preset, const std::string& mapper);
   /**
    * For a preset with gradient opacity, which pre-integration refuses: the scene again as
    * SCENE-no-gradient-opacity with the preset's gradient opacity removed, its own references,
