@@ -4,10 +4,12 @@
 
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkSMPTools.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <sstream>
 
 namespace
@@ -18,12 +20,53 @@ int RowWidth(vtkOpenGLRenderWindow* context, int entries)
   const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
   return std::max(1, std::min({ entries, 4096, std::max(maxSize, 64) }));
 }
+
+// The label of each voxel's interpolation cell when the cell's voxels share it, else Mixed: the
+// cell of voxel (i, j, k) holds voxels i..i+1, j..j+1, k..k+1 (3D), or those of the plane
+// across `axis` (2D), clamped to the grid as the shader clamps them. A fragment inside a segment
+// then reads one texel instead of eight; a cell of label 65535 reads as mixed and takes the
+// general path, which classifies it correctly.
+void ComputeCells(
+  const std::uint16_t* labels, const int dims[3], int axis, std::vector<std::uint16_t>& cells)
+{
+  constexpr std::uint16_t Mixed = 0xFFFF;
+  const vtkIdType sx = 1, sy = dims[0], sz = static_cast<vtkIdType>(dims[0]) * dims[1];
+  cells.resize(static_cast<size_t>(sz) * dims[2]);
+  vtkSMPTools::For(0, dims[2],
+    [&](vtkIdType k0, vtkIdType k1)
+    {
+      for (vtkIdType k = k0; k < k1; ++k)
+      {
+        const vtkIdType dk = (axis != 2 && k + 1 < dims[2]) ? sz : 0;
+        for (vtkIdType j = 0; j < dims[1]; ++j)
+        {
+          const vtkIdType dj = (axis != 1 && j + 1 < dims[1]) ? sy : 0;
+          for (vtkIdType i = 0; i < dims[0]; ++i)
+          {
+            const vtkIdType di = (axis != 0 && i + 1 < dims[0]) ? sx : 0;
+            const vtkIdType at = k * sz + j * sy + i;
+            const std::uint16_t l = labels[at];
+            const bool same = labels[at + di] == l && labels[at + dj] == l &&
+              labels[at + dj + di] == l && labels[at + dk] == l && labels[at + dk + di] == l &&
+              labels[at + dk + dj] == l && labels[at + dk + dj + di] == l;
+            cells[at] = same ? l : Mixed;
+          }
+        }
+      }
+    });
+}
 }
 
 struct lumen::SliceLabels::Internals
 {
-  TextureList Bricks, Stacks[3];
-  std::string BricksKey, StacksKey[3];
+  // The label and cell textures of the bricks (3D, index 3) or of each stack (2D, the axis).
+  struct Set
+  {
+    TextureList Labels, Cells;
+    std::string Key;
+  };
+  Set Sets[4];
+  std::vector<std::uint16_t> CellVoxels;
 
   vtkNew<vtkTextureObject> ClassOf, ClassTable, ClassInfo, ClassGradient;
   int ClassOfWidth = 1, ClassOfSize = 0, ClassTableWidth = 1, ClassInfoWidth = 1, GradientWidth = 1;
@@ -31,19 +74,17 @@ struct lumen::SliceLabels::Internals
 
   void ReleaseVoxels(vtkWindow* window)
   {
-    for (TextureList* list :
-      { &this->Bricks, &this->Stacks[0], &this->Stacks[1], &this->Stacks[2] })
+    for (Set& set : this->Sets)
     {
-      for (auto& t : *list)
+      for (TextureList* list : { &set.Labels, &set.Cells })
       {
-        t->ReleaseGraphicsResources(window);
+        for (auto& t : *list)
+        {
+          t->ReleaseGraphicsResources(window);
+        }
+        list->clear();
       }
-      list->clear();
-    }
-    this->BricksKey.clear();
-    for (auto& key : this->StacksKey)
-    {
-      key.clear();
+      set.Key.clear();
     }
   }
 };
@@ -61,16 +102,27 @@ std::string lumen::SliceLabels::UploadVoxels(vtkOpenGLRenderWindow* context,
 {
   Internals& impl = *this->Impl;
   const std::string key = std::to_string(labels.GetVoxelsVersion()) + "|" + partition;
-  TextureList& list = twoD ? impl.Stacks[axis] : impl.Bricks;
-  std::string& listKey = twoD ? impl.StacksKey[axis] : impl.BricksKey;
-  if (listKey == key && !list.empty())
+  Internals::Set& set = impl.Sets[twoD ? axis : 3];
+  if (set.Key == key && !set.Labels.empty())
   {
     return {};
   }
+  set.Key.clear();
   const std::uint16_t* voxels = labels.GetVoxels().data();
-  const std::string error = twoD ? UploadStack(context, voxels, dims, axis, bricks, list)
-                                 : UploadBricks(context, voxels, dims, bricks, list);
-  listKey = error.empty() ? key : std::string();
+  ComputeCells(voxels, dims, twoD ? axis : -1, impl.CellVoxels);
+  std::string error = twoD ? UploadStack(context, voxels, dims, axis, bricks, set.Labels)
+                           : UploadBricks(context, voxels, dims, bricks, set.Labels);
+  if (error.empty())
+  {
+    error = twoD ? UploadStack(context, impl.CellVoxels.data(), dims, axis, bricks, set.Cells)
+                 : UploadBricks(context, impl.CellVoxels.data(), dims, bricks, set.Cells);
+  }
+  impl.CellVoxels.clear();
+  impl.CellVoxels.shrink_to_fit();
+  if (error.empty())
+  {
+    set.Key = key;
+  }
   return error;
 }
 
@@ -206,7 +258,13 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
 
 vtkTextureObject* lumen::SliceLabels::Texture(bool twoD, int axis, int index) const
 {
-  const TextureList& list = twoD ? this->Impl->Stacks[axis] : this->Impl->Bricks;
+  const TextureList& list = this->Impl->Sets[twoD ? axis : 3].Labels;
+  return index >= 0 && static_cast<size_t>(index) < list.size() ? list[index].Get() : nullptr;
+}
+
+vtkTextureObject* lumen::SliceLabels::CellTexture(bool twoD, int axis, int index) const
+{
+  const TextureList& list = this->Impl->Sets[twoD ? axis : 3].Cells;
   return index >= 0 && static_cast<size_t>(index) < list.size() ? list[index].Get() : nullptr;
 }
 

@@ -28,9 +28,9 @@ public:
   SliceLabels& operator=(const SliceLabels&) = delete;
 
   /**
-   * The uint16 label textures of this frame's bricks (3D) or of the stack along `axis` (2D),
-   * uploaded when the labels or the partition (`partition`, a key of the bricks) changed; kept
-   * per stack. Returns an empty string, or what failed.
+   * The uint16 label and cell textures of this frame's bricks (3D) or of the stack along `axis`
+   * (2D), uploaded when the labels or the partition (`partition`, a key of the bricks) changed;
+   * kept per stack (4 bytes per voxel in all). Returns an empty string, or what failed.
    */
   std::string UploadVoxels(vtkOpenGLRenderWindow* context, const SegmentClasses& labels,
     const int dims[3], bool twoD, int axis, const std::vector<SliceBrick>& bricks,
@@ -52,6 +52,12 @@ public:
 
   /** The label texture of a draw's texture index (after UploadVoxels). */
   vtkTextureObject* Texture(bool twoD, int axis, int index) const;
+  /**
+   * Its cell texture: per voxel, the label its interpolation cell (the 8 voxels from it, or the
+   * 4 of its plane in 2D) holds throughout, else 65535, so that a fragment inside a segment reads
+   * one texel instead of eight.
+   */
+  vtkTextureObject* CellTexture(bool twoD, int axis, int index) const;
 
   /** Activates the tables and sets their uniforms on `program`; Deactivate after the draws. */
   void Activate(vtkShaderProgram* program, bool nearest);

@@ -921,10 +921,14 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     vtkTextureObject* l =
       labelled ? impl.LabelTextures.Texture(twoD, stack.Axis, draw.Texture) : nullptr;
-    if (l)
+    vtkTextureObject* cells =
+      labelled ? impl.LabelTextures.CellTexture(twoD, stack.Axis, draw.Texture) : nullptr;
+    if (l && cells)
     {
       l->Activate();
       program->SetUniformi("labels", l->GetTextureUnit());
+      cells->Activate();
+      program->SetUniformi("labelCells", cells->GetTextureUnit());
     }
     if (this->PreIntegration)
     {
@@ -955,8 +959,9 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       program->SetUniformMatrix3x3("worldToTexture", m);
     }
     glDrawArrays(GL_TRIANGLES, draw.First, draw.Count);
-    if (l)
+    if (l && cells)
     {
+      cells->Deactivate();
       l->Deactivate();
     }
     if (c)

@@ -206,15 +206,16 @@ TEST_P(SliceLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
 }
 
 // Label ids above 255 (a uint16 map) classify as their segments do: the same image as the
-// uint8 map with ids 1 and 2.
+// uint8 map with ids 1 and 2. 65535, the largest id, is also the cell texture's "mixed" mark: its
+// cells take the general path, which must give the same image.
 TEST_P(SliceLabels, WideIdsRenderAsNarrowOnes)
 {
   auto volume = RampVolume();
   LabelScene scene(volume, RampPreset(0.2, false), GetParam());
   const auto narrow = scene.With(TwoBalls(1, 2),
     Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, false)) }));
-  const auto wide = scene.With(TwoBalls(300, 40000, VTK_UNSIGNED_SHORT),
-    Table({ MakeSegment(300, RampPreset(0.6, true)), MakeSegment(40000, RampPreset(0.9, false)) }));
+  const auto wide = scene.With(TwoBalls(300, 65535, VTK_UNSIGNED_SHORT),
+    Table({ MakeSegment(300, RampPreset(0.6, true)), MakeSegment(65535, RampPreset(0.9, false)) }));
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   ASSERT_GT(Covered(narrow), 200);
   EXPECT_EQ(MaxDifference(narrow, wide), 0.0);

@@ -12,11 +12,13 @@
 
 #ifdef LUMEN_2D
 uniform usampler2D labels;
+uniform usampler2D labelCells; // the label of the cell from each voxel when all share it, else 65535
 #define LABEL_CELL ivec2
 #define LABEL_POINT vec2
 #define LABEL_CORNERS 4
 #else
 uniform usampler3D labels;
+uniform usampler3D labelCells;
 #define LABEL_CELL ivec3
 #define LABEL_POINT vec3
 #define LABEL_CORNERS 8
@@ -112,8 +114,20 @@ vec4 ClassifyLabelled(vec3 coord, float value, vec3 g, vec3 ray, float stretch)
   }
   else
   {
+    // The distinct labels of the cell and their weights (usually one or two), then their classes:
+    // one class lookup per distinct label, not per voxel.
     LABEL_CELL base = min(LABEL_CELL(p), max(size - 2, LABEL_CELL(0)));
     LABEL_POINT f = p - LABEL_POINT(base);
+    // Inside a segment (the common case) the cell holds one label: its class, weight 1.
+    uint inside = texelFetch(labelCells, base, 0).r;
+    if (inside != 65535u)
+    {
+      int c = ClassOfLabel(inside);
+      return c < 0 ? vec4(0.0) : ClassSample(c, value, g, length(g), ray, stretch);
+    }
+    uint ids[LABEL_CORNERS];
+    float idWeights[LABEL_CORNERS];
+    int idCount = 0;
     for (int corner = 0; corner < LABEL_CORNERS; ++corner)
     {
 #ifdef LUMEN_2D
@@ -129,7 +143,23 @@ vec4 ClassifyLabelled(vec3 coord, float value, vec3 g, vec3 ray, float stretch)
       {
         continue;
       }
-      int c = ClassOfLabel(texelFetch(labels, min(base + d, size - 1), 0).r);
+      uint id = texelFetch(labels, min(base + d, size - 1), 0).r;
+      int slot = 0;
+      while (slot < idCount && ids[slot] != id)
+      {
+        ++slot;
+      }
+      if (slot == idCount)
+      {
+        ids[idCount] = id;
+        idWeights[idCount] = 0.0;
+        ++idCount;
+      }
+      idWeights[slot] += w;
+    }
+    for (int k = 0; k < idCount; ++k)
+    {
+      int c = ClassOfLabel(ids[k]);
       if (c < 0)
       {
         dropped = true;
@@ -146,7 +176,7 @@ vec4 ClassifyLabelled(vec3 coord, float value, vec3 g, vec3 ray, float stretch)
         weights[count] = 0.0;
         ++count;
       }
-      weights[slot] += w;
+      weights[slot] += idWeights[k];
     }
     if (count == 0)
     {
