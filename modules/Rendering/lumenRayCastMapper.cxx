@@ -9,6 +9,7 @@
 #include "lumenSegmentClasses.h"
 #include "lumenVolumePropertyBuilder.h"
 
+#include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkContourValues.h>
 #include <vtkDataArray.h>
@@ -21,6 +22,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSMPTools.h>
@@ -746,12 +748,12 @@ bool lumenRayCastMapper::PrepareLabels(
   return true;
 }
 
-void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
+void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char* bytes)
 {
   // Square tiles, not rows: neighbouring rays in both image directions read the same voxels, and
-  // a tile's working set stays in the core's cache.
+  // a tile's working set stays in the core's cache. Each tile clears its own pixels (rays that
+  // cannot meet the box are not cast) and, for the display, converts them while they are hot.
   constexpr int tile = 16;
-  std::fill(rgba, rgba + 4 * static_cast<size_t>(frame.Width) * frame.Height, 0.f);
   const int tilesX = (frame.Width + tile - 1) / tile;
   const int tilesY = (frame.Height + tile - 1) / tile;
   vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1,
@@ -764,7 +766,9 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
         const int i1 = std::min(i0 + tile, frame.Width);
         for (int j = j0; j < std::min(j0 + tile, frame.Height); ++j)
         {
-          float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
+          const size_t offset = 4 * static_cast<size_t>(j) * frame.Width;
+          float* row = rgba + offset;
+          std::fill(row + 4 * i0, row + 4 * i1, 0.f);
           if (frame.Double)
           {
             CastSpan<double>(frame, j, i0, i1, row);
@@ -772,6 +776,15 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba)
           else
           {
             CastSpan<float>(frame, j, i0, i1, row);
+          }
+          if (bytes)
+          {
+            // Premultiplied RGBA8, rounded to nearest (in [0, 255] after the clamp).
+            for (int c = 4 * i0; c < 4 * i1; ++c)
+            {
+              bytes[offset + c] =
+                static_cast<unsigned char>(std::clamp(row[c], 0.f, 1.f) * 255.f + 0.5f);
+            }
           }
         }
       }
@@ -814,7 +827,7 @@ vtkSmartPointer<vtkImageData> lumenRayCastMapper::RenderToImage(
   if (this->PrepareFrame(
         ren, vol, width, height, static_cast<double>(width) / height, sampleDistance, frame))
   {
-    this->CastRays(frame, rgba);
+    this->CastRays(frame, rgba, nullptr);
   }
   return image;
 }
@@ -849,10 +862,20 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Opaque geometry rendered before the volume bounds the rays: the nearest depth over each
-  // image pixel's footprint.
+  // image pixel's footprint. A renderer that cleared its depth buffer and holds only volumes
+  // (and 2D overlays, drawn after) has none, and its z-buffer is not read back.
+  bool geometry = ren->GetPreserveDepthBuffer() != 0;
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    geometry = geometry ||
+      (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && !vtkActor2D::SafeDownCast(prop));
+  }
   std::vector<float>& windowDepth = impl.WindowDepth;
-  windowDepth.assign(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
-  if (window &&
+  windowDepth.assign(geometry ? static_cast<size_t>(viewport[0]) * viewport[1] : 0, 1.f);
+  if (geometry && window &&
     window->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + viewport[0] - 1,
       lowerLeft[1] + viewport[1] - 1, windowDepth.data()) != VTK_OK)
   {
@@ -860,7 +883,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   impl.Depth.assign(static_cast<size_t>(width) * height, 1.f);
   bool anyDepth = false;
-  for (int y = 0; y < viewport[1]; ++y)
+  for (int y = 0; geometry && y < viewport[1]; ++y)
   {
     for (int x = 0; x < viewport[0]; ++x)
     {
@@ -872,24 +895,12 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
 
-  std::vector<float>& rgba = impl.Pixels;
-  rgba.resize(4 * static_cast<size_t>(width) * height);
-  this->CastRays(frame, rgba.data());
-
   // Premultiplied RGBA8, drawn over the viewport in front of the geometry (the rays already
   // stopped at it), each texel centre where its ray was cast.
+  std::vector<float>& rgba = impl.Pixels;
+  rgba.resize(4 * static_cast<size_t>(width) * height);
   impl.Texture.resize(4 * static_cast<size_t>(width) * height);
-  vtkSMPTools::For(0, height,
-    [&](vtkIdType y0, vtkIdType y1)
-    {
-      const size_t from = 4 * static_cast<size_t>(y0) * width;
-      const size_t to = 4 * static_cast<size_t>(y1) * width;
-      for (size_t c = from; c < to; ++c)
-      {
-        // Rounded to nearest (the values are in [0, 255] after the clamp).
-        impl.Texture[c] = static_cast<unsigned char>(std::clamp(rgba[c], 0.f, 1.f) * 255.f + 0.5f);
-      }
-    });
+  this->CastRays(frame, rgba.data(), impl.Texture.data());
   const char* error = impl.Display.Draw(ren, width, height, impl.Texture.data());
   if (*error)
   {

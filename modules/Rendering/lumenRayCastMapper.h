@@ -190,8 +190,11 @@ private:
   /** Prepares voxels, tables, the empty-space map and the frame; false after an error. */
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
     double sampleDistance, Frame& frame);
-  /** Casts every ray of the frame into premultiplied float RGBA, rows bottom to top. */
-  void CastRays(const Frame& frame, float* rgba);
+  /**
+   * Casts every ray of the frame into premultiplied float RGBA, rows bottom to top, and into
+   * RGBA8 `bytes` as well unless it is nullptr.
+   */
+  void CastRays(const Frame& frame, float* rgba, unsigned char* bytes);
   std::unique_ptr<Internals> Impl;
 };
 
