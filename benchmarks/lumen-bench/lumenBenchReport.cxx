@@ -229,7 +229,8 @@ void lumen::WriteReferenceCSV(const std::string& path, const std::vector<Referen
 
 void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
-  const std::vector<LabelRow>& labels, const std::vector<NotApplicableRow>& notApplicable)
+  const std::vector<LabelRow>& labels, const std::vector<NotApplicableRow>& notApplicable,
+  const std::vector<InteractionRow>& interaction)
 {
   std::ofstream md = Open(path);
   md << "# lumen-bench results\n\n"
@@ -337,6 +338,32 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
       md << "| " << l.View << " | " << l.Mapper << " | " << l.Setting << " | "
          << Fixed(l.WithoutMilliseconds, 1) << " | " << Fixed(l.SameMilliseconds, 1) << " | "
          << Fixed(l.SameMaxAbsChange, 3) << " | " << Fixed(l.SegmentsMilliseconds, 1) << " |\n";
+    }
+    if (header)
+    {
+      md << "\n";
+    }
+    header = false;
+    for (const auto& r : interaction)
+    {
+      if (r.Scene != scene.Name)
+      {
+        continue;
+      }
+      if (!header)
+      {
+        md << "Interaction (spacing/2 with the main window's settings; interactive: the window's "
+              "DesiredUpdateRate 15 as while the camera moves, still: 0.0001 after it stops):\n\n"
+           << "| view | mapper | interactive ms | interactive frames/s | interactive RMSE | "
+              "still ms | still RMSE |\n"
+           << "|---|---|---:|---:|---:|---:|---:|\n";
+        header = true;
+      }
+      md << "| " << r.View << " | " << r.Mapper << " | " << Fixed(r.InteractiveMilliseconds, 1)
+         << " | "
+         << Fixed(r.InteractiveMilliseconds > 0.0 ? 1000.0 / r.InteractiveMilliseconds : 0.0, 1)
+         << " | " << Fixed(r.Interactive.RMSE, 4) << " | " << Fixed(r.StillMilliseconds, 1) << " | "
+         << Fixed(r.Still.RMSE, 4) << " |\n";
     }
     if (header)
     {

@@ -58,6 +58,19 @@ struct SceneInfo
   bool Skipped = false;
 };
 
+/**
+ * A mapper at the default step (spacing/2) with the settings the main window's 3D view uses
+ * (Interactive: the mapper may coarsen while the camera moves), in its interactive pass (the
+ * window's DesiredUpdateRate 15, what vtkRenderWindowInteractor sets while the camera moves) and
+ * in its still pass (DesiredUpdateRate 0.0001, after the camera stops).
+ */
+struct InteractionRow
+{
+  std::string Scene, View, Mapper;
+  double InteractiveMilliseconds = 0.0, StillMilliseconds = 0.0;
+  ImageMetrics Interactive, Still; // against the reference of the same scene and view
+};
+
 struct MachineInfo
 {
   unsigned Cores = 0;
@@ -94,8 +107,8 @@ void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>&
 /** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
 void WriteResultsMarkdown(const std::string& path, const BenchRun& run,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
-  const std::vector<LabelRow>& labels = {},
-  const std::vector<NotApplicableRow>& notApplicable = {});
+  const std::vector<LabelRow>& labels = {}, const std::vector<NotApplicableRow>& notApplicable = {},
+  const std::vector<InteractionRow>& interaction = {});
 /** pareto-<scene>.png: RMSE against median time, log axes, one colour per series. */
 void WritePareto(const std::string& path, const BenchRun& run, const std::string& scene,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references);

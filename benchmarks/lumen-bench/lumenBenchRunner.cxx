@@ -85,6 +85,11 @@ lumen::BenchFrame lumen::BenchWindow::RenderOnce(const BenchView& view)
   return frame;
 }
 
+void lumen::BenchWindow::SetDesiredUpdateRate(double rate)
+{
+  this->Impl->Window->SetDesiredUpdateRate(rate);
+}
+
 std::string lumen::BenchWindow::OpenGLRenderer() const
 {
   const char* report = this->Impl->Window->ReportCapabilities();

@@ -47,6 +47,9 @@ public:
   /** Sets the view and renders once, timed, without a warm-up (the reference is too slow). */
   BenchFrame RenderOnce(const BenchView& view);
 
+  /** The window's desired update rate (frames/s), which mappers that adapt read. */
+  void SetDesiredUpdateRate(double rate);
+
   /** The OpenGL renderer string, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)", after a render. */
   std::string OpenGLRenderer() const;
 

@@ -157,6 +157,13 @@ void lumen::BenchSuite::RunScene(const std::string& name)
         this->RenderMapper(scene, preset, mapper, setting);
       }
     }
+    for (const auto& mapper : this->Options.Mappers)
+    {
+      if (mapper == "lumen-raycast" || mapper == "vtk-fixed" || mapper == "vtk-gpu")
+      {
+        this->RenderInteraction(scene, preset, mapper);
+      }
+    }
     if (name == "phantom")
     {
       for (const auto& mapper : this->Options.Mappers)
@@ -357,6 +364,49 @@ void lumen::BenchSuite::RenderLabels(
   }
 }
 
+void lumen::BenchSuite::RenderInteraction(
+  const BenchScene& scene, const Preset& preset, const std::string& mapper)
+{
+  try
+  {
+    VolumeScene volume(this->Registry);
+    volume.SetImage(scene.Volume);
+    RenderSettings settings =
+      Settings(mapper, this->Options.Size, SmallestSpacing(scene.Volume) / 2.0);
+    settings.Interactive = true;
+    volume.Apply(preset, settings);
+    BenchWindow window(volume, this->Options.Size);
+    for (const auto& view : this->Views)
+    {
+      // The interactive pass first: VTK's adaptive mappers time the frames before it.
+      window.SetDesiredUpdateRate(15.0);
+      const BenchFrame moving = window.RenderTimed(view, this->Options.Frames);
+      window.SetDesiredUpdateRate(0.0001);
+      const BenchFrame still = window.RenderTimed(view, this->Options.Frames);
+      InteractionRow row;
+      row.Scene = scene.Name;
+      row.View = view.Name;
+      row.Mapper = mapper;
+      row.InteractiveMilliseconds = moving.MedianMilliseconds;
+      row.StillMilliseconds = still.MedianMilliseconds;
+      row.Interactive = CompareImages(moving.Image, this->ReferenceImages.at(view.Name));
+      row.Still = CompareImages(still.Image, this->ReferenceImages.at(view.Name));
+      this->Interaction.push_back(row);
+      std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper
+                << " interaction: " << Number(row.InteractiveMilliseconds, "%.1f")
+                << " ms moving (RMSE " << Number(row.Interactive.RMSE) << "), "
+                << Number(row.StillMilliseconds, "%.1f") << " ms still (RMSE "
+                << Number(row.Still.RMSE) << ")" << std::endl;
+    }
+  }
+  catch (const lumen::Error& e)
+  {
+    std::cerr << "lumen-bench: " << scene.Name << " " << mapper << " interaction: " << e.what()
+              << std::endl;
+    this->Failed = true;
+  }
+}
+
 void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& preset,
   const std::string& mapper, const BenchSetting& setting)
 {
@@ -426,7 +476,7 @@ void lumen::BenchSuite::WriteOutputs() const
   WriteResultsCSV(out + "/results.csv", this->Rows);
   WriteReferenceCSV(out + "/reference.csv", this->References);
   WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References, this->Labels,
-    this->NotApplicable);
+    this->NotApplicable, this->Interaction);
   for (const auto& scene : this->Run.Scenes)
   {
     if (!scene.Skipped)

@@ -38,6 +38,7 @@ public:
   std::vector<BenchRow> Rows;
   std::vector<ReferenceRow> References;
   std::vector<LabelRow> Labels;
+  std::vector<InteractionRow> Interaction;
   /** Settings a scene's preset rules out (pre-integration with gradient opacity). */
   std::vector<NotApplicableRow> NotApplicable;
   /** True once a scene or rendering failed (missing data is a skip, not a failure). */
@@ -50,6 +51,8 @@ private:
    * slicer's voxel planes), interleaved per view.
    */
   void RenderLabels(const BenchScene& scene, const Preset& preset, const std::string& mapper);
+  /** Interaction rows of a mapper that adapts to the update rate (see InteractionRow). */
+  void RenderInteraction(const BenchScene& scene, const Preset& preset, const std::string& mapper);
   /**
    * For a preset with gradient opacity, which pre-integration refuses: the scene again as
    * SCENE-no-gradient-opacity with the preset's gradient opacity removed, its own references,
