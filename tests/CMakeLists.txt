@@ -74,6 +74,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
 # synthetic volumes, agreement with lumen-raycast, the 2D stacks' 45-degree jump, pre-integration
 # and baselines, through OpenGL (a display).
 lumen_add_test_executable(lumenSliceTests SOURCES
+  Rendering/lumenLabelTestScenes.cxx
   Rendering/lumenRayCastTestScene.cxx
   Rendering/lumenSliceTestSupport.cxx
   Rendering/TestSliceGeometry.cxx
@@ -90,6 +91,7 @@ lumen_add_test_executable(lumenLabelMapTests SOURCES
   LabelMap/TestLabelMapFile.cxx
   LINK lumen::LabelMap)
 lumen_add_test_executable(lumenLabelRenderingTests SOURCES
+  Rendering/lumenLabelTestScenes.cxx
   Rendering/lumenRayCastTestScene.cxx
   Rendering/TestRayCastLabels.cxx
   LabelMap/TestGPULabelMap.cxx

@@ -7,6 +7,7 @@ lumen_add_module(Rendering
     lumenPreIntegration.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
+    lumenSceneDepth.cxx
     lumenSceneLights.cxx
     lumenSegmentClasses.cxx
     lumenSliceGeometry.cxx

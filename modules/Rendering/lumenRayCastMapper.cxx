@@ -5,11 +5,11 @@
 #include "lumenImageQuad.h"
 #include "lumenLabelField.h"
 #include "lumenRayIntegrator.h"
+#include "lumenSceneDepth.h"
 #include "lumenSceneLights.h"
 #include "lumenSegmentClasses.h"
 #include "lumenVolumePropertyBuilder.h"
 
-#include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkContourValues.h>
 #include <vtkDataArray.h>
@@ -22,7 +22,6 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSMPTools.h>
@@ -864,15 +863,7 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Opaque geometry rendered before the volume bounds the rays: the nearest depth over each
   // image pixel's footprint. A renderer that cleared its depth buffer and holds only volumes
   // (and 2D overlays, drawn after) has none, and its z-buffer is not read back.
-  bool geometry = ren->GetPreserveDepthBuffer() != 0;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    geometry = geometry ||
-      (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && !vtkActor2D::SafeDownCast(prop));
-  }
+  const bool geometry = lumen::SceneMayHaveDepth(ren);
   std::vector<float>& windowDepth = impl.WindowDepth;
   windowDepth.assign(geometry ? static_cast<size_t>(viewport[0]) * viewport[1] : 0, 1.f);
   if (geometry && window &&

@@ -2,6 +2,7 @@
 
 #include "lumenClassifier.h"
 #include "lumenPreIntegration.h"
+#include "lumenSceneDepth.h"
 #include "lumenSceneLights.h"
 #include "lumenSegmentClasses.h"
 #include "lumenSliceGeometry.h"
@@ -146,6 +147,7 @@ struct lumenSliceMapper::Internals
   std::string PreTableKey;
   lumen::SliceLabels LabelTextures;
   vtkNew<vtkTextureObject> Depth;
+  bool DepthCleared = false; // Depth holds 1 everywhere (no geometry was read into it)
   vtkNew<vtkTextureObject> Target;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkOpenGLBufferObject> Vertices;
@@ -674,21 +676,32 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // The opaque geometry's depth, per viewport pixel.
-  impl.DepthPixels.assign(static_cast<size_t>(size[0]) * size[1], 1.f);
-  if (context->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + size[0] - 1,
+  // The opaque geometry's depth, per viewport pixel; a scene without any keeps a cleared texture
+  // of the viewport's size instead of reading the z-buffer back each frame.
+  const bool geometry = lumen::SceneMayHaveDepth(ren);
+  const bool sameSize = impl.Depth->GetHandle() &&
+    impl.Depth->GetWidth() == static_cast<unsigned int>(size[0]) &&
+    impl.Depth->GetHeight() == static_cast<unsigned int>(size[1]);
+  if (geometry || !impl.DepthCleared || !sameSize)
+  {
+    impl.DepthPixels.assign(static_cast<size_t>(size[0]) * size[1], 1.f);
+    if (geometry &&
+      context->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + size[0] - 1,
         lowerLeft[1] + size[1] - 1, impl.DepthPixels.data()) != VTK_OK)
-  {
-    std::fill(impl.DepthPixels.begin(), impl.DepthPixels.end(), 1.f);
+    {
+      std::fill(impl.DepthPixels.begin(), impl.DepthPixels.end(), 1.f);
+    }
+    impl.Depth->SetContext(context);
+    if (!impl.Depth->Create2DFromRaw(size[0], size[1], 1, VTK_FLOAT, impl.DepthPixels.data()))
+    {
+      impl.DepthCleared = false;
+      vtkErrorMacro("cannot create the depth texture");
+      return;
+    }
+    impl.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    impl.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    impl.DepthCleared = !geometry;
   }
-  impl.Depth->SetContext(context);
-  if (!impl.Depth->Create2DFromRaw(size[0], size[1], 1, VTK_FLOAT, impl.DepthPixels.data()))
-  {
-    vtkErrorMacro("cannot create the depth texture");
-    return;
-  }
-  impl.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-  impl.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
 
   // The float target.
   impl.Target->SetContext(context);
@@ -1043,6 +1056,7 @@ void lumenSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.PreTableKey.clear();
   impl.LabelTextures.ReleaseGraphicsResources(window);
   impl.Depth->ReleaseGraphicsResources(window);
+  impl.DepthCleared = false;
   impl.Target->ReleaseGraphicsResources(window);
   impl.Framebuffer->ReleaseGraphicsResources(window);
   impl.Vertices->ReleaseGraphicsResources();

@@ -1,5 +1,6 @@
 // Rendering with segments: each sample classified by the transfer functions of the labels around
 // it (lumenLabelField.h), through lumenRayCastMapper::RenderToImage (no display).
+#include "lumenLabelTestScenes.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenTestSupport.h"
 
@@ -21,67 +22,14 @@ namespace
 {
 using lumen::test::Vec3;
 
-constexpr int N = 32;
+constexpr int N = lumen::test::LabelSceneSize;
 
-// Values vary smoothly (a ramp with a bump), so that gradients, shading and interpolation matter.
-vtkSmartPointer<vtkImageData> RampVolume()
-{
-  return lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
-    VTK_SHORT,
-    [](int i, int j, int k)
-    { return 100.0 + 4.0 * i + 2.0 * j + k + 30.0 * std::sin(0.4 * i) * std::cos(0.3 * k); });
-}
-
-double Distance(double i, double j, double k, const Vec3& c)
-{
-  return std::sqrt((i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]));
-}
-
-// Two touching balls: label 1 around (11, 16, 15), label 2 around (20, 15.5, 16.5), each voxel
-// with the label of the nearer centre when within 7 voxels of it; `other` replaces label 2.
-vtkSmartPointer<vtkImageData> TwoBalls(int other = 2)
-{
-  const Vec3 a{ { 11.0, 16.0, 15.0 } }, b{ { 20.0, 15.5, 16.5 } };
-  return lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
-    VTK_UNSIGNED_CHAR,
-    [&](int i, int j, int k)
-    {
-      const double da = Distance(i, j, k, a), db = Distance(i, j, k, b);
-      if (std::min(da, db) > 7.0)
-      {
-        return 0.0;
-      }
-      return da <= db ? 1.0 : static_cast<double>(other);
-    });
-}
-
-lumen::Preset RampPreset(double maximumOpacity, bool shade)
-{
-  lumen::Preset p;
-  p.Name = "test";
-  p.Color = { { 100, 0.2, 0.4, 0.9 }, { 250, 0.9, 0.5, 0.1 } };
-  p.Opacity = { { 100, 0.0 }, { 250, maximumOpacity } };
-  p.Shade = shade;
-  p.InterpolationMode = lumen::Interpolation::Linear;
-  return p;
-}
-
-lumen::Preset Transparent()
-{
-  lumen::Preset p = RampPreset(0.0, false);
-  p.Opacity = { { 0, 0.0 }, { 1000, 0.0 } };
-  return p;
-}
-
-lumen::Segment MakeSegment(std::uint16_t id, const lumen::Preset& tf, bool visible = true)
-{
-  lumen::Segment s;
-  s.Id = id;
-  s.Name = "segment " + std::to_string(id);
-  s.Visible = visible;
-  s.TransferFunction = tf;
-  return s;
-}
+using lumen::test::LabelRampPreset;
+using lumen::test::LabelRampVolume;
+using lumen::test::MakeSegment;
+using lumen::test::TransparentPreset;
+using lumen::test::TwoBalls;
+using lumen::test::VoxelDistance;
 
 struct LabelScene : lumen::test::RayCastScene
 {
@@ -114,31 +62,33 @@ double MaxDifference(const lumen::test::RGBAImage& a, const lumen::test::RGBAIma
 // fades against them exactly as it fades against air.
 TEST(RayCastLabels, ZeroOpacitySegmentEqualsItsVoxelsRemoved)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, Transparent());
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, TransparentPreset());
   lumen::SegmentTable table;
-  table.Segments = { MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) };
-  const auto withZero = scene.With(TwoBalls(2), table);
-  const auto removed = scene.With(TwoBalls(0), table);
+  table.Segments = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, TransparentPreset()) };
+  const auto withZero = scene.With(TwoBalls(1, 2), table);
+  const auto removed = scene.With(TwoBalls(1, 0), table);
   ASSERT_GT(lumen::test::CountCovered(removed, 0.05f), 200); // segment 1 is there
   EXPECT_EQ(MaxDifference(withZero, removed), 0.0);
   EXPECT_EQ(lumen::test::CheckPremultiplied(withZero), "");
 
   // And segment 2 at non-zero opacity does show: the test above can fail.
-  table.Segments[1] = MakeSegment(2, RampPreset(0.6, false));
-  EXPECT_GT(MaxDifference(scene.With(TwoBalls(2), table), removed), 0.1);
+  table.Segments[1] = MakeSegment(2, LabelRampPreset(0.6, false));
+  EXPECT_GT(MaxDifference(scene.With(TwoBalls(1, 2), table), removed), 0.1);
 }
 
 // A hidden segment is a segment of zero opacity: the same image, bit for bit.
 TEST(RayCastLabels, HiddenSegmentEqualsZeroOpacity)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.05, false));
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.05, false));
   lumen::SegmentTable zero, hidden;
-  zero.Segments = { MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) };
-  hidden.Segments = { MakeSegment(1, RampPreset(0.6, true)),
-    MakeSegment(2, RampPreset(0.9, true), false) };
-  auto labels = TwoBalls(2);
+  zero.Segments = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, TransparentPreset()) };
+  hidden.Segments = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, LabelRampPreset(0.9, true), false) };
+  auto labels = TwoBalls(1, 2);
   const auto a = scene.With(labels, zero);
   const auto b = scene.With(labels, hidden);
   EXPECT_EQ(MaxDifference(a, b), 0.0);
@@ -153,15 +103,15 @@ TEST(RayCastLabels, HiddenSegmentEqualsZeroOpacity)
 // labels, within 1e-4 (the weights of the one-hot interpolation sum to 1 up to rounding).
 TEST(RayCastLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
 {
-  auto volume = RampVolume();
+  auto volume = LabelRampVolume();
   for (bool shade : { false, true })
   {
-    const lumen::Preset own = RampPreset(0.4, shade);
+    const lumen::Preset own = LabelRampPreset(0.4, shade);
     LabelScene scene(volume, own);
     const auto plain = scene.Render(96, 96);
     lumen::SegmentTable table;
     table.Segments = { MakeSegment(1, own) };
-    const auto labelled = scene.With(TwoBalls(0), table);
+    const auto labelled = scene.With(TwoBalls(1, 0), table);
     ASSERT_GT(lumen::test::CountCovered(plain, 0.05f), 1000);
     const double d = MaxDifference(plain, labelled);
     lumen::test::ReportMeasured(std::string("one segment with the volume's function, shade ") +
@@ -179,14 +129,14 @@ TEST(RayCastLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
 // the segments carry the same functions.
 TEST(RayCastLabels, WideIdsRenderAsNarrowOnes)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.05, false));
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.05, false));
   lumen::SegmentTable narrow, wide;
-  narrow.Segments = { MakeSegment(1, RampPreset(0.6, true)),
-    MakeSegment(2, RampPreset(0.3, false)) };
-  wide.Segments = { MakeSegment(65535, RampPreset(0.6, true)),
-    MakeSegment(300, RampPreset(0.3, false)) };
-  auto small = TwoBalls(2);
+  narrow.Segments = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, LabelRampPreset(0.3, false)) };
+  wide.Segments = { MakeSegment(65535, LabelRampPreset(0.6, true)),
+    MakeSegment(300, LabelRampPreset(0.3, false)) };
+  auto small = TwoBalls(1, 2);
   auto large = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
     { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_SHORT,
     [&](int i, int j, int k)
@@ -203,7 +153,7 @@ TEST(RayCastLabels, WideIdsRenderAsNarrowOnes)
 // segment's voxels cause no per-sample work there.
 TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
 {
-  auto volume = RampVolume();
+  auto volume = LabelRampVolume();
   std::vector<float> voxels(static_cast<size_t>(N) * N * N);
   std::vector<std::uint16_t> labels(voxels.size(), 0);
   for (size_t i = 0; i < voxels.size(); ++i)
@@ -222,8 +172,8 @@ TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
   grid.Stride[1] = N;
   grid.Stride[2] = N * N;
   vtkNew<vtkVolumeProperty> transparent, opaque;
-  lumen::ApplyPreset(Transparent(), transparent);
-  lumen::ApplyPreset(RampPreset(0.8, false), opaque);
+  lumen::ApplyPreset(TransparentPreset(), transparent);
+  lumen::ApplyPreset(LabelRampPreset(0.8, false), opaque);
   const double range[2] = { 0.0, 400.0 };
   lumen::Classifier own, segment;
   own.Build(transparent, range, true);
@@ -321,14 +271,14 @@ TEST(RayCastLabels, SmoothBoundariesBeatNearestLabelsOnASphere)
     { { 0.0, 0.0, 0.0 } }, VTK_SHORT, [](int, int, int) { return 200.0; });
   auto ball = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
     VTK_UNSIGNED_CHAR,
-    [&](int i, int j, int k) { return Distance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
-  LabelScene scene(volume, Transparent());
+    [&](int i, int j, int k) { return VoxelDistance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
+  LabelScene scene(volume, TransparentPreset());
   const int size = 256;
   const double halfHeight = 16.0; // voxels: 8 pixels per voxel
   scene.LookParallel(centre, { { 0, 0, -1 } }, { { 0, 1, 0 } }, halfHeight);
   scene.Mapper->SetSampleDistance(0.1);
   scene.Mapper->SetEarlyRayTerminationOpacity(1.0);
-  lumen::Preset constant = RampPreset(alpha, false);
+  lumen::Preset constant = LabelRampPreset(alpha, false);
   constant.Opacity = { { 0, alpha }, { 1000, alpha } };
   lumen::SegmentTable table;
   table.Segments = { MakeSegment(1, constant) };
@@ -354,11 +304,11 @@ TEST(RayCastLabels, SmoothBoundariesBeatNearestLabelsOnASphere)
 // Labels the ray caster cannot render are errors, not fallbacks: the image stays empty.
 TEST(RayCastLabels, UnsupportedCombinationsRenderNothing)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.4, false));
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.4, false));
   lumen::SegmentTable table;
-  table.Segments = { MakeSegment(1, RampPreset(0.6, false)) };
-  scene.Mapper->SetLabelMap(TwoBalls());
+  table.Segments = { MakeSegment(1, LabelRampPreset(0.6, false)) };
+  scene.Mapper->SetLabelMap(TwoBalls(1, 2));
   scene.Mapper->SetSegments(table);
   ASSERT_GT(lumen::test::CountCovered(scene.Render(48, 48)), 100);
   scene.Mapper->SetBlendModeToMaximumIntensity();

@@ -4,6 +4,7 @@
 // (TestRayCastLabels.cxx), and agreement with the ray caster's label rendering on the phantom.
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
+#include "lumenLabelTestScenes.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenSegmentTable.h"
@@ -27,65 +28,14 @@ using lumen::test::MakeVolume;
 using lumen::test::ReportMeasured;
 using lumen::test::Vec3;
 
-constexpr int N = 32;
+constexpr int N = lumen::test::LabelSceneSize;
 
-// Values vary smoothly (a ramp with a bump), so that gradients, shading and interpolation matter.
-vtkSmartPointer<vtkImageData> RampVolume()
-{
-  return MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_SHORT,
-    [](int i, int j, int k)
-    { return 100.0 + 4.0 * i + 2.0 * j + k + 30.0 * std::sin(0.4 * i) * std::cos(0.3 * k); });
-}
-
-double Distance(double i, double j, double k, const Vec3& c)
-{
-  return std::sqrt((i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]));
-}
-
-// Two touching balls: label `first` around (11, 16, 15), `second` around (20, 15.5, 16.5), each
-// voxel with the label of the nearer centre when within 7 voxels of it.
-vtkSmartPointer<vtkImageData> TwoBalls(int first = 1, int second = 2, int type = VTK_UNSIGNED_CHAR)
-{
-  const Vec3 a{ { 11.0, 16.0, 15.0 } }, b{ { 20.0, 15.5, 16.5 } };
-  return MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, type,
-    [&](int i, int j, int k)
-    {
-      const double da = Distance(i, j, k, a), db = Distance(i, j, k, b);
-      if (std::min(da, db) > 7.0)
-      {
-        return 0.0;
-      }
-      return static_cast<double>(da <= db ? first : second);
-    });
-}
-
-lumen::Preset RampPreset(double maximumOpacity, bool shade)
-{
-  lumen::Preset p;
-  p.Name = "test";
-  p.Color = { { 100, 0.2, 0.4, 0.9 }, { 250, 0.9, 0.5, 0.1 } };
-  p.Opacity = { { 100, 0.0 }, { 250, maximumOpacity } };
-  p.Shade = shade;
-  p.InterpolationMode = lumen::Interpolation::Linear;
-  return p;
-}
-
-lumen::Preset Transparent()
-{
-  lumen::Preset p = RampPreset(0.0, false);
-  p.Opacity = { { 0, 0.0 }, { 1000, 0.0 } };
-  return p;
-}
-
-lumen::Segment MakeSegment(std::uint16_t id, const lumen::Preset& tf, bool visible = true)
-{
-  lumen::Segment s;
-  s.Id = id;
-  s.Name = "segment " + std::to_string(id);
-  s.Visible = visible;
-  s.TransferFunction = tf;
-  return s;
-}
+using lumen::test::LabelRampPreset;
+using lumen::test::LabelRampVolume;
+using lumen::test::MakeSegment;
+using lumen::test::TransparentPreset;
+using lumen::test::TwoBalls;
+using lumen::test::VoxelDistance;
 
 lumen::SegmentTable Table(std::initializer_list<lumen::Segment> segments)
 {
@@ -156,9 +106,10 @@ std::string ModeName(const ::testing::TestParamInfo<int>& info)
 // transparent (TestRayCastLabels.cxx explains why that is the image without them).
 TEST_P(SliceLabels, ZeroOpacitySegmentEqualsItsVoxelsRemoved)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, Transparent(), GetParam());
-  auto table = Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) });
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, TransparentPreset(), GetParam());
+  auto table =
+    Table({ MakeSegment(1, LabelRampPreset(0.6, true)), MakeSegment(2, TransparentPreset()) });
   const auto withZero = scene.With(TwoBalls(1, 2), table);
   const auto removed = scene.With(TwoBalls(1, 0), table);
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
@@ -166,19 +117,20 @@ TEST_P(SliceLabels, ZeroOpacitySegmentEqualsItsVoxelsRemoved)
   EXPECT_EQ(MaxDifference(withZero, removed), 0.0);
 
   // And segment 2 at non-zero opacity does show: the test above can fail.
-  table.Segments[1] = MakeSegment(2, RampPreset(0.6, false));
+  table.Segments[1] = MakeSegment(2, LabelRampPreset(0.6, false));
   EXPECT_GT(MaxDifference(scene.With(TwoBalls(1, 2), table), removed), 0.1);
 }
 
 // A hidden segment is a segment of zero opacity: the same image, pixel for pixel.
 TEST_P(SliceLabels, HiddenSegmentEqualsZeroOpacity)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.3, false), GetParam());
-  const auto hidden = scene.With(TwoBalls(),
-    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, true), false) }));
-  const auto zero = scene.With(
-    TwoBalls(), Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, Transparent()) }));
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.3, false), GetParam());
+  const auto hidden = scene.With(TwoBalls(1, 2),
+    Table({ MakeSegment(1, LabelRampPreset(0.6, true)),
+      MakeSegment(2, LabelRampPreset(0.9, true), false) }));
+  const auto zero = scene.With(TwoBalls(1, 2),
+    Table({ MakeSegment(1, LabelRampPreset(0.6, true)), MakeSegment(2, TransparentPreset()) }));
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   ASSERT_GT(Covered(hidden), 200);
   EXPECT_EQ(MaxDifference(hidden, zero), 0.0);
@@ -191,12 +143,12 @@ TEST_P(SliceLabels, HiddenSegmentEqualsZeroOpacity)
 // Shaded, with gradient opacity, so that every part of the class's classification is compared.
 TEST_P(SliceLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
 {
-  auto volume = RampVolume();
-  lumen::Preset own = RampPreset(0.5, true);
+  auto volume = LabelRampVolume();
+  lumen::Preset own = LabelRampPreset(0.5, true);
   own.GradientOpacity = { { 0.0, 0.2 }, { 6.0, 1.0 } };
   LabelScene scene(volume, own, GetParam());
   const auto without = scene.Render();
-  const auto with = scene.With(TwoBalls(), Table({ MakeSegment(1, own), MakeSegment(2, own) }));
+  const auto with = scene.With(TwoBalls(1, 2), Table({ MakeSegment(1, own), MakeSegment(2, own) }));
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   ASSERT_GT(Covered(without), 1000);
   const auto d = lumen::test::Difference(with, without);
@@ -210,12 +162,14 @@ TEST_P(SliceLabels, SegmentWithTheVolumesFunctionEqualsNoLabels)
 // cells take the general path, which must give the same image.
 TEST_P(SliceLabels, WideIdsRenderAsNarrowOnes)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.2, false), GetParam());
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.2, false), GetParam());
   const auto narrow = scene.With(TwoBalls(1, 2),
-    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, false)) }));
+    Table(
+      { MakeSegment(1, LabelRampPreset(0.6, true)), MakeSegment(2, LabelRampPreset(0.9, false)) }));
   const auto wide = scene.With(TwoBalls(300, 65535, VTK_UNSIGNED_SHORT),
-    Table({ MakeSegment(300, RampPreset(0.6, true)), MakeSegment(65535, RampPreset(0.9, false)) }));
+    Table({ MakeSegment(300, LabelRampPreset(0.6, true)),
+      MakeSegment(65535, LabelRampPreset(0.9, false)) }));
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   ASSERT_GT(Covered(narrow), 200);
   EXPECT_EQ(MaxDifference(narrow, wide), 0.0);
@@ -227,14 +181,14 @@ TEST_P(SliceLabels, WideIdsRenderAsNarrowOnes)
 // computed from the same texture coordinates, in each brick's own texels).
 TEST_P(SliceLabels, BrickedLabelsEqualOneTexture)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.2, false), GetParam());
-  const auto table =
-    Table({ MakeSegment(1, RampPreset(0.6, true)), MakeSegment(2, RampPreset(0.9, false)) });
-  const auto whole = scene.With(TwoBalls(), table);
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.2, false), GetParam());
+  const auto table = Table(
+    { MakeSegment(1, LabelRampPreset(0.6, true)), MakeSegment(2, LabelRampPreset(0.9, false)) });
+  const auto whole = scene.With(TwoBalls(1, 2), table);
   ASSERT_EQ(scene.Mapper->GetLastBrickCount(), 1);
   scene.Mapper->SetMaximumTextureMemory(GetParam() == lumenSliceMapper::SLICES_2D ? 0.0008 : 0.03);
-  const auto split = scene.With(TwoBalls(), table);
+  const auto split = scene.With(TwoBalls(1, 2), table);
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   EXPECT_GT(scene.Mapper->GetLastBrickCount(), 1);
   const auto d = lumen::test::Difference(whole, split);
@@ -250,10 +204,10 @@ TEST_P(SliceLabels, BrickedLabelsEqualOneTexture)
 // Labels the slicer cannot render are errors naming the problem, not fallbacks: nothing is drawn.
 TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
 {
-  auto volume = RampVolume();
-  LabelScene scene(volume, RampPreset(0.4, false), GetParam());
-  const auto table = Table({ MakeSegment(1, RampPreset(0.6, false)) });
-  ASSERT_GT(Covered(scene.With(TwoBalls(), table)), 100);
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.4, false), GetParam());
+  const auto table = Table({ MakeSegment(1, LabelRampPreset(0.6, false)) });
+  ASSERT_GT(Covered(scene.With(TwoBalls(1, 2), table)), 100);
   ASSERT_TRUE(scene.Errors.empty());
   auto expectError = [&](const std::string& what)
   {
@@ -284,7 +238,7 @@ TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
   expectError("uint8 or uint16");
   // What was set before stays usable: the same labels render again.
   scene.Errors.clear();
-  EXPECT_GT(Covered(scene.With(TwoBalls(), table)), 100);
+  EXPECT_GT(Covered(scene.With(TwoBalls(1, 2), table)), 100);
   EXPECT_TRUE(scene.Errors.empty());
 }
 
@@ -350,14 +304,14 @@ TEST(SliceLabelsBoundary, SmoothBoundariesBeatNearestLabelsOnASphere)
     [](int, int, int) { return 200.0; });
   auto ball =
     MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR,
-      [&](int i, int j, int k) { return Distance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
+      [&](int i, int j, int k) { return VoxelDistance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
   const int size = 256;
   const double halfHeight = 16.0; // voxels: 8 pixels per voxel
-  lumen::Preset white = RampPreset(alpha, false);
+  lumen::Preset white = LabelRampPreset(alpha, false);
   white.Color = { { 0, 1, 1, 1 }, { 1000, 1, 1, 1 } };
   white.Opacity = { { 0, alpha }, { 1000, alpha } };
   lumen::test::SliceScene scene(volume, size);
-  lumen::ApplyPreset(Transparent(), scene.Property);
+  lumen::ApplyPreset(TransparentPreset(), scene.Property);
   scene.Mapper->SetSampleDistance(0.1);
   scene.Mapper->SetLabelMap(ball);
   scene.Mapper->SetSegments(Table({ MakeSegment(1, white) }));

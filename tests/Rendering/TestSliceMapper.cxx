@@ -165,17 +165,25 @@ TEST(SliceMapperScene, OpaqueGeometryBoundsTheSlices)
     actor->GetProperty()->SetAmbient(1);
     actor->GetProperty()->SetDiffuse(0);
     actor->GetProperty()->LightingOff();
+    const double alpha = 1.0 - std::pow(0.95, 19.0);
+    double left[3], right[3];
+    // First without the plane: the mapper keeps a cleared depth texture and reads no z-buffer;
+    // the plane added afterwards must still bound the slices, and hidden again must not.
+    lumen::test::Pixel(scene.Render(), 20, 32, left);
+    EXPECT_NEAR(left[1], alpha, Tolerance) << "no geometry yet";
     scene.Renderer->AddActor(actor); // the camera stays reset to the box alone
     auto image = scene.Render();
     ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
-    const double alpha = 1.0 - std::pow(0.95, 19.0);
-    double left[3], right[3];
     lumen::test::Pixel(image, 20, 32, left);
     lumen::test::Pixel(image, 44, 32, right);
     EXPECT_NEAR(right[1], alpha, Tolerance) << "the volume alone";
     EXPECT_NEAR(left[0], 1.0, Tolerance);
     EXPECT_NEAR(left[1], front ? 0.0 : alpha, Tolerance)
       << (front ? "the plane hides the volume" : "the volume over the plane");
+    actor->VisibilityOff();
+    lumen::test::Pixel(scene.Render(), 20, 32, left);
+    EXPECT_NEAR(left[0], alpha, Tolerance) << "the plane hidden";
+    EXPECT_NEAR(left[1], alpha, Tolerance) << "the plane hidden";
   }
 }
 
