@@ -148,6 +148,8 @@ lumen_add_test_executable(lumenIOTests SOURCES
   LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 
+# The Qt tests exist with the GUI only (LUMEN_BUILD_GUI).
+if(LUMEN_BUILD_GUI)
 # The DICOM series browser (Widgets) on synthetic scans, with Qt's offscreen platform.
 # The segment panel and segmentation tools (offscreen Qt) and the MPR label overlay (a display).
 lumen_add_test_executable(lumenWidgetsTests SOURCES
@@ -171,7 +173,8 @@ lumen_add_test_executable(lumenMainWindowTests SOURCES
 set_target_properties(lumenMainWindowTests PROPERTIES AUTOMOC ON)
 target_include_directories(lumenMainWindowTests PRIVATE ${PROJECT_SOURCE_DIR}/app/lumen
   ${CMAKE_CURRENT_SOURCE_DIR}/Widgets)
-add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render)
+endif()
+add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render lumen-segment)
 
 # The DICOM fuzz target (series assembly and decoding). With LUMEN_ENABLE_FUZZING (clang) it is a
 # libFuzzer binary over code instrumented for coverage and AddressSanitizer; otherwise (GCC, CI) a

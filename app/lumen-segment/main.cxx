@@ -25,6 +25,8 @@
 #include <limits>
 #include <new>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -142,13 +144,23 @@ std::vector<lumen::SeedPoint> Seeds(const lumen::SegmentArguments& a, bool label
   return seeds;
 }
 
+// The loader's warnings (skipped files, a resampled tilt), printed once the operation succeeded.
+std::vector<std::string>& LoaderWarnings()
+{
+  static std::vector<std::string> warnings;
+  return warnings;
+}
+
 vtkSmartPointer<vtkImageData> Image(const lumen::SegmentArguments& a)
 {
   if (a.Has("--phantom"))
   {
     return lumen::MakePhantom().Image;
   }
-  return lumen::LoadVolume(a.Required("--input"), a.Optional("--series", "")).Image;
+  lumen::LoadedVolume loaded = lumen::LoadVolume(a.Required("--input"), a.Optional("--series", ""));
+  auto& warnings = LoaderWarnings();
+  warnings.insert(warnings.end(), loaded.Warnings.begin(), loaded.Warnings.end());
+  return loaded.Image;
 }
 
 vtkSmartPointer<vtkImageData> Labels(const lumen::SegmentArguments& a)
@@ -327,6 +339,10 @@ int Run(const lumen::SegmentArguments& a)
     throw UsageError("--mode: goes with --into");
   }
   lumen::WriteVolumeFile(result, out);
+  for (const std::string& warning : LoaderWarnings())
+  {
+    std::cerr << "lumen-segment: warning: " << warning << "\n";
+  }
   if (op != "vesselness")
     std::cout << "lumen-segment: " << op << " wrote " << out << ": " << Count(result)
               << " voxels labelled" << summary.str() << "\n";

@@ -198,6 +198,21 @@ TEST(DICOMCommands, ConvertWritesTheLoadedVolume)
   EXPECT_EQ(ReadVolumeFile(out)->GetDimensions()[1], 8);
 }
 
+// lumen-segment loads DICOM through the same loader and prints its warnings once it has written
+// its result, as lumen-render does.
+TEST(DICOMCommands, SegmentPrintsTheLoadersWarnings)
+{
+  const std::string dir = TwoSeriesFolder();
+  const std::string out = OutputDirectory() + "/dicom/segment-tilted.mha";
+  const ProcessResult r = RunProgram("lumen-segment",
+    { "threshold", "--input", dir, "--series", "1", "--lower", "-100000", "--upper", "100000",
+      "--out", out });
+  ASSERT_EQ(r.ExitCode, 0) << r.Err;
+  EXPECT_NE(r.Err.find("lumen-segment: warning: sheared stack"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("readme.txt: skipped"), std::string::npos) << r.Err;
+  EXPECT_EQ(ReadVolumeFile(out)->GetDimensions()[1], 8);
+}
+
 TEST(DICOMCommands, RenderTakesADICOMFolder)
 {
   const std::string dir = TwoSeriesFolder();
