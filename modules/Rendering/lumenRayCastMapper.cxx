@@ -224,13 +224,32 @@ struct lumenRayCastMapper::Frame
 
 namespace
 {
+// The reciprocals of an index-space ray direction for the slab tests; an axis the ray runs
+// parallel to is marked (its reciprocal unused).
+struct SlabRay
+{
+  explicit SlabRay(const double o[4], const double d[4])
+    : Origin(o)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Parallel[a] = std::abs(d[a]) < 1e-300;
+      this->Inverse[a] = this->Parallel[a] ? 0.0 : 1.0 / d[a];
+    }
+  }
+  const double* Origin;
+  double Inverse[3];
+  bool Parallel[3];
+};
+
 // Slab test in index space: narrows [t0, t1] to the part of the ray o + t·d inside the box;
 // false when the ray misses it. An axis the ray runs parallel to either holds it or misses.
-bool ClipToBox(const double o[4], const double d[4], const double box[3][2], double& t0, double& t1)
+bool ClipToBox(const SlabRay& ray, const double box[3][2], double& t0, double& t1)
 {
+  const double* o = ray.Origin;
   for (int a = 0; a < 3; ++a)
   {
-    if (std::abs(d[a]) < 1e-300)
+    if (ray.Parallel[a])
     {
       if (o[a] < box[a][0] || o[a] > box[a][1])
       {
@@ -238,8 +257,8 @@ bool ClipToBox(const double o[4], const double d[4], const double box[3][2], dou
       }
       continue;
     }
-    double ta = (box[a][0] - o[a]) / d[a];
-    double tb = (box[a][1] - o[a]) / d[a];
+    double ta = (box[a][0] - o[a]) * ray.Inverse[a];
+    double tb = (box[a][1] - o[a]) * ray.Inverse[a];
     if (ta > tb)
     {
       std::swap(ta, tb);
@@ -298,14 +317,28 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
     return;
   }
   RayBundle<Real> bundle(f.Setup);
+  // Along a row the pixel's homogeneous near and far points are affine in its x: those of
+  // pixel 0 plus i times the inverse projection's first column scaled by the pixel width 2/W.
+  const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
+  const double x0 = 1.0 / f.Width - 1.0, dx = 2.0 / f.Width;
+  double near0[4], far0[4], step[4];
+  {
+    const double ndcNear[4] = { x0, y, -1.0, 1.0 }, ndcFar[4] = { x0, y, 1.0, 1.0 };
+    Transform(f.InverseProjection, ndcNear, near0);
+    Transform(f.InverseProjection, ndcFar, far0);
+    for (int r = 0; r < 4; ++r)
+    {
+      step[r] = f.InverseProjection[4 * r] * dx;
+    }
+  }
   for (int i = std::max(f.I0, i0); i <= std::min(f.I1, i1 - 1); ++i)
   {
-    const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
-    const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
     double nearH[4], farH[4];
-    const double ndcNear[4] = { x, y, -1.0, 1.0 }, ndcFar[4] = { x, y, 1.0, 1.0 };
-    Transform(f.InverseProjection, ndcNear, nearH);
-    Transform(f.InverseProjection, ndcFar, farH);
+    for (int r = 0; r < 4; ++r)
+    {
+      nearH[r] = near0[r] + i * step[r];
+      farH[r] = far0[r] + i * step[r];
+    }
     double nearW[3], dir[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -330,6 +363,7 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       if (z < 1.0)
       {
         double hitH[4];
+        const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
         const double ndcHit[4] = { x, y, 2.0 * z - 1.0, 1.0 };
         Transform(f.InverseProjection, ndcHit, hitH);
         double along = 0;
@@ -346,8 +380,9 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
     double oi[4], di[4];
     Transform(f.WorldToIndex, o4, oi);
     Transform(f.WorldToIndex, d4, di);
+    const SlabRay slab(oi, di);
     double t0 = 0.0, t1 = limit;
-    if (!ClipToBox(oi, di, f.Box, t0, t1))
+    if (!ClipToBox(slab, f.Box, t0, t1))
     {
       continue;
     }
@@ -370,7 +405,7 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
     else if (f.HaveVisibleBox)
     {
       double v0 = t0, v1 = t1;
-      if (!ClipToBox(oi, di, f.VisibleBox, v0, v1))
+      if (!ClipToBox(slab, f.VisibleBox, v0, v1))
       {
         v1 = v0 - 1.0;
       }
