@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -154,6 +155,7 @@ struct lumenSliceMapper::Internals
   vtkNew<vtkOpenGLVertexArrayObject> Layout;
   vtkShaderProgram* LayoutProgram = nullptr;
   std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
+  std::map<std::string, std::string> FragmentSources; // by the defines they were made with
   std::vector<float> DepthPixels;
 
   int LastSlices = 0;
@@ -738,7 +740,12 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   define(gradientOpacity, "LUMEN_GRADIENT_OPACITY");
   define(this->OpacityCorrection, "LUMEN_CORRECT");
   define(labelled, "LUMEN_LABELS");
-  const std::string fragment = WithClassify(lumenSliceFS, defines);
+  // The fragment shader's source per combination of defines, made once.
+  std::string& fragment = impl.FragmentSources[defines];
+  if (fragment.empty())
+  {
+    fragment = WithClassify(lumenSliceFS, defines);
+  }
 
   vtkOpenGLState* state = context->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
