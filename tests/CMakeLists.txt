@@ -56,6 +56,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/lumenRayCastTestScene.cxx
   Rendering/TestOpacityCorrection.cxx
   Rendering/TestPreIntegration.cxx
+  Rendering/TestRayCastPreIntegration.cxx
   Rendering/TestRayCastIntegral.cxx
   Rendering/TestRayCastInvariance.cxx
   Rendering/TestRayCastProjection.cxx

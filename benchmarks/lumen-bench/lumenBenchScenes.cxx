@@ -83,8 +83,20 @@ const std::vector<lumen::BenchSetting>& lumen::BenchSettings()
 
 const std::vector<lumen::BenchSetting>& lumen::LumenRaycastBenchSettings()
 {
-  static const std::vector<BenchSetting> settings =
-    SpacingSettings({ 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0 });
+  static const std::vector<BenchSetting> settings = []
+  {
+    const std::vector<double> divisors = { 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0 };
+    std::vector<BenchSetting> v = SpacingSettings(divisors);
+    for (BenchSetting s : SpacingSettings(divisors))
+    {
+      s.Label += "+preint";
+      s.FileTag += "p";
+      s.PreIntegration = true;
+      s.Series = " +preint";
+      v.push_back(s);
+    }
+    return v;
+  }();
   return settings;
 }
 

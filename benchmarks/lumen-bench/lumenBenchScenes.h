@@ -53,9 +53,10 @@ struct BenchSetting
 const std::vector<BenchSetting>& BenchSettings();
 
 /**
- * lumen-raycast's sweep: spacing*16 and spacing*8, then BenchSettings(). Its error per step is
- * lower than vtk-fixed's, so its coarser steps may match vtk-fixed's error at vtk-fixed's
- * coarse settings; the speed-up at equal or lower error considers all of them.
+ * lumen-raycast's sweep: spacing*16 and spacing*8, then BenchSettings(), then the same seven with
+ * pre-integration (spacing*16+preint ...; its own series). Its error per step is lower than
+ * vtk-fixed's, so its coarser steps may match vtk-fixed's error at vtk-fixed's coarse settings;
+ * the speed-up at equal or lower error considers all of them.
  */
 const std::vector<BenchSetting>& LumenRaycastBenchSettings();
 

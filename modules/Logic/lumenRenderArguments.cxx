@@ -53,7 +53,8 @@ Lumen extensions (refused by mappers that lack them)
   --back-to-front         composite back to front instead of front to back (to verify)
   --slices N              texture slicing (3D): N slices across the volume's depth
                           (1..16384), instead of --sample-distance
-  --pre-integration       texture slicing: pre-integrated classification per slab
+  --pre-integration       pre-integrated classification of each segment (lumen-raycast) or
+                          slab (texture slicing) by the values at its two ends
   --no-opacity-correction texture slicing: no opacity correction for the slab length (shows
                           the textbook's brightness artifacts)
 Camera (applied to VTK's default camera after ResetCamera)

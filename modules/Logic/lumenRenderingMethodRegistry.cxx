@@ -159,6 +159,16 @@ void lumen::RenderingMethodRegistry::Validate(
       throw lumen::Error("--pre-integration does not implement gradient opacity (preset " +
         effective.Name + " has gradient_opacity)");
     }
+    if (!effective.TransferFunction2D.empty() || effective.IsoContour)
+    {
+      throw lumen::Error("--pre-integration needs a 1D transfer function; preset " +
+        effective.Name + " has a 2D or iso-contour one");
+    }
+    if (settings.BackToFront)
+    {
+      throw lumen::Error("--pre-integration and --back-to-front exclude each other (the slab "
+                         "table composites front to back)");
+    }
   }
   if (settings.Slices && settings.SampleDistance)
   {

@@ -4,6 +4,7 @@
 #include "lumenEmptySpaceMap.h"
 #include "lumenImageQuad.h"
 #include "lumenLabelField.h"
+#include "lumenPreIntegration.h"
 #include "lumenRayIntegrator.h"
 #include "lumenSceneDepth.h"
 #include "lumenSceneLights.h"
@@ -105,6 +106,17 @@ struct lumenRayCastMapper::Internals
   // Labels: the map, its segments and the field the integrator reads (shared with the slicer).
   lumen::SegmentClasses Labels;
 
+  struct PreIntegratedSlot
+  {
+    lumen::PreIntegrationTable Table;
+    vtkMTimeType TableTime = 0;
+    double Range[2] = { 0, 0 };
+    double Distance = 0.0;
+    int Size = 0;
+  };
+  PreIntegratedSlot PreIntegrated[2];
+  int NextPreIntegrated = 0;
+
   lumen::EmptySpaceMap EmptySpace;
   vtkMTimeType EmptySpaceDataTime = 0;
   const std::uint16_t* EmptySpaceLabels = nullptr; // the labels BuildLabels saw
@@ -183,6 +195,8 @@ void lumenRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Jittering: " << this->Jittering << "\n";
   os << indent << "CubicInterpolation: " << this->CubicInterpolation << "\n";
   os << indent << "PreClassification: " << this->PreClassification << "\n";
+  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
+  os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
   os << indent
      << "GradientMode: " << (this->GradientMode == CENTRAL_DIFFERENCES ? "central" : "forward")
      << "\n";
@@ -718,6 +732,58 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   setup.BackToFront = this->BackToFront;
   setup.Shade = property->GetShade() != 0;
   setup.SampleDistance = sampleDistance;
+  setup.PreIntegrated = nullptr;
+  if (this->PreIntegration)
+  {
+    const bool emission =
+      blend == lumen::BlendMode::Composite || blend == lumen::BlendMode::Additive;
+    const char* refused = !emission ? "applies to the composite and additive blends only"
+      : this->PreClassification     ? "and pre-classification exclude each other"
+      : this->BackToFront           ? "composites front to back only (no --back-to-front)"
+      : setup.Labels                ? "does not combine with label maps"
+      : (impl.Tables.Uses2D() || impl.IsoContour)
+      ? "needs the volume's 1D transfer functions (no 2D table, no iso-contour opacity)"
+      : impl.Tables.UsesGradientOpacity()
+      ? "does not implement gradient opacity (the slab table has no gradient axis)"
+      : nullptr;
+    if (refused)
+    {
+      vtkErrorMacro("pre-integration " << refused);
+      return false;
+    }
+    // Two tables are kept: the still and the interactive pass differ in their step.
+    Internals::PreIntegratedSlot* slot = nullptr;
+    for (auto& candidate : impl.PreIntegrated)
+    {
+      if (candidate.Table.IsBuilt() && candidate.TableTime == impl.TableTime &&
+        candidate.Range[0] == impl.Range[0] && candidate.Range[1] == impl.Range[1] &&
+        candidate.Distance == sampleDistance && candidate.Size == this->PreIntegrationTableSize)
+      {
+        slot = &candidate;
+      }
+    }
+    if (!slot)
+    {
+      slot = &impl.PreIntegrated[impl.NextPreIntegrated];
+      impl.NextPreIntegrated = 1 - impl.NextPreIntegrated;
+      try
+      {
+        slot->Table.Build(impl.Tables, sampleDistance, this->PreIntegrationTableSize);
+      }
+      catch (const std::exception& e)
+      {
+        slot->Table = lumen::PreIntegrationTable();
+        vtkErrorMacro(<< e.what());
+        return false;
+      }
+      slot->TableTime = impl.TableTime;
+      slot->Range[0] = impl.Range[0];
+      slot->Range[1] = impl.Range[1];
+      slot->Distance = sampleDistance;
+      slot->Size = this->PreIntegrationTableSize;
+    }
+    setup.PreIntegrated = &slot->Table;
+  }
   setup.TerminationOpacity = this->EarlyRayTerminationOpacity;
   setup.IsoValue = blend == lumen::BlendMode::IsoSurface
     ? static_cast<float>(property->GetIsoSurfaceValues()->GetValue(0))

@@ -37,7 +37,7 @@ struct SegmentTable;
  * Defaults: SampleDistance 1 mm, ImageSampleDistance 1, InteractiveImageSampleDistance 2,
  * AutoAdjustSampleDistances on, EarlyRayTerminationOpacity 1 − 1/512, no jitter, interpolation
  * from the property (Cubic overrides it), post-classification, central differences, front to back,
- * single precision, empty-space skipping on.
+ * single precision, empty-space skipping on, no pre-integration (table size 256).
  *
  * Memory: the volume is kept as float voxels (4 bytes each), plus lattice gradients (12 bytes per
  * voxel) while shading, gradient opacity or Levoy's opacity need them with nearest or trilinear
@@ -105,6 +105,21 @@ public:
   vtkSetMacro(PreClassification, bool);
   vtkGetMacro(PreClassification, bool);
   vtkBooleanMacro(PreClassification, bool);
+
+  /**
+   * Pre-integrated classification (Engel, Kraus and Ertl 2001; lumen::PreIntegrationTable): each
+   * segment of the ray is classified by the slab table entry of the values at its two ends, for
+   * slabs of the sample distance, and shaded with the mean of the two ends' gradients. Composite
+   * (front to back) and additive blends, 1D transfer functions without gradient opacity,
+   * post-classification, no labels; anything else is an error. Default off.
+   */
+  vtkSetMacro(PreIntegration, bool);
+  vtkGetMacro(PreIntegration, bool);
+  vtkBooleanMacro(PreIntegration, bool);
+
+  /** Entries per axis of the pre-integration table. Default 256. */
+  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
+  vtkGetMacro(PreIntegrationTableSize, int);
 
   enum GradientModes
   {
@@ -174,6 +189,8 @@ protected:
   bool Jittering = false;
   bool CubicInterpolation = false;
   bool PreClassification = false;
+  bool PreIntegration = false;
+  int PreIntegrationTableSize = 256;
   int GradientMode = CENTRAL_DIFFERENCES;
   bool BackToFront = false;
   bool DoublePrecision = false;

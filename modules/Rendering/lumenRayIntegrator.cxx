@@ -630,15 +630,143 @@ struct RayWalker
     Real VisibleUntil;
     Real Middle; // midpoint of segment 0 if it were whole; inner midpoints are Middle + k·Δs
     Real Stop;   // a midpoint beyond this lies past VisibleExit
+    // Pre-integration: the value (and gradient) at the back of the last segment classified, which
+    // is the front of the next one when no region was skipped between them.
+    long long BackOf = -1;
+    float Back = 0.f;
+    Real BackGradient[3] = { 0, 0, 0 };
   };
 
   void Begin(Cursor& c) const
   {
     c.N = this->Segments();
     c.K = this->FirstSegmentAfter(this->R.VisibleEnter);
+    if (this->S.PreIntegrated && c.K > 0)
+    {
+      --c.K; // a segment whose midpoint lies before the visible box may still end inside it
+    }
     c.VisibleUntil = std::numeric_limits<Real>::lowest();
     c.Middle = this->R.Enter + (Real(0.5) - this->R.Jitter) * this->Step;
     c.Stop = this->R.VisibleExit + Real(0.5) * this->Step;
+    c.BackOf = -1;
+  }
+
+  // The value and, when shading, the index-space gradient's world form at t.
+  void SampleAt(Real t, float& value, Real g[3]) const
+  {
+    Real p[3];
+    this->At(t, p);
+    value = this->S.Grid->Sample(p, this->S.Interpolation);
+    if (this->S.Shade)
+    {
+      Real magnitude;
+      this->WorldGradient(p, value, g, magnitude);
+    }
+  }
+
+  // Pre-integrated Advance: segment k [s, e] is classified by the table entry of (f(s), f(e)).
+  // It is skipped when it lies wholly inside an empty region: every value the field takes there
+  // is transparent, and so, by the intermediate values along the ray, is every value between
+  // f(s) and f(e). The segments that end inside the region found at s are skipped together.
+  template <typename Visit>
+  LUMEN_ALWAYS_INLINE bool AdvancePreintegrated(Cursor& c, Visit&& visit) const
+  {
+    const long long k = c.K;
+    if (k >= c.N)
+    {
+      return false;
+    }
+    Real s, e;
+    this->Segment(k, s, e);
+    if (s > this->R.VisibleExit)
+    {
+      return false;
+    }
+    c.K = k + 1;
+    if (this->S.EmptySpace && s >= c.VisibleUntil)
+    {
+      Real p[3];
+      this->At(s, p);
+      int lo[3], hi[3];
+      if (this->S.EmptySpace->EmptyRegion(p, lo, hi))
+      {
+        const Real exit = this->RegionExit(lo, hi);
+        if (e <= exit)
+        {
+          // The first segment whose back lies beyond the region: e_k' = Enter + (k' + 1 −
+          // jitter)·Δs.
+          const Real next =
+            std::ceil((exit - this->R.Enter) * this->InverseStep + this->R.Jitter - Real(1));
+          c.K = next > static_cast<Real>(k + 1) ? static_cast<long long>(next) : k + 1;
+          return c.K < c.N;
+        }
+      }
+      else
+      {
+        c.VisibleUntil = this->RegionExit(lo, hi);
+      }
+    }
+    const Real length = e - s;
+    if (!(length > Real(0)))
+    {
+      return c.K < c.N;
+    }
+    float front, back;
+    Real gf[3] = { 0, 0, 0 }, gb[3] = { 0, 0, 0 };
+    if (c.BackOf == k - 1 && k > 0)
+    {
+      front = c.Back;
+      for (int a = 0; a < 3; ++a)
+      {
+        gf[a] = c.BackGradient[a];
+      }
+    }
+    else
+    {
+      this->SampleAt(s, front, gf);
+    }
+    this->SampleAt(e, back, gb);
+    c.BackOf = k;
+    c.Back = back;
+    for (int a = 0; a < 3; ++a)
+    {
+      c.BackGradient[a] = gb[a];
+    }
+    float slab[4];
+    this->S.PreIntegrated->Lookup(front, back, slab);
+    Real a = slab[3];
+    if (!(a > Real(0)))
+    {
+      return c.K < c.N;
+    }
+    Real rgb[3] = { slab[0] / a, slab[1] / a, slab[2] / a };
+    if (std::abs(length - this->Step) > Real(1e-4) * this->Step)
+    {
+      // The first and last segments are shorter than the table's slab: its opacity corrected for
+      // the length, its colour kept.
+      a = lumen::CorrectOpacity(a, length / this->Step);
+    }
+    if (this->S.Shade)
+    {
+      // Shaded with the mean of the gradients at its two ends (the surface may lie anywhere in
+      // the segment; the slicer does the same).
+      Real g[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        g[i] = Real(0.5) * (gf[i] + gb[i]);
+      }
+      const Real magnitude = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      this->Shade(rgb, g, std::isfinite(magnitude) ? magnitude : Real(0));
+    }
+    for (Real& v : rgb)
+    {
+      v *= a;
+    }
+    if (!visit(rgb, a))
+    {
+      return false;
+    }
+    return c.K < c.N;
   }
 
   // One step of the walk over [VisibleEnter, VisibleExit]: skips the empty region the next
@@ -648,6 +776,13 @@ struct RayWalker
   template <typename Visit>
   LUMEN_ALWAYS_INLINE bool Advance(Cursor& c, Visit&& visit) const
   {
+    if constexpr (!Labelled)
+    {
+      if (this->S.PreIntegrated)
+      {
+        return this->AdvancePreintegrated(c, visit);
+      }
+    }
     const long long k = c.K;
     if (k >= c.N)
     {

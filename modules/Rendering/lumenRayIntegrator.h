@@ -4,6 +4,7 @@
 #include "lumenClassifier.h"
 #include "lumenEmptySpaceMap.h"
 #include "lumenLabelField.h"
+#include "lumenPreIntegration.h"
 #include "lumenPreset.h"
 #include "lumenVolumeGrid.h"
 
@@ -33,6 +34,13 @@ struct IntegrationSetup
    * or linear interpolation): nullptr classifies every sample with Tables.
    */
   const LabelField* Labels = nullptr;
+  /**
+   * Pre-integrated classification (composite and additive, front to back; 1D tables without
+   * gradient opacity, post-classification, no labels): each segment is classified by the table
+   * entry of the values at its two ends, built for slabs of SampleDistance; nullptr: midpoint
+   * samples classified with Tables.
+   */
+  const PreIntegrationTable* PreIntegrated = nullptr;
   BlendMode Blend = BlendMode::Composite;
   SampleInterpolation Interpolation = SampleInterpolation::Linear;
   bool PreClassification = false;

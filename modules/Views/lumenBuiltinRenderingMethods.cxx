@@ -176,6 +176,7 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
   raycast.Capabilities.Jitter = true;
   raycast.Capabilities.EarlyTermination = true;
   raycast.Capabilities.BackToFront = true;
+  raycast.Capabilities.PreIntegration = true;
   raycast.Capabilities.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
   raycast.Capabilities.WideLabels = true;
   raycast.Create = []
@@ -198,6 +199,7 @@ void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
     }
     mapper->SetCubicInterpolation(preset.InterpolationMode == Interpolation::Cubic);
     mapper->SetPreClassification(settings.ClassificationMode == Classification::Pre);
+    mapper->SetPreIntegration(settings.PreIntegration);
     mapper->SetGradientMode(settings.Gradient == GradientMode::Forward
         ? lumenRayCastMapper::FORWARD_DIFFERENCES
         : lumenRayCastMapper::CENTRAL_DIFFERENCES);

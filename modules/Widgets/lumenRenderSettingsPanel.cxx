@@ -238,6 +238,13 @@ void lumenRenderSettingsPanel::CreateControls()
     tr("pre: classify the voxels, then interpolate; post: interpolate, then classify "
        "(--classification)");
   shadingForm->addRow(this->ClassificationLabel, this->ClassificationMode);
+  this->PreIntegration = new QCheckBox(tr("Pre-integrated classification"), shadingBox);
+  this->PreIntegration->setObjectName("preIntegration");
+  this->ToolTips[this->PreIntegration] =
+    tr("Classify each segment or slab by the values at its front and back (Engel, Kraus and "
+       "Ertl), against the artefacts of steep transfer functions at coarse steps "
+       "(--pre-integration)");
+  shadingForm->addRow(this->PreIntegration);
 
   this->ShadeLabel = NewLabel(tr("Shading:"), shadingBox);
   this->Shade = new QComboBox(shadingBox);
@@ -280,12 +287,6 @@ void lumenRenderSettingsPanel::CreateControls()
   this->ToolTips[this->Slices] =
     tr("View-aligned slices across the volume's depth, instead of a sample distance (--slices)");
   slicingForm->addRow(this->SlicesLabel, slices);
-  this->PreIntegration = new QCheckBox(tr("Pre-integrated classification"), slicingBox);
-  this->PreIntegration->setObjectName("preIntegration");
-  this->ToolTips[this->PreIntegration] =
-    tr("Classify each slab by the values at its front and back (Engel, Kraus and Ertl), "
-       "against the slab artefacts of steep transfer functions (--pre-integration)");
-  slicingForm->addRow(this->PreIntegration);
   this->OpacityCorrection = new QCheckBox(tr("Opacity correction"), slicingBox);
   this->OpacityCorrection->setObjectName("opacityCorrection");
   this->ToolTips[this->OpacityCorrection] =

@@ -161,7 +161,7 @@ TEST(RenderingMethodRegistry, LumenExtensionsAreRefusedByMethodsWithoutThem)
   EXPECT_EQ(ErrorOf("lumen-raycast", levoy, {}), "");
 }
 
-TEST(RenderingMethodRegistry, TextureSlicingOptionsGoToTheSlicerOnly)
+TEST(RenderingMethodRegistry, SlicingOptionsGoWhereTheyApply)
 {
   lumen::RenderSettings s;
   s.Slices = 200;
@@ -175,12 +175,19 @@ TEST(RenderingMethodRegistry, TextureSlicingOptionsGoToTheSlicerOnly)
   EXPECT_NE(ErrorOf("lumen-slice2d", Composite(), s).find("--sample-distance"), std::string::npos);
   s = {};
   s.PreIntegration = true;
-  for (const char* mapper : { "lumen-slice2d", "lumen-slice3d" })
+  for (const char* mapper : { "lumen-slice2d", "lumen-slice3d", "lumen-raycast" })
   {
     EXPECT_EQ(ErrorOf(mapper, Composite(), s), "") << mapper;
   }
-  EXPECT_NE(ErrorOf("lumen-raycast", Composite(), s).find("--pre-integration"), std::string::npos);
   EXPECT_NE(ErrorOf("vtk-gpu", Composite(), s).find("--pre-integration"), std::string::npos);
+  {
+    lumen::RenderSettings t = s;
+    t.BackToFront = true;
+    EXPECT_NE(ErrorOf("lumen-raycast", Composite(), t).find("--back-to-front"), std::string::npos);
+    auto contour = Composite();
+    contour.IsoContour = lumen::IsoContourSettings{ 100, 0.5, 1.0 };
+    EXPECT_NE(ErrorOf("lumen-raycast", contour, s).find("1D transfer function"), std::string::npos);
+  }
   auto withGradient = Composite();
   withGradient.GradientOpacity = { { 0, 0.2 }, { 100, 1 } };
   EXPECT_NE(ErrorOf("lumen-slice3d", withGradient, s).find("gradient opacity"), std::string::npos);

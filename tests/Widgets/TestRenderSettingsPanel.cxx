@@ -34,7 +34,7 @@ TEST(RenderSettingsPanel, SlicingControlsFollowTheMethod)
   auto* correction = Find<QCheckBox>(panel, "opacityCorrection");
   ASSERT_TRUE(slicesDefault && preIntegration && correction);
   EXPECT_FALSE(slicesDefault->isEnabled());
-  EXPECT_FALSE(preIntegration->isEnabled());
+  EXPECT_TRUE(preIntegration->isEnabled()) << "the ray caster pre-integrates too";
   EXPECT_FALSE(correction->isEnabled());
   EXPECT_TRUE(correction->isChecked()) << "the default is corrected";
 
@@ -48,6 +48,10 @@ TEST(RenderSettingsPanel, SlicingControlsFollowTheMethod)
   panel.setSettings(settings);
   EXPECT_FALSE(slicesDefault->isEnabled());
   EXPECT_TRUE(preIntegration->isEnabled());
+
+  settings.Mapper = "vtk-fixed";
+  panel.setSettings(settings);
+  EXPECT_FALSE(preIntegration->isEnabled());
 }
 
 TEST(RenderSettingsPanel, SlicingControlsEditTheSettings)
