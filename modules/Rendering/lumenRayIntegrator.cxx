@@ -634,6 +634,7 @@ struct RayWalker
     // is the front of the next one when no region was skipped between them.
     long long BackOf = -1;
     float Back = 0.f;
+    bool HaveBackGradient = false;
     Real BackGradient[3] = { 0, 0, 0 };
   };
 
@@ -649,19 +650,23 @@ struct RayWalker
     c.Middle = this->R.Enter + (Real(0.5) - this->R.Jitter) * this->Step;
     c.Stop = this->R.VisibleExit + Real(0.5) * this->Step;
     c.BackOf = -1;
+    c.HaveBackGradient = false;
   }
 
-  // The value and, when shading, the index-space gradient's world form at t.
-  void SampleAt(Real t, float& value, Real g[3]) const
+  // The value at t.
+  float ValueAt(Real t) const
   {
     Real p[3];
     this->At(t, p);
-    value = this->S.Grid->Sample(p, this->S.Interpolation);
-    if (this->S.Shade)
-    {
-      Real magnitude;
-      this->WorldGradient(p, value, g, magnitude);
-    }
+    return this->S.Grid->Sample(p, this->S.Interpolation);
+  }
+
+  // The world gradient at t, where the field's value is `value`.
+  void GradientAt(Real t, float value, Real g[3]) const
+  {
+    Real p[3], magnitude;
+    this->At(t, p);
+    this->WorldGradient(p, value, g, magnitude);
   }
 
   // Pre-integrated Advance: segment k [s, e] is classified by the table entry of (f(s), f(e)).
@@ -711,33 +716,41 @@ struct RayWalker
     {
       return c.K < c.N;
     }
-    float front, back;
-    Real gf[3] = { 0, 0, 0 }, gb[3] = { 0, 0, 0 };
-    if (c.BackOf == k - 1 && k > 0)
-    {
-      front = c.Back;
-      for (int a = 0; a < 3; ++a)
-      {
-        gf[a] = c.BackGradient[a];
-      }
-    }
-    else
-    {
-      this->SampleAt(s, front, gf);
-    }
-    this->SampleAt(e, back, gb);
+    // Values first: most segments of sparse data are transparent and need no gradient.
+    const bool shared = c.BackOf == k - 1 && k > 0;
+    const float front = shared ? c.Back : this->ValueAt(s);
+    const bool frontGradient = shared && c.HaveBackGradient;
+    const float back = this->ValueAt(e);
     c.BackOf = k;
     c.Back = back;
-    for (int a = 0; a < 3; ++a)
-    {
-      c.BackGradient[a] = gb[a];
-    }
+    c.HaveBackGradient = false;
     float slab[4];
     this->S.PreIntegrated->Lookup(front, back, slab);
     Real a = slab[3];
     if (!(a > Real(0)))
     {
       return c.K < c.N;
+    }
+    Real gf[3] = { 0, 0, 0 }, gb[3] = { 0, 0, 0 };
+    if (this->S.Shade)
+    {
+      if (frontGradient)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          gf[i] = c.BackGradient[i];
+        }
+      }
+      else
+      {
+        this->GradientAt(s, front, gf);
+      }
+      this->GradientAt(e, back, gb);
+      for (int i = 0; i < 3; ++i)
+      {
+        c.BackGradient[i] = gb[i];
+      }
+      c.HaveBackGradient = true;
     }
     Real rgb[3] = { slab[0] / a, slab[1] / a, slab[2] / a };
     if (std::abs(length - this->Step) > Real(1e-4) * this->Step)
