@@ -212,49 +212,6 @@ TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
   EXPECT_FALSE(map.VisibleBounds(lo, hi));
 }
 
-namespace
-{
-// Opacity of a pixel against the analytic ball: the RMS error over the pixels whose rays pass
-// within `band` voxels of the ball's silhouette (where the label boundary decides), and over the
-// whole disk.
-struct BallError
-{
-  double Edge = 0.0;
-  double Disk = 0.0;
-};
-
-BallError MeasureBall(const lumen::test::RGBAImage& image, double pixelsPerVoxel, double radius,
-  double alpha, double band)
-{
-  double edge = 0.0, disk = 0.0;
-  int edgeCount = 0, diskCount = 0;
-  for (int j = 0; j < image.Height; ++j)
-  {
-    for (int i = 0; i < image.Width; ++i)
-    {
-      const double x = (i + 0.5 - image.Width / 2.0) / pixelsPerVoxel;
-      const double y = (j + 0.5 - image.Height / 2.0) / pixelsPerVoxel;
-      const double r = std::sqrt(x * x + y * y);
-      if (r > radius + band)
-      {
-        continue;
-      }
-      const double chord = r < radius ? 2.0 * std::sqrt(radius * radius - r * r) : 0.0;
-      const double expected = 1.0 - std::pow(1.0 - alpha, chord);
-      const double e = image.At(i, j)[3] - expected;
-      disk += e * e;
-      ++diskCount;
-      if (std::abs(r - radius) <= band)
-      {
-        edge += e * e;
-        ++edgeCount;
-      }
-    }
-  }
-  return { std::sqrt(edge / edgeCount), std::sqrt(disk / diskCount) };
-}
-}
-
 // Smooth boundaries: a ball label (the voxels whose centres lie within the analytic radius) over
 // a constant volume, its segment of constant opacity α per mm, the volume's own function
 // transparent, viewed along z with 8 pixels per voxel. Each pixel's opacity is compared with the
@@ -282,14 +239,16 @@ TEST(RayCastLabels, SmoothBoundariesBeatNearestLabelsOnASphere)
   constant.Opacity = { { 0, alpha }, { 1000, alpha } };
   lumen::SegmentTable table;
   table.Segments = { MakeSegment(1, constant) };
-  BallError e[2];
+  lumen::test::BallError e[2];
   for (int nearest = 0; nearest < 2; ++nearest)
   {
     scene.Mapper->SetNearestLabels(nearest == 1);
     scene.Mapper->SetLabelMap(ball);
     scene.Mapper->SetSegments(table);
-    e[nearest] =
-      MeasureBall(scene.Render(size, size), size / (2.0 * halfHeight), radius, alpha, 1.5);
+    const auto image = scene.Render(size, size);
+    e[nearest] = lumen::test::MeasureBall(
+      size, size, [&](int i, int j) { return double(image.At(i, j)[3]); },
+      size / (2.0 * halfHeight), radius, alpha, 1.5);
   }
   lumen::test::ReportMeasured(
     "ball, smooth labels, RMS opacity error at the silhouette", e[0].Edge);

@@ -16,35 +16,12 @@ namespace
 using lumen::test::MakeVolume;
 using lumen::test::ReportMeasured;
 
-// A thin spherical shell: the value is 10 × the distance from the centre in mm, opaque only
-// within 4 units of 100 (r = 10 mm): a transfer function far steeper than a coarse step.
-vtkSmartPointer<vtkImageData> Shell()
-{
-  return MakeVolume({ { 64, 64, 64 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } }, VTK_FLOAT,
-    [](int i, int j, int k)
-    {
-      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
-      return 10.0 * std::sqrt(x * x + y * y + z * z);
-    });
-}
-
-lumen::Preset ShellPreset(bool shade)
-{
-  lumen::Preset p;
-  p.Name = "shell";
-  p.Color = { { 90, 1, 0.8, 0.5 }, { 110, 0.5, 0.8, 1 } };
-  p.Opacity = { { 96, 0 }, { 100, 0.9 }, { 104, 0 } };
-  p.InterpolationMode = lumen::Interpolation::Linear;
-  p.Shade = shade;
-  return p;
-}
-
 struct ShellScene : lumen::test::RayCastScene
 {
   explicit ShellScene(bool shade)
-    : RayCastScene(Shell())
+    : RayCastScene(lumen::test::SteepShellVolume())
   {
-    lumen::ApplyPreset(ShellPreset(shade), this->Property);
+    lumen::ApplyPreset(lumen::test::SteepShellPreset(shade), this->Property);
     this->LookParallel({ { 15.75, 15.75, 15.75 } }, { { 0.2, -0.3, -1.0 } }, { { 0, 1, 0 } }, 13.0);
   }
 

@@ -181,42 +181,18 @@ TEST(SliceTurntable, TwoDimensionalStacksJumpWhereTheStackSwitches)
   EXPECT_GT(across, 2.0 * within); // measured on llvmpipe: 2.9 times
 }
 
-namespace
-{
-// A thin spherical shell: the value is 10 x the distance from the centre in mm, opaque only
-// within 4 units of 100 (r = 10 mm): a transfer function far steeper than the slice spacing.
-vtkSmartPointer<vtkImageData> Shell()
-{
-  return lumen::test::MakeVolume({ 64, 64, 64 }, { 0.5, 0.5, 0.5 }, { 0, 0, 0 }, VTK_FLOAT,
-    [](int i, int j, int k)
-    {
-      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
-      return 10.0 * std::sqrt(x * x + y * y + z * z);
-    });
-}
-
-lumen::Preset ShellPreset()
-{
-  lumen::Preset p;
-  p.Name = "shell";
-  p.Color = { { 90, 1, 0.8, 0.5 }, { 110, 0.5, 0.8, 1 } };
-  p.Opacity = { { 96, 0 }, { 100, 0.9 }, { 104, 0 } };
-  p.InterpolationMode = lumen::Interpolation::Linear;
-  return p;
-}
-}
-
 // At few slices a steep transfer function falls between the slices (slab rings); pre-integration
 // integrates it between them. Its error against the ray caster at 0.02 mm is smaller at every
 // slice count and shrinks as slices are added.
 TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
 {
-  auto volume = Shell();
+  auto volume = lumen::test::SteepShellVolume();
   auto settings = lumen::test::SmallParallel("lumen-raycast", 128);
   settings.Camera.Azimuth = 20;
   settings.Camera.Elevation = 30;
   settings.SampleDistance = 0.02;
-  const auto reference = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+  const auto reference =
+    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
   lumen::WritePNG(reference,
     lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() + "-reference.png");
   settings.SampleDistance.reset();
@@ -228,9 +204,11 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
     const std::string stem = lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() +
       "-" + std::to_string(slices);
     settings.PreIntegration = false;
-    const auto plainImage = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+    const auto plainImage =
+      lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
     settings.PreIntegration = true;
-    const auto integratedImage = lumen::test::RenderVolume(volume, ShellPreset(), settings);
+    const auto integratedImage =
+      lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
     lumen::WritePNG(plainImage, stem + "-post.png");
     lumen::WritePNG(integratedImage, stem + "-preintegrated.png");
     const double plain = lumen::test::Difference(plainImage, reference).Mean;
@@ -245,13 +223,13 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
   settings.Mapper = "lumen-slice2d";
   settings.Slices.reset();
   settings.PreIntegration = false;
-  const double plain =
-    lumen::test::Difference(lumen::test::RenderVolume(volume, ShellPreset(), settings), reference)
-      .Mean;
+  const double plain = lumen::test::Difference(
+    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings), reference)
+                         .Mean;
   settings.PreIntegration = true;
-  const double integrated =
-    lumen::test::Difference(lumen::test::RenderVolume(volume, ShellPreset(), settings), reference)
-      .Mean;
+  const double integrated = lumen::test::Difference(
+    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings), reference)
+                              .Mean;
   ReportMeasured("2D mean |diff|, post-classified", plain);
   ReportMeasured("2D mean |diff|, pre-integrated", integrated);
   EXPECT_LT(integrated, 0.5 * plain);

@@ -245,53 +245,6 @@ TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
 INSTANTIATE_TEST_SUITE_P(Modes, SliceLabels,
   ::testing::Values(lumenSliceMapper::SLICES_2D, lumenSliceMapper::SLICES_3D), ModeName);
 
-namespace
-{
-// Opacity of a pixel against the analytic ball (white on black: each channel is the opacity):
-// the RMS error over the pixels whose rays pass within `band` voxels of the ball's silhouette,
-// and over the whole disk.
-struct BallError
-{
-  double Edge = 0.0;
-  double Disk = 0.0;
-};
-
-BallError MeasureBall(
-  vtkImageData* image, double pixelsPerVoxel, double radius, double alpha, double band)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  double edge = 0.0, disk = 0.0;
-  int edgeCount = 0, diskCount = 0;
-  for (int j = 0; j < dims[1]; ++j)
-  {
-    for (int i = 0; i < dims[0]; ++i)
-    {
-      const double x = (i + 0.5 - dims[0] / 2.0) / pixelsPerVoxel;
-      const double y = (j + 0.5 - dims[1] / 2.0) / pixelsPerVoxel;
-      const double r = std::sqrt(x * x + y * y);
-      if (r > radius + band)
-      {
-        continue;
-      }
-      const double chord = r < radius ? 2.0 * std::sqrt(radius * radius - r * r) : 0.0;
-      const double expected = 1.0 - std::pow(1.0 - alpha, chord);
-      double rgb[3];
-      lumen::test::Pixel(image, i, j, rgb);
-      const double e = rgb[1] - expected;
-      disk += e * e;
-      ++diskCount;
-      if (std::abs(r - radius) <= band)
-      {
-        edge += e * e;
-        ++edgeCount;
-      }
-    }
-  }
-  return { std::sqrt(edge / edgeCount), std::sqrt(disk / diskCount) };
-}
-}
-
 // Smooth boundaries, as TestRayCastLabels' ball: a ball label over a constant volume, its segment
 // of constant opacity α per mm (white), the volume's own function transparent, viewed along z at
 // 8 pixels per voxel with slices 0.1 mm apart. The smooth lookup's error near the silhouette must
@@ -320,11 +273,20 @@ TEST(SliceLabelsBoundary, SmoothBoundariesBeatNearestLabelsOnASphere)
   camera->SetPosition(centre[0], centre[1], centre[2] + 100.0);
   camera->SetViewUp(0, 1, 0);
   camera->SetParallelScale(halfHeight);
-  BallError e[2];
+  lumen::test::BallError e[2];
   for (int nearest = 0; nearest < 2; ++nearest)
   {
     scene.Mapper->SetNearestLabels(nearest == 1);
-    e[nearest] = MeasureBall(scene.Render(), size / (2.0 * halfHeight), radius, alpha, 1.5);
+    const auto image = scene.Render();
+    e[nearest] = lumen::test::MeasureBall(
+      size, size,
+      [&](int i, int j)
+      {
+        double rgb[3];
+        lumen::test::Pixel(image, i, j, rgb);
+        return rgb[1]; // white on black: each channel is the opacity
+      },
+      size / (2.0 * halfHeight), radius, alpha, 1.5);
   }
   ASSERT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   ReportMeasured("slicer ball, smooth labels, RMS opacity error at the silhouette", e[0].Edge);

@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 
 #include <cstdint>
+#include <functional>
 
 namespace lumen
 {
@@ -39,6 +40,20 @@ Preset LabelRampPreset(double peak, bool shade);
 
 /** LabelRampPreset's colours with zero opacity everywhere. */
 Preset TransparentPreset();
+
+/**
+ * A rendered ball of constant opacity α per mm against the analytic one, viewed along an axis
+ * with the ball centred in a width × height image at `pixelsPerVoxel` (unit spacing): the RMS
+ * error of each pixel's opacity (`opacity(i, j)`) against 1 − (1 − α)^chord, over the pixels
+ * whose rays pass within `band` voxels of the silhouette (Edge) and over the whole disk (Disk).
+ */
+struct BallError
+{
+  double Edge = 0.0;
+  double Disk = 0.0;
+};
+BallError MeasureBall(int width, int height, const std::function<double(int, int)>& opacity,
+  double pixelsPerVoxel, double radius, double alpha, double band);
 
 /** A segment named after its id with that function and visibility. */
 Segment MakeSegment(std::uint16_t id, const Preset& transferFunction, bool visible = true);

@@ -226,3 +226,24 @@ lumen::Preset lumen::test::AdditiveTestPreset()
     "interpolation": "linear", "blend": "additive" })",
     "additive-test");
 }
+
+vtkSmartPointer<vtkImageData> lumen::test::SteepShellVolume()
+{
+  return MakeVolume({ { 64, 64, 64 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } }, VTK_FLOAT,
+    [](int i, int j, int k)
+    {
+      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
+      return 10.0 * std::sqrt(x * x + y * y + z * z);
+    });
+}
+
+lumen::Preset lumen::test::SteepShellPreset(bool shade)
+{
+  Preset p;
+  p.Name = "shell";
+  p.Color = { { 90, 1, 0.8, 0.5 }, { 110, 0.5, 0.8, 1 } };
+  p.Opacity = { { 96, 0 }, { 100, 0.9 }, { 104, 0 } };
+  p.InterpolationMode = Interpolation::Linear;
+  p.Shade = shade;
+  return p;
+}

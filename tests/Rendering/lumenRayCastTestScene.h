@@ -110,6 +110,14 @@ struct PhantomScene : RayCastScene
   explicit PhantomScene(const std::string& preset);
 };
 
+/**
+ * A thin spherical shell for the pre-integration tests: 64³ float voxels of 0.5 mm, the value 10 ×
+ * the distance from the centre in mm; SteepShellPreset is opaque only within 4 units of 100
+ * (r = 10 mm, 0.8 mm thick), a transfer function far steeper than a coarse step.
+ */
+vtkSmartPointer<vtkImageData> SteepShellVolume();
+Preset SteepShellPreset(bool shade = false);
+
 /** Prints a measured value in a form the accuracy document quotes (and ctest -V shows). */
 void ReportMeasured(const std::string& what, double value);
 }
