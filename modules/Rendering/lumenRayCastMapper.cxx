@@ -760,6 +760,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
         candidate.Distance == sampleDistance && candidate.Size == this->PreIntegrationTableSize)
       {
         slot = &candidate;
+        break;
       }
     }
     if (!slot)
@@ -964,28 +965,31 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Opaque geometry rendered before the volume bounds the rays: the nearest depth over each
   // image pixel's footprint. A renderer that cleared its depth buffer and holds only volumes
   // (and 2D overlays, drawn after) has none, and its z-buffer is not read back.
-  const bool geometry = lumen::SceneMayHaveDepth(ren);
-  std::vector<float>& windowDepth = impl.WindowDepth;
-  windowDepth.assign(geometry ? static_cast<size_t>(viewport[0]) * viewport[1] : 0, 1.f);
-  if (geometry && window &&
-    window->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + viewport[0] - 1,
-      lowerLeft[1] + viewport[1] - 1, windowDepth.data()) != VTK_OK)
+  frame.Depth = nullptr;
+  if (lumen::SceneMayHaveDepth(ren))
   {
-    std::fill(windowDepth.begin(), windowDepth.end(), 1.f);
-  }
-  impl.Depth.assign(static_cast<size_t>(width) * height, 1.f);
-  bool anyDepth = false;
-  for (int y = 0; geometry && y < viewport[1]; ++y)
-  {
-    for (int x = 0; x < viewport[0]; ++x)
+    std::vector<float>& windowDepth = impl.WindowDepth;
+    windowDepth.assign(static_cast<size_t>(viewport[0]) * viewport[1], 1.f);
+    if (window &&
+      window->GetZbufferData(lowerLeft[0], lowerLeft[1], lowerLeft[0] + viewport[0] - 1,
+        lowerLeft[1] + viewport[1] - 1, windowDepth.data()) != VTK_OK)
     {
-      const float z = windowDepth[static_cast<size_t>(y) * viewport[0] + x];
-      float& d = impl.Depth[static_cast<size_t>(y / isd) * width + x / isd];
-      d = std::min(d, z);
-      anyDepth = anyDepth || z < 1.f;
+      std::fill(windowDepth.begin(), windowDepth.end(), 1.f);
     }
+    impl.Depth.assign(static_cast<size_t>(width) * height, 1.f);
+    bool anyDepth = false;
+    for (int y = 0; y < viewport[1]; ++y)
+    {
+      for (int x = 0; x < viewport[0]; ++x)
+      {
+        const float z = windowDepth[static_cast<size_t>(y) * viewport[0] + x];
+        float& d = impl.Depth[static_cast<size_t>(y / isd) * width + x / isd];
+        d = std::min(d, z);
+        anyDepth = anyDepth || z < 1.f;
+      }
+    }
+    frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
   }
-  frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
 
   // Premultiplied RGBA8, drawn over the viewport in front of the geometry (the rays already
   // stopped at it), each texel centre where its ray was cast.

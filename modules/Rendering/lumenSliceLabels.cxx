@@ -66,7 +66,6 @@ struct lumen::SliceLabels::Internals
     std::string Key;
   };
   Set Sets[4];
-  std::vector<std::uint16_t> CellVoxels;
 
   vtkNew<vtkTextureObject> ClassOf, ClassTable, ClassInfo, ClassGradient;
   int ClassOfWidth = 1, ClassOfSize = 0, ClassTableWidth = 1, ClassInfoWidth = 1, GradientWidth = 1;
@@ -109,16 +108,15 @@ std::string lumen::SliceLabels::UploadVoxels(vtkOpenGLRenderWindow* context,
   }
   set.Key.clear();
   const std::uint16_t* voxels = labels.GetVoxels().data();
-  ComputeCells(voxels, dims, twoD ? axis : -1, impl.CellVoxels);
+  std::vector<std::uint16_t> cells; // only while uploading
+  ComputeCells(voxels, dims, twoD ? axis : -1, cells);
   std::string error = twoD ? UploadStack(context, voxels, dims, axis, bricks, set.Labels)
                            : UploadBricks(context, voxels, dims, bricks, set.Labels);
   if (error.empty())
   {
-    error = twoD ? UploadStack(context, impl.CellVoxels.data(), dims, axis, bricks, set.Cells)
-                 : UploadBricks(context, impl.CellVoxels.data(), dims, bricks, set.Cells);
+    error = twoD ? UploadStack(context, cells.data(), dims, axis, bricks, set.Cells)
+                 : UploadBricks(context, cells.data(), dims, bricks, set.Cells);
   }
-  impl.CellVoxels.clear();
-  impl.CellVoxels.shrink_to_fit();
   if (error.empty())
   {
     set.Key = key;
@@ -164,8 +162,8 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
   }
 
   const int entries = std::max(classes[0].Tables->GetTableSize(), 2);
-  const auto range = classes[0].Tables->GetRange();
-  std::vector<float> table(4 * static_cast<size_t>(entries) * rows, 0.f);
+  std::vector<float> table;
+  table.reserve(4 * static_cast<size_t>(entries) * rows);
   std::vector<float> info(4 * static_cast<size_t>(rows), 0.f);
   std::vector<float> gradient;
   this->Shade = false;
@@ -179,15 +177,7 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
       return "a segment's transfer-function table has " + std::to_string(tables.GetTableSize()) +
         " entries, the volume's " + std::to_string(entries);
     }
-    const double span = range[1] - range[0];
-    for (int i = 0; i < entries; ++i)
-    {
-      const float value =
-        static_cast<float>(range[0] + (span > 0.0 ? span * i / (entries - 1) : 0.0));
-      float* texel = &table[4 * (static_cast<size_t>(r) * entries + i)];
-      tables.Color(value, texel);
-      texel[3] = corrected ? tables.CorrectedOpacity(value) : tables.Opacity(value);
-    }
+    AppendTableTexels(tables, corrected, table);
     float* in = &info[4 * static_cast<size_t>(r)];
     in[1] = -1.f;
     if (tables.UsesGradientOpacity())

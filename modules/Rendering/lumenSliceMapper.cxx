@@ -175,28 +175,6 @@ struct lumenSliceMapper::Internals
       r->Key.clear();
     }
   }
-
-  // The core's table as texels: colour and the opacity the pass needs, entry for entry.
-  void TableTexels(int mode, double ratio, std::vector<float>& texels)
-  {
-    const double span = this->Range[1] - this->Range[0];
-    const int entries = std::max(this->Tables.GetTableSize(), 2);
-    if (mode == 1)
-    {
-      this->Tables.CorrectFor(ratio);
-    }
-    this->TableEntries = entries;
-    texels.assign(4 * static_cast<size_t>(entries), 0.f);
-    for (int i = 0; i < entries; ++i)
-    {
-      const float value =
-        static_cast<float>(this->Range[0] + (span > 0.0 ? span * i / (entries - 1) : 0.0));
-      float* texel = &texels[4 * static_cast<size_t>(i)];
-      this->Tables.Color(value, texel);
-      // 0: uncorrected (projections, or correction off); 1: corrected for the slab.
-      texel[3] = mode == 1 ? this->Tables.CorrectedOpacity(value) : this->Tables.Opacity(value);
-    }
-  }
 };
 
 lumenSliceMapper::lumenSliceMapper()
@@ -589,8 +567,13 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     Key({ impl.TableVersion, double(tableMode), tableMode ? ratio : 0.0 });
   if (impl.TableKey != tableKey || !impl.Table->GetHandle())
   {
+    // 0: uncorrected (projections, or correction off); 1: corrected for the slab.
+    if (tableMode == 1)
+    {
+      impl.Tables.CorrectFor(ratio);
+    }
     std::vector<float> texels;
-    impl.TableTexels(tableMode, ratio, texels);
+    impl.TableEntries = lumen::AppendTableTexels(impl.Tables, tableMode == 1, texels);
     const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
     impl.TableWidth = std::min({ impl.TableEntries, 4096, std::max(maxSize, 64) });
     error = lumen::UploadTable(context, texels, 4, impl.TableEntries, impl.TableWidth, impl.Table);

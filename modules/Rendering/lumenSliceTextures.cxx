@@ -1,10 +1,13 @@
 #include "lumenSliceTextures.h"
 
+#include "lumenClassifier.h"
+
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
 #include <vtkTextureObject.h>
 #include <vtk_glew.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 
@@ -198,6 +201,24 @@ std::string lumen::UploadTable(vtkOpenGLRenderWindow* context, const std::vector
   out->SetMinificationFilter(vtkTextureObject::Nearest);
   out->SetMagnificationFilter(vtkTextureObject::Nearest);
   return {};
+}
+
+int lumen::AppendTableTexels(const Classifier& tables, bool corrected, std::vector<float>& texels)
+{
+  const auto& range = tables.GetRange();
+  const double span = range[1] - range[0];
+  const int entries = std::max(tables.GetTableSize(), 2);
+  const size_t first = texels.size();
+  texels.resize(first + 4 * static_cast<size_t>(entries), 0.f);
+  for (int i = 0; i < entries; ++i)
+  {
+    const float value =
+      static_cast<float>(range[0] + (span > 0.0 ? span * i / (entries - 1) : 0.0));
+    float* texel = &texels[first + 4 * static_cast<size_t>(i)];
+    tables.Color(value, texel);
+    texel[3] = corrected ? tables.CorrectedOpacity(value) : tables.Opacity(value);
+  }
+  return entries;
 }
 
 void lumen::SetFiltering(TextureList& textures, bool linear)

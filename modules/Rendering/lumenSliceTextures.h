@@ -17,6 +17,8 @@ class vtkTextureObject;
 
 namespace lumen
 {
+class Classifier;
+
 using TextureList = std::vector<vtkSmartPointer<vtkTextureObject>>;
 
 /**
@@ -47,6 +49,14 @@ std::string UploadStack(vtkOpenGLRenderWindow* context, const std::uint16_t* lab
  */
 std::string UploadTable(vtkOpenGLRenderWindow* context, const std::vector<float>& texels,
   int components, int entries, int width, vtkTextureObject* out);
+
+/**
+ * Appends the core's 1D table as RGBA texels, entry for entry (Classifier::GetTableSize, at
+ * least 2, evenly over its range): the colour and the opacity per unit distance, or the opacity
+ * corrected for the sample distance when `corrected` (Classifier::CorrectFor has run). Returns the
+ * number of entries appended.
+ */
+int AppendTableTexels(const Classifier& tables, bool corrected, std::vector<float>& texels);
 
 /** Sets nearest or linear filtering on every texture of the list. */
 void SetFiltering(TextureList& textures, bool linear);
