@@ -68,6 +68,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestIsoContourOpacity.cxx
   Rendering/TestRayCastInteraction.cxx
   Rendering/TestRayCastBoxEdges.cxx
+  Rendering/TestImageQuad.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

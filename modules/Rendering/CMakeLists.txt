@@ -23,7 +23,7 @@ lumen_add_module(Rendering
 include(LumenShaders)
 lumen_embed_shaders(lumenRendering shaders/lumenSliceVS.glsl shaders/lumenSliceFS.glsl
   shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl shaders/lumenSliceLabelClassify.glsl
-  shaders/lumenImageFS.glsl)
+  shaders/lumenImageVS.glsl shaders/lumenImageFS.glsl)
 include(LumenCpu)
 lumen_cpu_flags(lumen_rendering_cpu_flags)
 target_compile_options(lumenRendering PRIVATE ${lumen_rendering_cpu_flags})

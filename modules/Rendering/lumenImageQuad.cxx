@@ -1,6 +1,7 @@
 #include "lumenImageQuad.h"
 
 #include "lumenImageFS.h"
+#include "lumenImageVS.h"
 
 #include <vtkNew.h>
 #include <vtkOpenGLQuadHelper.h>
@@ -27,9 +28,17 @@ lumen::ImageQuad::ImageQuad()
 lumen::ImageQuad::~ImageQuad() = default;
 
 const char* lumen::ImageQuad::Draw(
-  vtkRenderer* renderer, int width, int height, const unsigned char* rgba)
+  vtkRenderer* renderer, int width, int height, const ImagePart& part, const unsigned char* rgba)
 {
   Internals& impl = *this->Impl;
+  if (part.Empty())
+  {
+    return "";
+  }
+  if (part.X < 0 || part.Y < 0 || part.X + part.Width > width || part.Y + part.Height > height)
+  {
+    return "the image part to draw lies outside the image";
+  }
   auto* context = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!context)
   {
@@ -42,7 +51,7 @@ const char* lumen::ImageQuad::Draw(
   impl.Context = context;
   impl.Texture->SetContext(context);
   if (!impl.Texture->Create2DFromRaw(
-        width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba)))
+        part.Width, part.Height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba)))
   {
     return "cannot create the image texture";
   }
@@ -60,7 +69,7 @@ const char* lumen::ImageQuad::Draw(
 
   if (!impl.Quad)
   {
-    impl.Quad.reset(new vtkOpenGLQuadHelper(context, nullptr, lumenImageFS, ""));
+    impl.Quad.reset(new vtkOpenGLQuadHelper(context, lumenImageVS, lumenImageFS, ""));
   }
   else
   {
@@ -81,6 +90,12 @@ const char* lumen::ImageQuad::Draw(
   state->vtkglDepthMask(GL_FALSE);
   impl.Texture->Activate();
   impl.Quad->Program->SetUniformi("image", impl.Texture->GetTextureUnit());
+  // The part's edges in the viewport's NDC: the image's pixel columns [0, width) span [−1, 1].
+  const float bounds[4] = { -1.f + 2.f * static_cast<float>(part.X) / static_cast<float>(width),
+    -1.f + 2.f * static_cast<float>(part.Y) / static_cast<float>(height),
+    -1.f + 2.f * static_cast<float>(part.X + part.Width) / static_cast<float>(width),
+    -1.f + 2.f * static_cast<float>(part.Y + part.Height) / static_cast<float>(height) };
+  impl.Quad->Program->SetUniform4f("partBounds", bounds);
   impl.Quad->Render();
   impl.Texture->Deactivate();
   return "";

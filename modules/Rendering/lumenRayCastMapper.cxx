@@ -238,53 +238,6 @@ struct lumenRayCastMapper::Frame
 
 namespace
 {
-// The reciprocals of an index-space ray direction for the slab tests; an axis the ray runs
-// parallel to is marked (its reciprocal unused).
-struct SlabRay
-{
-  explicit SlabRay(const double o[4], const double d[4])
-    : Origin(o)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Parallel[a] = std::abs(d[a]) < 1e-300;
-      this->Inverse[a] = this->Parallel[a] ? 0.0 : 1.0 / d[a];
-    }
-  }
-  const double* Origin;
-  double Inverse[3];
-  bool Parallel[3];
-};
-
-// Slab test in index space: narrows [t0, t1] to the part of the ray o + t·d inside the box;
-// false when the ray misses it. An axis the ray runs parallel to either holds it or misses.
-bool ClipToBox(const SlabRay& ray, const double box[3][2], double& t0, double& t1)
-{
-  const double* o = ray.Origin;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (ray.Parallel[a])
-    {
-      if (o[a] < box[a][0] || o[a] > box[a][1])
-      {
-        return false;
-      }
-      continue;
-    }
-    double ta = (box[a][0] - o[a]) * ray.Inverse[a];
-    double tb = (box[a][1] - o[a]) * ray.Inverse[a];
-    if (ta > tb)
-    {
-      std::swap(ta, tb);
-    }
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return t1 > t0;
-}
-
-// Casts the rays of pixels [i0, i1) of row j into `out`, the row's first pixel; pixels outside
-// the covered rectangle stay as they are (transparent).
 // Rays gathered into bundles for lumen::IntegrateRays, each with the pixel it fills.
 template <typename Real>
 struct RayBundle
@@ -323,6 +276,47 @@ struct RayBundle
   }
 };
 
+// The rays of up to SpanRays neighbouring pixels of a row, set up together: every step is a
+// loop over the pixels with no branch, in structure-of-arrays form, which the compiler
+// vectorizes (the divisions and square roots of the set-up are most of a coarse frame's cost per
+// ray when done one ray at a time).
+constexpr int SpanRays = 16;
+struct SpanSetup
+{
+  double Near[3][SpanRays];    // world position on the near plane
+  double View[3][SpanRays];    // unit world direction
+  double Length[SpanRays];     // near to far plane, or to the depth buffer's surface
+  double Origin[3][SpanRays];  // index space
+  double Dir[3][SpanRays];     // index space, per world unit
+  double Inverse[3][SpanRays]; // 1 / Dir (0 where the ray runs parallel to the axis)
+  double Enter[SpanRays], Exit[SpanRays];
+  double VisibleEnter[SpanRays], VisibleExit[SpanRays];
+};
+
+// The slab test of Count rays against an index-space box, narrowing [t0, t1] (t1 < t0: missed).
+// An axis a ray runs parallel to either holds it or misses it.
+void ClipSpan(const SpanSetup& s, int count, const double box[3][2], double* t0, double* t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = box[a][0], hi = box[a][1];
+    for (int r = 0; r < count; ++r)
+    {
+      const double o = s.Origin[a][r];
+      const double inv = s.Inverse[a][r];
+      const double ta = (lo - o) * inv, tb = (hi - o) * inv;
+      const bool parallel = inv == 0.0;
+      const bool inside = o >= lo && o <= hi;
+      const double near = parallel ? (inside ? t0[r] : 1.0) : std::min(ta, tb);
+      const double far = parallel ? (inside ? t1[r] : 0.0) : std::max(ta, tb);
+      t0[r] = std::max(t0[r], near);
+      t1[r] = std::min(t1[r], far);
+    }
+  }
+}
+
+// Casts the rays of pixels [i0, i1) of row j into `out`, the row's first pixel; pixels outside
+// the covered rectangle, and those whose rays miss the box, stay as they are (transparent).
 template <typename Real>
 void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* out)
 {
@@ -345,89 +339,116 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       step[r] = f.InverseProjection[4 * r] * dx;
     }
   }
-  for (int i = std::max(f.I0, i0); i <= std::min(f.I1, i1 - 1); ++i)
+  const double* m = f.WorldToIndex;
+  SpanSetup s;
+  const int last = std::min(f.I1, i1 - 1);
+  for (int first = std::max(f.I0, i0); first <= last; first += SpanRays)
   {
-    double nearH[4], farH[4];
-    for (int r = 0; r < 4; ++r)
+    const int count = std::min(SpanRays, last - first + 1);
+    for (int r = 0; r < count; ++r)
     {
-      nearH[r] = near0[r] + i * step[r];
-      farH[r] = far0[r] + i * step[r];
+      const double i = first + r;
+      const double nw = 1.0 / (near0[3] + i * step[3]);
+      const double fw = 1.0 / (far0[3] + i * step[3]);
+      double length2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        s.Near[a][r] = (near0[a] + i * step[a]) * nw;
+        s.View[a][r] = (far0[a] + i * step[a]) * fw - s.Near[a][r];
+        length2 += s.View[a][r] * s.View[a][r];
+      }
+      const double length = std::sqrt(length2);
+      // A degenerate ray (zero or non-finite length) gets no direction and misses below.
+      const bool valid = length > 0.0 && length < std::numeric_limits<double>::infinity();
+      const double inverseLength = valid ? 1.0 / length : 0.0;
+      s.Length[r] = valid ? length : -1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        s.View[a][r] *= inverseLength;
+      }
     }
-    double nearW[3], dir[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      nearW[a] = nearH[a] / nearH[3];
-      dir[a] = farH[a] / farH[3] - nearW[a];
-    }
-    const double length = vtkMath::Norm(dir);
-    float* pixel = out + 4 * i;
-    pixel[0] = pixel[1] = pixel[2] = pixel[3] = 0.f;
-    if (!(length > 0.0) || !std::isfinite(length))
-    {
-      continue;
-    }
-    for (double& d : dir)
-    {
-      d /= length;
-    }
-    double limit = length;
     if (f.Depth)
     {
-      const double z = f.Depth[static_cast<size_t>(j) * f.Width + i];
-      if (z < 1.0)
+      // Opaque geometry ends the ray at its surface (few pixels; one at a time).
+      for (int r = 0; r < count; ++r)
       {
-        double hitH[4];
-        const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
-        const double ndcHit[4] = { x, y, 2.0 * z - 1.0, 1.0 };
-        Transform(f.InverseProjection, ndcHit, hitH);
-        double along = 0;
-        for (int a = 0; a < 3; ++a)
+        const int i = first + r;
+        const double z = f.Depth[static_cast<size_t>(j) * f.Width + i];
+        if (z < 1.0 && s.Length[r] > 0.0)
         {
-          along += (hitH[a] / hitH[3] - nearW[a]) * dir[a];
+          double hitH[4];
+          const double x = 2.0 * (i + 0.5) / f.Width - 1.0;
+          const double ndcHit[4] = { x, y, 2.0 * z - 1.0, 1.0 };
+          Transform(f.InverseProjection, ndcHit, hitH);
+          double along = 0;
+          for (int a = 0; a < 3; ++a)
+          {
+            along += (hitH[a] / hitH[3] - s.Near[a][r]) * s.View[a][r];
+          }
+          s.Length[r] = std::min(s.Length[r], along);
         }
-        limit = std::min(limit, along);
       }
     }
-
-    const double o4[4] = { nearW[0], nearW[1], nearW[2], 1.0 };
-    const double d4[4] = { dir[0], dir[1], dir[2], 0.0 };
-    double oi[4], di[4];
-    Transform(f.WorldToIndex, o4, oi);
-    Transform(f.WorldToIndex, d4, di);
-    const SlabRay slab(oi, di);
-    double t0 = 0.0, t1 = limit;
-    if (!ClipToBox(slab, f.Box, t0, t1))
-    {
-      continue;
-    }
-    lumen::IndexRay<Real> ray;
     for (int a = 0; a < 3; ++a)
     {
-      ray.Origin[a] = static_cast<Real>(oi[a]);
-      ray.Direction[a] = static_cast<Real>(di[a]);
-      ray.ViewDir[a] = static_cast<Real>(dir[a]);
-    }
-    ray.Enter = static_cast<Real>(t0);
-    ray.Exit = static_cast<Real>(t1);
-    ray.VisibleEnter = ray.Enter;
-    ray.VisibleExit = ray.Exit;
-    if (f.NothingVisible)
-    {
-      ray.VisibleEnter = ray.Exit;
-      ray.VisibleExit = ray.Enter - Real(1);
-    }
-    else if (f.HaveVisibleBox)
-    {
-      double v0 = t0, v1 = t1;
-      if (!ClipToBox(slab, f.VisibleBox, v0, v1))
+      const double* row = m + 4 * a;
+      for (int r = 0; r < count; ++r)
       {
-        v1 = v0 - 1.0;
+        s.Origin[a][r] =
+          row[0] * s.Near[0][r] + row[1] * s.Near[1][r] + row[2] * s.Near[2][r] + row[3];
+        const double d = row[0] * s.View[0][r] + row[1] * s.View[1][r] + row[2] * s.View[2][r];
+        s.Dir[a][r] = d;
+        s.Inverse[a][r] = std::abs(d) < 1e-300 ? 0.0 : 1.0 / d;
       }
-      ray.VisibleEnter = static_cast<Real>(v0);
-      ray.VisibleExit = static_cast<Real>(v1);
     }
-    ray.Jitter = f.Jitter ? static_cast<Real>(PixelHash(i, j)) : Real(0);
-    bundle.Add(ray, pixel);
+    for (int r = 0; r < count; ++r)
+    {
+      s.Enter[r] = 0.0;
+      s.Exit[r] = s.Length[r];
+    }
+    ClipSpan(s, count, f.Box, s.Enter, s.Exit);
+    if (f.HaveVisibleBox && !f.NothingVisible)
+    {
+      for (int r = 0; r < count; ++r)
+      {
+        s.VisibleEnter[r] = s.Enter[r];
+        s.VisibleExit[r] = s.Exit[r];
+      }
+      ClipSpan(s, count, f.VisibleBox, s.VisibleEnter, s.VisibleExit);
+    }
+
+    for (int r = 0; r < count; ++r)
+    {
+      if (!(s.Exit[r] > s.Enter[r]))
+      {
+        continue; // misses the box (or degenerate): stays transparent
+      }
+      lumen::IndexRay<Real> ray;
+      for (int a = 0; a < 3; ++a)
+      {
+        ray.Origin[a] = static_cast<Real>(s.Origin[a][r]);
+        ray.Direction[a] = static_cast<Real>(s.Dir[a][r]);
+        ray.ViewDir[a] = static_cast<Real>(s.View[a][r]);
+      }
+      ray.Enter = static_cast<Real>(s.Enter[r]);
+      ray.Exit = static_cast<Real>(s.Exit[r]);
+      ray.VisibleEnter = ray.Enter;
+      ray.VisibleExit = ray.Exit;
+      if (f.NothingVisible)
+      {
+        ray.VisibleEnter = ray.Exit;
+        ray.VisibleExit = ray.Enter - Real(1);
+      }
+      else if (f.HaveVisibleBox)
+      {
+        const bool meets = s.VisibleExit[r] > s.VisibleEnter[r];
+        ray.VisibleEnter = static_cast<Real>(s.VisibleEnter[r]);
+        ray.VisibleExit =
+          meets ? static_cast<Real>(s.VisibleExit[r]) : static_cast<Real>(s.VisibleEnter[r] - 1.0);
+      }
+      ray.Jitter = f.Jitter ? static_cast<Real>(PixelHash(first + r, j)) : Real(0);
+      bundle.Add(ray, out + 4 * (first + r));
+    }
   }
   bundle.Flush();
 }
@@ -849,26 +870,47 @@ bool lumenRayCastMapper::PrepareLabels(
   return true;
 }
 
+namespace
+{
+// The pixels whose rays are cast: the covered rectangle within the image (empty when no ray can
+// meet what the rays visit). Outside it the image is transparent.
+lumen::ImagePart CoveredPart(const lumenRayCastMapper::Frame& frame)
+{
+  lumen::ImagePart part;
+  part.X = std::max(frame.I0, 0);
+  part.Y = std::max(frame.J0, 0);
+  part.Width = std::max(std::min(frame.I1, frame.Width - 1) - part.X + 1, 0);
+  part.Height = std::max(std::min(frame.J1, frame.Height - 1) - part.Y + 1, 0);
+  return part;
+}
+}
+
 void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char* bytes)
 {
   // Square tiles, not rows: neighbouring rays in both image directions read the same voxels, and
   // a tile's working set stays in the core's cache. Each tile clears its own pixels (rays that
   // cannot meet the box are not cast) and, for the display, converts them while they are hot.
+  // Only the covered part is tiled: no pixel outside it is cleared, cast or converted.
+  const lumen::ImagePart part = CoveredPart(frame);
+  if (part.Empty())
+  {
+    return;
+  }
   constexpr int tile = 16;
-  const int tilesX = (frame.Width + tile - 1) / tile;
-  const int tilesY = (frame.Height + tile - 1) / tile;
+  const int tilesX = (part.Width + tile - 1) / tile;
+  const int tilesY = (part.Height + tile - 1) / tile;
   vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)
       {
-        const int i0 = static_cast<int>(t % tilesX) * tile;
-        const int j0 = static_cast<int>(t / tilesX) * tile;
-        const int i1 = std::min(i0 + tile, frame.Width);
-        for (int j = j0; j < std::min(j0 + tile, frame.Height); ++j)
+        const int i0 = part.X + static_cast<int>(t % tilesX) * tile;
+        const int j0 = part.Y + static_cast<int>(t / tilesX) * tile;
+        const int i1 = std::min(i0 + tile, part.X + part.Width);
+        const int j1 = std::min(j0 + tile, part.Y + part.Height);
+        for (int j = j0; j < j1; ++j)
         {
-          const size_t offset = 4 * static_cast<size_t>(j) * frame.Width;
-          float* row = rgba + offset;
+          float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
           std::fill(row + 4 * i0, row + 4 * i1, 0.f);
           if (frame.Double)
           {
@@ -880,11 +922,15 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char
           }
           if (bytes)
           {
-            // Premultiplied RGBA8, rounded to nearest (in [0, 255] after the clamp).
-            for (int c = 4 * i0; c < 4 * i1; ++c)
+            // Premultiplied RGBA8, rounded to nearest; min and max (the pixels are finite) and
+            // an integer conversion, which the compiler vectorizes.
+            unsigned char* out =
+              bytes + 4 * (static_cast<size_t>(j - part.Y) * part.Width + (i0 - part.X));
+            const float* in = row + 4 * i0;
+            for (int c = 0; c < 4 * (i1 - i0); ++c)
             {
-              bytes[offset + c] =
-                static_cast<unsigned char>(std::clamp(row[c], 0.f, 1.f) * 255.f + 0.5f);
+              const float v = std::min(std::max(in[c], 0.f), 1.f);
+              out[c] = static_cast<unsigned char>(static_cast<int>(v * 255.f + 0.5f));
             }
           }
         }
@@ -991,13 +1037,16 @@ void lumenRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     frame.Depth = anyDepth ? impl.Depth.data() : nullptr;
   }
 
-  // Premultiplied RGBA8, drawn over the viewport in front of the geometry (the rays already
-  // stopped at it), each texel centre where its ray was cast.
+  // Premultiplied RGBA8 of the covered part, drawn over the viewport in front of the geometry
+  // (the rays already stopped at it), each texel centre where its ray was cast. The part's
+  // margin of one pixel holds no ray that meets the volume, so the magnified image of a coarser
+  // grid is the same as that of the whole.
+  const lumen::ImagePart part = CoveredPart(frame);
   std::vector<float>& rgba = impl.Pixels;
   rgba.resize(4 * static_cast<size_t>(width) * height);
-  impl.Texture.resize(4 * static_cast<size_t>(width) * height);
+  impl.Texture.resize(4 * static_cast<size_t>(part.Width) * part.Height);
   this->CastRays(frame, rgba.data(), impl.Texture.data());
-  const char* error = impl.Display.Draw(ren, width, height, impl.Texture.data());
+  const char* error = impl.Display.Draw(ren, width, height, part, impl.Texture.data());
   if (*error)
   {
     vtkErrorMacro(<< error);

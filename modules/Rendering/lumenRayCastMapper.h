@@ -208,8 +208,9 @@ private:
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
     double sampleDistance, Frame& frame);
   /**
-   * Casts every ray of the frame into premultiplied float RGBA, rows bottom to top, and into
-   * RGBA8 `bytes` as well unless it is nullptr.
+   * Casts the rays of the frame's covered pixels (CoveredPart) into premultiplied float RGBA
+   * `rgba`, the whole image with rows bottom to top, and, unless `bytes` is nullptr, into RGBA8
+   * `bytes`, which holds the covered part alone. Pixels outside the part are not touched.
    */
   void CastRays(const Frame& frame, float* rgba, unsigned char* bytes);
   std::unique_ptr<Internals> Impl;

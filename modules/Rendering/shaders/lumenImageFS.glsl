@@ -1,6 +1,7 @@
 //VTK::System::Dec
 // lumen::ImageQuad: a premultiplied RGBA image drawn over the viewport, texel centres on pixel
-// centres (nearest when the image has the viewport's size, linear when it is coarser).
+// centres (nearest when the image has the viewport's size, linear when it is coarser); the
+// texture holds the drawn part of the image (lumenImageVS.glsl).
 
 in vec2 texCoord;
 uniform sampler2D image;
