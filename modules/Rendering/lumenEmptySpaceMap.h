@@ -60,6 +60,18 @@ public:
   inline bool EmptyRegion(const Real p[3], int lo[3], int hi[3]) const
   {
     int b[3];
+    const int d = this->BlockAt(p, b);
+    Region(b, d, lo, hi);
+    return d > 0;
+  }
+
+  /**
+   * The block of the sample at index position p (its coordinates to `b`) and that block's
+   * distance to the nearest visible block: 0 when it is visible.
+   */
+  template <typename Real>
+  LUMEN_ALWAYS_INLINE int BlockAt(const Real p[3], int b[3]) const
+  {
     for (int a = 0; a < 3; ++a)
     {
       // The nearest voxel; truncation is the floor wherever it matters (below −½ the voxel is
@@ -69,15 +81,22 @@ public:
         static_cast<unsigned>(v < 0 ? 0 : (v >= this->Dims[a] ? this->Dims[a] - 1 : v)) /
         static_cast<unsigned>(BlockSize));
     }
-    const int d =
-      this->Distance[(static_cast<size_t>(b[2]) * this->Blocks[1] + b[1]) * this->Blocks[0] + b[0]];
+    return this
+      ->Distance[(static_cast<size_t>(b[2]) * this->Blocks[1] + b[1]) * this->Blocks[0] + b[0]];
+  }
+
+  /**
+   * The blocks [lo, hi) known from block b's distance d: the cube within d − 1 of it, all empty,
+   * when d > 0, else b alone.
+   */
+  static LUMEN_ALWAYS_INLINE void Region(const int b[3], int d, int lo[3], int hi[3])
+  {
     const int reach = d > 0 ? d - 1 : 0;
     for (int a = 0; a < 3; ++a)
     {
       lo[a] = b[a] - reach;
       hi[a] = b[a] + reach + 1;
     }
-    return d > 0;
   }
 
   /** The Chebyshev distance of block (i, j, k) to the nearest visible block (0: visible). */

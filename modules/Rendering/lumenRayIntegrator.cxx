@@ -45,6 +45,11 @@ struct RayWalker
   Real BlockScale[3];
   Real BlockOffset[3];
   bool Ascending[3];
+  // An empty block leads to a leap out of its region (RegionExit, a dependent chain of about
+  // fifty cycles) only when its distance exceeds this; nearer to visible blocks, where the region
+  // spans few samples, the next samples are tested one by one, a lookup each, which the
+  // processor runs ahead of (the positions do not depend on the lookups).
+  Real LeapDistance;
   int IntegerPower; // the specular power when it is a whole number up to 1024, else −1
 
   RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
@@ -66,6 +71,16 @@ struct RayWalker
                                    : std::numeric_limits<Real>::max();
       this->Ascending[a] = ray.Direction[a] > Real(0);
     }
+    // Leap when the region, 2d − 1 blocks across, spans more than eight steps of the ray along its
+    // fastest axis (voxels per step: Δs times the largest index-space direction component).
+    // Measured on the aneurism: eight and four are equal at 1 mm, and eight is 20 % faster than
+    // always leaping at 6 mm.
+    const Real voxelsPerStep = this->Step *
+      std::max(
+        { std::abs(ray.Direction[0]), std::abs(ray.Direction[1]), std::abs(ray.Direction[2]) });
+    constexpr Real stepsPerLeap = 8;
+    this->LeapDistance = Real(0.5) *
+      (stepsPerLeap * voxelsPerStep / static_cast<Real>(lumen::EmptySpaceMap::BlockSize) + Real(1));
     const double power = setup.SpecularPower;
     this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
       ? static_cast<int>(power)
@@ -172,21 +187,34 @@ struct RayWalker
     return next > static_cast<Real>(k + 1) ? static_cast<long long>(next) : k + 1;
   }
 
-  // Empty-space test for the sample at t: 0 to go on, else the segment to continue from. Inside
-  // a block found visible the test is skipped until the ray leaves it (`visibleUntil`).
-  long long SkipFrom(Real t, const Real p[3], long long k, Real& visibleUntil) const
+  // The segment to go on from after segment k, whose midpoint lies in empty block b at distance
+  // d > 0 (c.N when the ray is done). A region too small to leap out of profitably (d at most
+  // LeapDistance) is passed by testing the following inner samples one at a time, a lookup each
+  // with no region exit, until one lies in a visible block (the walk goes on from it), or in an
+  // empty block far enough from visible ones to leap from.
+  template <typename Cursor>
+  long long SkipEmpty(const Cursor& c, long long k, int b[3], int d) const
   {
-    if (!this->S.EmptySpace || t < visibleUntil)
+    const lumen::EmptySpaceMap& map = *this->S.EmptySpace;
+    while (!(static_cast<Real>(d) > this->LeapDistance) && k + 2 < c.N)
     {
-      return 0;
+      ++k;
+      const Real t = c.Middle + static_cast<Real>(k) * this->Step;
+      if (t > c.Stop)
+      {
+        return c.N;
+      }
+      Real p[3];
+      this->At(t, p);
+      d = map.BlockAt(p, b);
+      if (d == 0)
+      {
+        return k;
+      }
     }
     int lo[3], hi[3];
-    if (this->S.EmptySpace->EmptyRegion(p, lo, hi))
-    {
-      return this->SkipRegion(lo, hi, k);
-    }
-    visibleUntil = this->RegionExit(lo, hi);
-    return 0;
+    lumen::EmptySpaceMap::Region(b, d, lo, hi);
+    return this->SkipRegion(lo, hi, k);
   }
 
   // World gradient and its magnitude from an index-space gradient.
@@ -825,10 +853,19 @@ struct RayWalker
       length = e - s;
     }
     this->At(t, p);
-    if (const long long next = this->SkipFrom(t, p, k, c.VisibleUntil))
+    if (this->S.EmptySpace && t >= c.VisibleUntil)
     {
-      c.K = next;
-      return next < c.N;
+      // Empty-space test (inside a block found visible it is skipped until the ray leaves it).
+      int b[3];
+      const int d = this->S.EmptySpace->BlockAt(p, b);
+      if (d > 0)
+      {
+        c.K = this->SkipEmpty(c, k, b, d);
+        return c.K < c.N;
+      }
+      int lo[3], hi[3];
+      lumen::EmptySpaceMap::Region(b, 0, lo, hi);
+      c.VisibleUntil = this->RegionExit(lo, hi);
     }
     c.K = k + 1;
     if (length > Real(0) && this->Classify(p, length, rgb, a) && !visit(rgb, a))
