@@ -69,6 +69,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestRayCastInteraction.cxx
   Rendering/TestRayCastBoxEdges.cxx
   Rendering/TestImageQuad.cxx
+  Rendering/TestRayCastFootprint.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

@@ -3,6 +3,7 @@ lumen_add_module(Rendering
   SOURCES
     lumenClassifier.cxx
     lumenEmptySpaceMap.cxx
+    lumenVisibleFootprint.cxx
     lumenImageQuad.cxx
     lumenPreIntegration.cxx
     lumenRayCastMapper.cxx

@@ -201,6 +201,30 @@ void lumen::EmptySpaceMap::UpdateSummaries()
         }
       });
   }
+  // The visible blocks' bounding box, and that of each group of groupSize³ blocks.
+  int groupSize = 1;
+  int groups[3];
+  for (;;)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      groups[a] = (this->Blocks[a] + groupSize - 1) / groupSize;
+    }
+    if (static_cast<long long>(groups[0]) * groups[1] * groups[2] <= MaximumBoxes)
+    {
+      break;
+    }
+    groupSize *= 2;
+  }
+  std::vector<BlockBox> perGroup(static_cast<size_t>(groups[0]) * groups[1] * groups[2]);
+  for (BlockBox& box : perGroup)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Lo[a] = std::numeric_limits<int>::max();
+      box.Hi[a] = std::numeric_limits<int>::lowest();
+    }
+  }
   for (int a = 0; a < 3; ++a)
   {
     this->FirstVisible[a] = this->Blocks[a];
@@ -215,14 +239,37 @@ void lumen::EmptySpaceMap::UpdateSummaries()
         if (this->Visible[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i])
         {
           const int b[3] = { i, j, k };
+          BlockBox& box =
+            perGroup[(static_cast<size_t>(k / groupSize) * groups[1] + j / groupSize) * groups[0] +
+              i / groupSize];
           for (int a = 0; a < 3; ++a)
           {
             this->FirstVisible[a] = std::min(this->FirstVisible[a], b[a]);
             this->LastVisible[a] = std::max(this->LastVisible[a], b[a]);
+            box.Lo[a] = std::min(box.Lo[a], b[a]);
+            box.Hi[a] = std::max(box.Hi[a], b[a] + 1);
           }
         }
       }
     }
+  }
+  this->VisibleBoxes.clear();
+  for (const BlockBox& box : perGroup)
+  {
+    if (box.Hi[0] > box.Lo[0])
+    {
+      this->VisibleBoxes.push_back(box);
+    }
+  }
+}
+
+void lumen::EmptySpaceMap::SampleBounds(const BlockBox& box, double bounds[3][2])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    // Blocks hold the samples whose nearest voxel they contain: [b·size − ½, (b + 1)·size − ½).
+    bounds[a][0] = box.Lo[a] * BlockSize - 0.5;
+    bounds[a][1] = box.Hi[a] * BlockSize - 0.5;
   }
 }
 

@@ -112,6 +112,22 @@ public:
    */
   bool VisibleBounds(double lo[3], double hi[3]) const;
 
+  /** Blocks [Lo, Hi) per axis, in block coordinates. */
+  struct BlockBox
+  {
+    int Lo[3];
+    int Hi[3];
+  };
+  /**
+   * Boxes that hold every visible block: the grid is cut into at most MaximumBoxes groups of
+   * cubes of blocks (a power of two blocks across), and each group with a visible block gives
+   * the bounding box of its visible blocks. Made once per classification.
+   */
+  const std::vector<BlockBox>& GetVisibleBoxes() const { return this->VisibleBoxes; }
+  static constexpr int MaximumBoxes = 4096;
+  /** The index-position box of the samples of blocks [box.Lo, box.Hi). */
+  static void SampleBounds(const BlockBox& box, double bounds[3][2]);
+
 private:
   void UpdateSummaries();
   /**
@@ -132,6 +148,7 @@ private:
   std::vector<std::uint32_t> LabelStart; // block b's labels: BlockLabels[LabelStart[b], [b + 1])
   std::vector<std::uint16_t> BlockLabels;
   std::vector<unsigned char> Distance;
+  std::vector<BlockBox> VisibleBoxes;
 };
 }
 

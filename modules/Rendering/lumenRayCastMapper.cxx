@@ -9,6 +9,7 @@
 #include "lumenSceneDepth.h"
 #include "lumenSceneLights.h"
 #include "lumenSegmentClasses.h"
+#include "lumenVisibleFootprint.h"
 #include "lumenVolumePropertyBuilder.h"
 
 #include <vtkCamera.h>
@@ -118,6 +119,7 @@ struct lumenRayCastMapper::Internals
   int NextPreIntegrated = 0;
 
   lumen::EmptySpaceMap EmptySpace;
+  lumen::VisibleFootprint Footprint;
   vtkMTimeType EmptySpaceDataTime = 0;
   const std::uint16_t* EmptySpaceLabels = nullptr; // the labels BuildLabels saw
   unsigned long EmptySpaceLabelVoxelsState = 0;
@@ -234,6 +236,8 @@ struct lumenRayCastMapper::Frame
   double VisibleBox[3][2];
   // The pixels whose rays can meet the box the rays visit, inclusive: [I0, I1] × [J0, J1].
   int I0 = 0, I1 = -1, J0 = 0, J1 = -1;
+  // Within them, where rays can meet visible blocks; nullptr: everywhere.
+  const lumen::VisibleFootprint* Footprint = nullptr;
 };
 
 namespace
@@ -362,6 +366,10 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       const bool valid = length > 0.0 && length < std::numeric_limits<double>::infinity();
       const double inverseLength = valid ? 1.0 / length : 0.0;
       s.Length[r] = valid ? length : -1.0;
+      if (f.Footprint && !f.Footprint->Covers(first + r, j))
+      {
+        s.Length[r] = -1.0; // meets no visible block: not cast
+      }
       for (int a = 0; a < 3; ++a)
       {
         s.View[a][r] *= inverseLength;
@@ -453,43 +461,18 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
   bundle.Flush();
 }
 
-// The pixels whose rays can meet the index-space box: the bounding rectangle of its projected
-// corners, one pixel wider on each side against rounding. A corner at or behind the eye plane
-// projects nowhere useful, so then every pixel is cast.
+// The pixels whose rays can meet the index-space box (lumen::ProjectedPixels); every pixel when
+// a corner lies at or behind the eye plane.
 void CoveredPixels(const double indexToClip[16], const double box[3][2], int width, int height,
   lumenRayCastMapper::Frame& f)
 {
-  f.I0 = f.J0 = 0;
-  f.I1 = width - 1;
-  f.J1 = height - 1;
-  double lo[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
-  double hi[2] = { std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest() };
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const double p[4] = { box[0][corner & 1], box[1][(corner >> 1) & 1], box[2][(corner >> 2) & 1],
-      1.0 };
-    double clip[4];
-    Transform(indexToClip, p, clip);
-    if (!(clip[3] > 1e-9 * (std::abs(clip[0]) + std::abs(clip[1]) + std::abs(clip[2]))) ||
-      !std::isfinite(clip[3]))
-    {
-      return;
-    }
-    for (int a = 0; a < 2; ++a)
-    {
-      lo[a] = std::min(lo[a], clip[a] / clip[3]);
-      hi[a] = std::max(hi[a], clip[a] / clip[3]);
-    }
-  }
-  const int size[2] = { width, height };
   int first[2], last[2];
-  for (int a = 0; a < 2; ++a)
+  if (!lumen::ProjectedPixels(indexToClip, box, width, height, first, last))
   {
-    // Pixel i's ray passes through x = 2(i + ½)/size − 1.
-    const double l = std::floor((lo[a] + 1.0) * 0.5 * size[a] - 0.5) - 1.0;
-    const double h = std::ceil((hi[a] + 1.0) * 0.5 * size[a] - 0.5) + 1.0;
-    first[a] = static_cast<int>(std::clamp(l, -1.0, static_cast<double>(size[a])));
-    last[a] = static_cast<int>(std::clamp(h, -1.0, static_cast<double>(size[a])));
+    f.I0 = f.J0 = 0;
+    f.I1 = width - 1;
+    f.J1 = height - 1;
+    return;
   }
   f.I0 = first[0];
   f.I1 = last[0];
@@ -731,6 +714,13 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   {
     frame.I1 = frame.J1 = -1;
   }
+  // Within that rectangle, the cells whose rays can meet a visible block.
+  frame.Footprint = nullptr;
+  if (frame.HaveVisibleBox)
+  {
+    impl.Footprint.Build(impl.EmptySpace, indexToClip->GetData(), width, height);
+    frame.Footprint = &impl.Footprint;
+  }
 
   // Lights: the renderer's, else a headlight.
   const size_t lightsOn =
@@ -908,15 +898,17 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char
         const int j0 = part.Y + static_cast<int>(t / tilesX) * tile;
         const int i1 = std::min(i0 + tile, part.X + part.Width);
         const int j1 = std::min(j0 + tile, part.Y + part.Height);
+        // A tile whose rays cannot meet a visible block is transparent without casting them.
+        const bool cast = !frame.Footprint || frame.Footprint->CoversAny(i0, i1, j0, j1);
         for (int j = j0; j < j1; ++j)
         {
           float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
           std::fill(row + 4 * i0, row + 4 * i1, 0.f);
-          if (frame.Double)
+          if (cast && frame.Double)
           {
             CastSpan<double>(frame, j, i0, i1, row);
           }
-          else
+          else if (cast)
           {
             CastSpan<float>(frame, j, i0, i1, row);
           }

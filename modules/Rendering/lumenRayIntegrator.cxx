@@ -38,8 +38,9 @@ struct RayWalker
     Real H[3];
     bool HasHalf;
   };
-  RayLight Lights[lumen::IntegrationSetup::MaximumLights];
-  int LightCount = 0;
+  mutable RayLight Lights[lumen::IntegrationSetup::MaximumLights];
+  mutable int LightCount = 0;
+  mutable bool LightsReady = false; // PrepareLights has run
   // RegionExit's per-axis line: the t at block boundary b·BlockSize − ½ is
   // b·BlockScale + BlockOffset; for an axis the ray runs parallel to, never (BlockOffset = max).
   Real BlockScale[3];
@@ -85,28 +86,32 @@ struct RayWalker
     this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
       ? static_cast<int>(power)
       : -1;
-    if (setup.Shade || setup.Labels)
+  }
+
+  // The per-ray lights, made when the ray first shades a sample (most rays through sparse data
+  // never do).
+  void PrepareLights() const
+  {
+    this->LightCount = static_cast<int>(
+      std::min<size_t>(this->S.Lights.size(), lumen::IntegrationSetup::MaximumLights));
+    for (int i = 0; i < this->LightCount; ++i)
     {
-      this->LightCount = static_cast<int>(
-        std::min<size_t>(setup.Lights.size(), lumen::IntegrationSetup::MaximumLights));
-      for (int i = 0; i < this->LightCount; ++i)
+      RayLight& light = this->Lights[i];
+      Real hl = 0;
+      for (int a = 0; a < 3; ++a)
       {
-        RayLight& light = this->Lights[i];
-        Real hl = 0;
-        for (int a = 0; a < 3; ++a)
-        {
-          light.L[a] = static_cast<Real>(setup.Lights[i].Direction[a]);
-          light.H[a] = light.L[a] - ray.ViewDir[a];
-          hl += light.H[a] * light.H[a];
-        }
-        hl = std::sqrt(hl);
-        light.HasHalf = hl > Real(1e-30);
-        for (Real& h : light.H)
-        {
-          h = light.HasHalf ? h / hl : Real(0);
-        }
+        light.L[a] = static_cast<Real>(this->S.Lights[i].Direction[a]);
+        light.H[a] = light.L[a] - this->R.ViewDir[a];
+        hl += light.H[a] * light.H[a];
+      }
+      hl = std::sqrt(hl);
+      light.HasHalf = hl > Real(1e-30);
+      for (Real& h : light.H)
+      {
+        h = light.HasHalf ? h / hl : Real(0);
       }
     }
+    this->LightsReady = true;
   }
 
   // x^SpecularPower for x in [0, 1]: by squaring for whole powers, else std::pow.
@@ -256,6 +261,10 @@ struct RayWalker
     Real out[3] = { ka * rgb[0], ka * rgb[1], ka * rgb[2] };
     if (magnitude > Real(1e-30))
     {
+      if (!this->LightsReady)
+      {
+        this->PrepareLights();
+      }
       Real n[3] = { -g[0] / magnitude, -g[1] / magnitude, -g[2] / magnitude };
       const Real v[3] = { -this->R.ViewDir[0], -this->R.ViewDir[1], -this->R.ViewDir[2] };
       if (this->S.TwoSidedLighting && n[0] * v[0] + n[1] * v[1] + n[2] * v[2] < Real(0))
