@@ -53,10 +53,12 @@ struct BenchSetting
 const std::vector<BenchSetting>& BenchSettings();
 
 /**
- * lumen-raycast's sweep: spacing*16 and spacing*8, then BenchSettings(), then the same seven with
- * pre-integration (spacing*16+preint ...; its own series). Its error per step is lower than
- * vtk-fixed's, so its coarser steps may match vtk-fixed's error at vtk-fixed's coarse settings;
- * the speed-up at equal or lower error considers all of them.
+ * lumen-raycast's sweep: 16, 12, 8, 6, 5, 4, 3, 2, 1, 1/2 and 1/4 times the smallest spacing
+ * (spacing*16 ... spacing/4), then the seven powers of two from 16 to 1/4 with pre-integration
+ * (spacing*16+preint ...; its own series). Its error per step is lower than vtk-fixed's, so its
+ * coarser steps may match vtk-fixed's error at vtk-fixed's coarse settings; the speed-up at equal
+ * or lower error considers all of them, and the steps between the powers of two keep the setting
+ * it finds close to vtk-fixed's error.
  */
 const std::vector<BenchSetting>& LumenRaycastBenchSettings();
 
