@@ -36,7 +36,7 @@ struct LabelField;
 class EmptySpaceMap
 {
 public:
-  static constexpr int BlockSize = 8;
+  static constexpr int BlockSize = 4;
 
   void Build(const VolumeGrid& grid, int apron);
   int GetApron() const { return this->Apron; }
