@@ -62,21 +62,11 @@ std::vector<unsigned char> MakeImage(int width, int height, const lumen::ImagePa
   return image;
 }
 
-// The window's image after drawing `part` of `image` (or the whole image) over a grey
-// background.
-vtkSmartPointer<vtkImageData> Drawn(
-  int width, int height, const std::vector<unsigned char>& image, const lumen::ImagePart& part)
+// Renders a window of the viewport's size whose renderer draws `drawing` after its props, and
+// returns the window's image.
+vtkSmartPointer<vtkImageData> RenderDrawing(QuadDrawing& drawing)
 {
   lumen::test::EnsureDisplay();
-  QuadDrawing drawing;
-  drawing.Width = width;
-  drawing.Height = height;
-  drawing.Part = part;
-  for (int y = part.Y; y < part.Y + part.Height; ++y)
-  {
-    const auto row = image.begin() + 4 * (static_cast<std::ptrdiff_t>(y) * width + part.X);
-    drawing.Pixels.insert(drawing.Pixels.end(), row, row + 4 * part.Width);
-  }
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.25, 0.5, 0.75);
   vtkNew<vtkCallbackCommand> callback;
@@ -90,8 +80,26 @@ vtkSmartPointer<vtkImageData> Drawn(
   window->AddRenderer(renderer);
   window->Render();
   auto captured = lumen::CaptureWindow(window);
-  EXPECT_EQ(drawing.Error, "");
   drawing.Quad.ReleaseGraphicsResources(window);
+  return captured;
+}
+
+// The window's image after drawing `part` of `image` (or the whole image) over a grey-blue
+// background.
+vtkSmartPointer<vtkImageData> Drawn(
+  int width, int height, const std::vector<unsigned char>& image, const lumen::ImagePart& part)
+{
+  QuadDrawing drawing;
+  drawing.Width = width;
+  drawing.Height = height;
+  drawing.Part = part;
+  for (int y = part.Y; y < part.Y + part.Height; ++y)
+  {
+    const auto row = image.begin() + 4 * (static_cast<std::ptrdiff_t>(y) * width + part.X);
+    drawing.Pixels.insert(drawing.Pixels.end(), row, row + 4 * part.Width);
+  }
+  auto captured = RenderDrawing(drawing);
+  EXPECT_EQ(drawing.Error, "");
   return captured;
 }
 
@@ -152,16 +160,6 @@ TEST(ImageQuad, AnEmptyPartDrawsNothingAndAPartOutsideTheImageIsAnError)
   drawing.Width = drawing.Height = 10;
   drawing.Part = { 5, 5, 6, 2 };
   drawing.Pixels.assign(4 * 6 * 2, 0);
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(&QuadDrawing::Draw);
-  callback->SetClientData(&drawing);
-  renderer->AddObserver(vtkCommand::EndEvent, callback);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(10, 10);
-  window->AddRenderer(renderer);
-  window->Render();
+  RenderDrawing(drawing);
   EXPECT_EQ(drawing.Error, std::string("the image part to draw lies outside the image"));
-  drawing.Quad.ReleaseGraphicsResources(window);
 }

@@ -48,12 +48,7 @@ TEST(RayCastFootprint, CoversTheVisibleBlocksAndNotTheEmptyImage)
     for (int j = 0; j < N; ++j)
       for (int i = 0; i < N; ++i)
         voxels[(static_cast<size_t>(k) * N + j) * N + i] = static_cast<float>(TwoBalls(i, j, k));
-  lumen::VolumeGrid grid;
-  grid.Data = voxels.data();
-  grid.Dims[0] = grid.Dims[1] = grid.Dims[2] = N;
-  grid.Stride[0] = 1;
-  grid.Stride[1] = N;
-  grid.Stride[2] = N * N;
+  const lumen::VolumeGrid grid = lumen::test::CubeGrid(voxels, N);
   vtkNew<vtkVolumeProperty> property;
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0, 0);

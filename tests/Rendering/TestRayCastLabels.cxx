@@ -165,12 +165,7 @@ TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
   {
     labels[i] = 5;
   }
-  lumen::VolumeGrid grid;
-  grid.Data = voxels.data();
-  grid.Dims[0] = grid.Dims[1] = grid.Dims[2] = N;
-  grid.Stride[0] = 1;
-  grid.Stride[1] = N;
-  grid.Stride[2] = N * N;
+  const lumen::VolumeGrid grid = lumen::test::CubeGrid(voxels, N);
   vtkNew<vtkVolumeProperty> transparent, opaque;
   lumen::ApplyPreset(TransparentPreset(), transparent);
   lumen::ApplyPreset(LabelRampPreset(0.8, false), opaque);

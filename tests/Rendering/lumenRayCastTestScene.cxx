@@ -29,6 +29,17 @@ lumen::test::RGBAImage lumen::test::ToRGBA(vtkImageData* image)
   return out;
 }
 
+lumen::VolumeGrid lumen::test::CubeGrid(const std::vector<float>& voxels, int n)
+{
+  lumen::VolumeGrid grid;
+  grid.Data = voxels.data();
+  grid.Dims[0] = grid.Dims[1] = grid.Dims[2] = n;
+  grid.Stride[0] = 1;
+  grid.Stride[1] = n;
+  grid.Stride[2] = static_cast<vtkIdType>(n) * n;
+  return grid;
+}
+
 vtkSmartPointer<vtkImageData> lumen::test::MakeVolume(const std::array<int, 3>& dims,
   const Vec3& spacing, const Vec3& origin, int scalarType,
   const std::function<double(int, int, int)>& value)

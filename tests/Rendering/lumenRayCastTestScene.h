@@ -3,6 +3,7 @@
 
 #include "lumenPreset.h"
 #include "lumenRayCastMapper.h"
+#include "lumenVolumeGrid.h"
 
 #include <vtkColorTransferFunction.h>
 #include <vtkImageData.h>
@@ -38,6 +39,9 @@ struct RGBAImage
 };
 
 RGBAImage ToRGBA(vtkImageData* image);
+
+/** The integration core's grid over n³ float voxels (x fastest), for tests of its parts. */
+lumen::VolumeGrid CubeGrid(const std::vector<float>& voxels, int n);
 
 /** A one-component volume of the given VTK scalar type with voxel (i, j, k) = value(i, j, k). */
 vtkSmartPointer<vtkImageData> MakeVolume(const std::array<int, 3>& dims, const Vec3& spacing,
