@@ -70,6 +70,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestRayCastBoxEdges.cxx
   Rendering/TestImageQuad.cxx
   Rendering/TestRayCastFootprint.cxx
+  Rendering/TestCompactVoxels.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

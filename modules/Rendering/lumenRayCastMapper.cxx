@@ -86,8 +86,10 @@ lumen::BlendMode LumenBlend(int vtkBlend, bool& supported)
 
 struct lumenRayCastMapper::Internals
 {
-  // The volume as float voxels, rebuilt when the input or its scalars change.
+  // The volume as float voxels, rebuilt when the input or its scalars change, and as 16-bit
+  // offsets when its values allow (lumen::MakeCompact), which the rays sample.
   std::vector<float> Voxels;
+  std::vector<std::uint16_t> CompactVoxels;
   lumen::VolumeGrid Grid;
   vtkMTimeType VoxelTime = 0;
   vtkImageData* VoxelSource = nullptr;
@@ -546,6 +548,10 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
     int dims[3];
     input->GetDimensions(dims);
     impl.Grid.Data = impl.Voxels.data();
+    impl.Grid.Compact = lumen::MakeCompact(impl.Voxels.data(), impl.Voxels.size(), impl.Range,
+                          impl.CompactVoxels, impl.Grid.CompactOffset)
+      ? impl.CompactVoxels.data()
+      : nullptr;
     for (int a = 0; a < 3; ++a)
     {
       impl.Grid.Dims[a] = dims[a];

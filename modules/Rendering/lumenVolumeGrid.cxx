@@ -1,5 +1,7 @@
 #include "lumenVolumeGrid.h"
 
+#include <atomic>
+
 #include <vtkDataArray.h>
 #include <vtkSMPTools.h>
 
@@ -47,6 +49,42 @@ bool lumen::ConvertScalars(vtkDataArray* scalars, std::vector<float>& out, doubl
       static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), count, components, out, range));
     default:
       return false;
+  }
+  return true;
+}
+
+bool lumen::MakeCompact(const float* voxels, size_t count, const double range[2],
+  std::vector<std::uint16_t>& out, float& offset)
+{
+  out.clear();
+  constexpr double exact = 16777216.0; // 2^24: floats hold every whole number below it
+  if (!(range[0] == std::floor(range[0]) && range[1] - range[0] <= 65535.0 &&
+        std::abs(range[0]) < exact && std::abs(range[1]) < exact))
+  {
+    return false;
+  }
+  offset = static_cast<float>(range[0]);
+  out.resize(count);
+  std::atomic<bool> whole(true);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      bool ok = true;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const float u = voxels[i] - offset;
+        ok = ok && u >= 0.f && u <= 65535.f && u == std::floor(u);
+        out[i] = static_cast<std::uint16_t>(ok ? u : 0.f);
+      }
+      if (!ok)
+      {
+        whole = false;
+      }
+    });
+  if (!whole)
+  {
+    out.clear();
+    return false;
   }
   return true;
 }

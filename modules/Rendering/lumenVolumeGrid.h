@@ -14,6 +14,7 @@ class vtkDataArray;
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace lumen
@@ -48,6 +49,14 @@ struct VolumeGrid
    * times 4, or nullptr to difference on the fly.
    */
   const float* Lattice = nullptr;
+  /**
+   * The same voxels as 16-bit offsets from CompactOffset (MakeCompact), or nullptr. Sampling
+   * reads these when present: half (2-byte data) or a quarter (1-byte data) of the memory
+   * traffic of a sample. Values are the same up to the float rounding of adding the offset back,
+   * exactly the same at voxel centres.
+   */
+  const std::uint16_t* Compact = nullptr;
+  float CompactOffset = 0.f;
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Stride[3] = { 0, 0, 0 };
 
@@ -56,7 +65,9 @@ struct VolumeGrid
     i = std::clamp(i, 0, this->Dims[0] - 1);
     j = std::clamp(j, 0, this->Dims[1] - 1);
     k = std::clamp(k, 0, this->Dims[2] - 1);
-    return this->Data[i * this->Stride[0] + j * this->Stride[1] + k * this->Stride[2]];
+    const vtkIdType at = i * this->Stride[0] + j * this->Stride[1] + k * this->Stride[2];
+    return this->Compact ? this->CompactOffset + static_cast<float>(this->Compact[at])
+                         : this->Data[at];
   }
 
   template <typename Real>
@@ -79,6 +90,13 @@ struct VolumeGrid
   template <typename Real>
   LUMEN_ALWAYS_INLINE float Trilinear(const Real p[3]) const
   {
+    return this->Compact ? this->CompactOffset + this->TrilinearOf(this->Compact, p)
+                         : this->TrilinearOf(this->Data, p);
+  }
+
+  template <typename Real, typename Voxel>
+  LUMEN_ALWAYS_INLINE float TrilinearOf(const Voxel* data, const Real p[3]) const
+  {
     int base[3];
     Real f[3];
     for (int a = 0; a < 3; ++a)
@@ -90,13 +108,14 @@ struct VolumeGrid
     const int i1 = std::min(base[0] + 1, this->Dims[0] - 1) - base[0];
     const int j1 = std::min(base[1] + 1, this->Dims[1] - 1) - base[1];
     const int k1 = std::min(base[2] + 1, this->Dims[2] - 1) - base[2];
-    const float* c = this->Data + base[0] * this->Stride[0] + base[1] * this->Stride[1] +
-      base[2] * this->Stride[2];
+    const Voxel* v =
+      data + base[0] * this->Stride[0] + base[1] * this->Stride[1] + base[2] * this->Stride[2];
     const vtkIdType di = i1 * this->Stride[0], dj = j1 * this->Stride[1], dk = k1 * this->Stride[2];
-    const Real c00 = c[0] + f[0] * (c[di] - c[0]);
-    const Real c10 = c[dj] + f[0] * (c[dj + di] - c[dj]);
-    const Real c01 = c[dk] + f[0] * (c[dk + di] - c[dk]);
-    const Real c11 = c[dk + dj] + f[0] * (c[dk + dj + di] - c[dk + dj]);
+    const auto c = [v](vtkIdType at) { return static_cast<Real>(v[at]); };
+    const Real c00 = c(0) + f[0] * (c(di) - c(0));
+    const Real c10 = c(dj) + f[0] * (c(dj + di) - c(dj));
+    const Real c01 = c(dk) + f[0] * (c(dk + di) - c(dk));
+    const Real c11 = c(dk + dj) + f[0] * (c(dk + dj + di) - c(dk + dj));
     const Real c0 = c00 + f[1] * (c10 - c00);
     const Real c1 = c01 + f[1] * (c11 - c01);
     return static_cast<float>(c0 + f[2] * (c1 - c0));
@@ -220,6 +239,14 @@ struct VolumeGrid
  * grid as on-the-fly sampling does.
  */
 void ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out);
+
+/**
+ * Fills `out` with the voxels as 16-bit offsets from `offset` when they are whole numbers whose
+ * range spans at most 65535 (and whose magnitude floats hold exactly), as every integer scalar
+ * type up to 16 bits gives; false (and `out` emptied) otherwise.
+ */
+bool MakeCompact(const float* voxels, size_t count, const double range[2],
+  std::vector<std::uint16_t>& out, float& offset);
 
 /**
  * The first component of `scalars` as float voxels, for every mapper of the core. NaN reads as

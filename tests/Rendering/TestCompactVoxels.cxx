@@ -1,0 +1,92 @@
+// 16-bit voxels for sampling (lumen::MakeCompact): taken only when every value is a whole number
+// of a range up to 65535 wide, and sampled to the same values as the float voxels.
+#include "lumenRayCastTestScene.h"
+#include "lumenTestSupport.h"
+#include "lumenVolumeGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace
+{
+constexpr int N = 9;
+
+std::vector<float> Voxels(float lo, float step)
+{
+  std::vector<float> v(static_cast<size_t>(N) * N * N);
+  for (size_t i = 0; i < v.size(); ++i)
+  {
+    v[i] = lo + step * static_cast<float>((i * 7919u) % 1000u);
+  }
+  return v;
+}
+}
+
+TEST(CompactVoxels, OnlyWholeNumbersOfA16BitRange)
+{
+  std::vector<std::uint16_t> out;
+  float offset = 0;
+  const auto ct = Voxels(-1024.f, 4.f); // [-1024, 2972]: CT numbers
+  const double ctRange[2] = { -1024.0, 2972.0 };
+  EXPECT_TRUE(lumen::MakeCompact(ct.data(), ct.size(), ctRange, out, offset));
+  EXPECT_EQ(out.size(), ct.size());
+  EXPECT_EQ(offset, -1024.f);
+
+  const auto halves = Voxels(0.f, 0.5f);
+  const double halvesRange[2] = { 0.0, 499.5 };
+  EXPECT_FALSE(lumen::MakeCompact(halves.data(), halves.size(), halvesRange, out, offset));
+  EXPECT_TRUE(out.empty());
+
+  const auto wide = Voxels(0.f, 70.f); // 0 .. 69930: wider than 16 bits
+  const double wideRange[2] = { 0.0, 69930.0 };
+  EXPECT_FALSE(lumen::MakeCompact(wide.data(), wide.size(), wideRange, out, offset));
+
+  const auto far = Voxels(3.0e7f, 4.f); // whole, narrow, but beyond what floats hold exactly
+  const double farRange[2] = { 3.0e7, 3.0e7 + 3996.0 };
+  EXPECT_FALSE(lumen::MakeCompact(far.data(), far.size(), farRange, out, offset));
+}
+
+TEST(CompactVoxels, SampleAsTheFloatVoxels)
+{
+  const auto ct = Voxels(-1024.f, 4.f);
+  const double range[2] = { -1024.0, 2972.0 };
+  std::vector<std::uint16_t> compact;
+  lumen::VolumeGrid floats = lumen::test::CubeGrid(ct, N);
+  lumen::VolumeGrid both = floats;
+  ASSERT_TRUE(lumen::MakeCompact(ct.data(), ct.size(), range, compact, both.CompactOffset));
+  both.Compact = compact.data();
+  // Voxel centres: exactly the voxels.
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i)
+      {
+        ASSERT_EQ(both.At(i, j, k), floats.At(i, j, k));
+        const float p[3] = { static_cast<float>(i), static_cast<float>(j), static_cast<float>(k) };
+        ASSERT_EQ(both.Sample(p, lumen::SampleInterpolation::Linear),
+          floats.Sample(p, lumen::SampleInterpolation::Linear));
+      }
+  // Between them: the same up to float rounding (values up to 3000: an ulp is 2.4e-4), for
+  // every interpolation, and positions outside clamped alike.
+  double worst = 0;
+  std::uint32_t state = 7u;
+  for (int n = 0; n < 20000; ++n)
+  {
+    float p[3];
+    for (float& x : p)
+    {
+      state = state * 1664525u + 1013904223u;
+      x = -1.f + (N + 1.f) * static_cast<float>(state >> 8) / 16777216.f;
+    }
+    for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear,
+           lumen::SampleInterpolation::CatmullRom })
+    {
+      worst = std::max(
+        worst, std::abs(static_cast<double>(both.Sample(p, mode)) - floats.Sample(p, mode)));
+    }
+  }
+  lumen::test::ReportMeasured("16-bit against float voxels, max |sample difference|", worst);
+  EXPECT_LE(worst, 2e-3);
+}
