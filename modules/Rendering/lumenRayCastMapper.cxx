@@ -368,13 +368,21 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       const bool valid = length > 0.0 && length < std::numeric_limits<double>::infinity();
       const double inverseLength = valid ? 1.0 / length : 0.0;
       s.Length[r] = valid ? length : -1.0;
-      if (f.Footprint && !f.Footprint->Covers(first + r, j))
-      {
-        s.Length[r] = -1.0; // meets no visible block: not cast
-      }
       for (int a = 0; a < 3; ++a)
       {
         s.View[a][r] *= inverseLength;
+      }
+    }
+    if (f.Footprint)
+    {
+      // A ray that meets no visible block is not cast (kept out of the loop above, which the
+      // compiler vectorizes).
+      for (int r = 0; r < count; ++r)
+      {
+        if (!f.Footprint->Covers(first + r, j))
+        {
+          s.Length[r] = -1.0;
+        }
       }
     }
     if (f.Depth)

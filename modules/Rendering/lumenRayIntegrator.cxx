@@ -74,8 +74,8 @@ struct RayWalker
     }
     // Leap when the region, 2d − 1 blocks across, spans more than eight steps of the ray along its
     // fastest axis (voxels per step: Δs times the largest index-space direction component).
-    // Measured on the aneurism: eight and four are equal at 1 mm, and eight is 20 % faster than
-    // always leaping at 6 mm.
+    // Measured on the aneurism with 8³ blocks: eight and four are equal at 1 mm, and eight is 20 %
+    // faster than always leaping at 6 mm.
     const Real voxelsPerStep = this->Step *
       std::max(
         { std::abs(ray.Direction[0]), std::abs(ray.Direction[1]), std::abs(ray.Direction[2]) });
