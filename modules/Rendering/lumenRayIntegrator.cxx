@@ -51,6 +51,9 @@ struct RayWalker
   // spans few samples, the next samples are tested one by one, a lookup each, which the
   // processor runs ahead of (the positions do not depend on the lookups).
   Real LeapDistance;
+  // Whether each step moves at least a block along some axis, so that no two samples share a
+  // block and the exit from a visible block is not worth computing.
+  bool StepsLeaveBlocks;
   int IntegerPower; // the specular power when it is a whole number up to 1024, else −1
 
   RayWalker(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& ray)
@@ -79,6 +82,7 @@ struct RayWalker
     const Real voxelsPerStep = this->Step *
       std::max(
         { std::abs(ray.Direction[0]), std::abs(ray.Direction[1]), std::abs(ray.Direction[2]) });
+    this->StepsLeaveBlocks = voxelsPerStep >= static_cast<Real>(lumen::EmptySpaceMap::BlockSize);
     constexpr Real stepsPerLeap = 8;
     this->LeapDistance = Real(0.5) *
       (stepsPerLeap * voxelsPerStep / static_cast<Real>(lumen::EmptySpaceMap::BlockSize) + Real(1));
@@ -872,9 +876,12 @@ struct RayWalker
         c.K = this->SkipEmpty(c, k, b, d);
         return c.K < c.N;
       }
-      int lo[3], hi[3];
-      lumen::EmptySpaceMap::Region(b, 0, lo, hi);
-      c.VisibleUntil = this->RegionExit(lo, hi);
+      if (!this->StepsLeaveBlocks)
+      {
+        int lo[3], hi[3];
+        lumen::EmptySpaceMap::Region(b, 0, lo, hi);
+        c.VisibleUntil = this->RegionExit(lo, hi);
+      }
     }
     c.K = k + 1;
     if (length > Real(0) && this->Classify(p, length, rgb, a) && !visit(rgb, a))

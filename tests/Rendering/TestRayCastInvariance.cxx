@@ -198,6 +198,33 @@ TEST(RayCastInvariance, EmptySpaceSkippingLeavesImageUnchanged)
   }
 }
 
+// At steps of a block (4 voxels) and longer no two samples of a ray share a block, and the walk
+// tests every sample's block instead of computing where the ray leaves a visible one; at shorter
+// steps it computes that exit. Both must leave the image as it is without skipping, shaded and
+// jittered too (measured: 0 in every case). The rays run along y, with 2.8 mm voxels.
+TEST(RayCastInvariance, EmptySpaceSkippingLeavesImageUnchangedAtLongSteps)
+{
+  PhantomScene scene("ct-angio");
+  const double voxel = scene.Image->GetSpacing()[1];
+  for (int voxels : { 2, 4, 6, 9 })
+  {
+    scene.Mapper->SetSampleDistance(voxels * voxel);
+    for (bool jitter : { false, true })
+    {
+      scene.Mapper->SetJittering(jitter);
+      scene.Mapper->EmptySpaceSkippingOn();
+      const auto skipped = scene.Render(64, 64);
+      scene.Mapper->EmptySpaceSkippingOff();
+      const auto full = scene.Render(64, 64);
+      const std::string name = std::to_string(voxels) + " voxels" + (jitter ? " jittered" : "");
+      ASSERT_GT(lumen::test::CountCovered(full, 0.01f), 200) << name;
+      const auto d = lumen::test::Compare(skipped, full);
+      EXPECT_LE(d.Max, 1e-6) << name;
+      lumen::test::ReportMeasured("empty-space skipping on vs off, max |diff|, " + name, d.Max);
+    }
+  }
+}
+
 // Catmull-Rom interpolation overshoots: next to a step from 500 to 1000 it undershoots to about
 // 463 (a weight of −2/27 on the far voxel), below every voxel of its stencil but within the
 // data's range (a slab of 0 elsewhere). A transfer function that shows only values in [300, 480]
