@@ -113,6 +113,10 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     {
       o.Frames = ParseInteger(option, value(), 1, 1000);
     }
+    else if (option == "--rounds")
+    {
+      o.Rounds = ParseInteger(option, value(), 1, 100);
+    }
     else if (option == "--views")
     {
       o.Views = ParseInteger(option, value(), 1, static_cast<int>(BenchViews().size()));
@@ -183,7 +187,9 @@ std::string lumen::BenchUsage()
         "  --slices LIST         slice counts for lumen-slice3d, each 1..16384; default\n"
         "                        32,64,128,256,512,1024 (needs a method that takes one)\n"
         "  --size WxH            image size, 16..4096 each; default 512x512\n"
-        "  --frames N            timed renders per view and setting, 1..1000; default 5\n"
+        "  --frames N            timed renders per view, setting and round, 1..1000;\n"
+        "                        default 5\n"
+        "  --rounds N            timing rounds per scene, 1..100; default 2 (see Timing)\n"
         "  --views N             how many of anterior, lateral, axial; default 3\n"
         "  --data-dir PATH       DATA, the third-party data folder; default\n"
         "                        "
@@ -203,10 +209,9 @@ std::string lumen::BenchUsage()
         "speed-up at equal or lower error takes its fastest setting of any step; and the\n"
         "seven powers of two from 16 to 1/4 again with pre-integration (spacing*16+preint\n"
         "...), n/a where the preset has gradient opacity.\n"
-        "Everything else comes from the preset. A volume with a direction matrix is rendered with "
-        "the identity instead (same\n"
-        "origin and spacing), since vtk-fixed ignores it in VTK 9.1 and the mappers must see\n"
-        "the same scene.\n"
+        "Everything else comes from the preset. A volume with a direction matrix is rendered\n"
+        "with the identity instead (same origin and spacing), since vtk-fixed ignores it in\n"
+        "VTK 9.1 and the mappers must see the same scene.\n"
         "\n"
         "Texture slicing: lumen-slice3d (view-aligned slices) renders at each --slices count\n"
         "instead (slices=N, N slices across the volume's depth), then with pre-integration\n"
@@ -238,7 +243,12 @@ std::string lumen::BenchUsage()
         "\n"
         "Timing: an offscreen window of fixed size without multisampling; per view and setting\n"
         "one untimed warm-up render, then N renders of the same view, each timed with\n"
-        "std::chrono around Render() and WaitForCompletion(); median_ms is their median.\n"
+        "std::chrono around Render() and WaitForCompletion(). A scene's mappers and settings\n"
+        "are timed in --rounds rounds, each with a new scene and window per setting, every\n"
+        "other round in reverse order (mapper A's settings, then B's; then B's reversed, then\n"
+        "A's): a steady drift of the machine's speed over the minutes a scene takes then\n"
+        "shifts every setting alike. median_ms is the median of the frames of all rounds; the images\n"
+        "and errors are the first round's.\n"
         "\n"
         "Reference: lumen-raycast in double precision, early ray termination off (opacity 1.0),\n"
         "sample distance = smallest spacing / 16, rendered once per view through the same window\n"

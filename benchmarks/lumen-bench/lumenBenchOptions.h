@@ -15,6 +15,11 @@ struct BenchOptions
   std::vector<std::string> Mappers{ "lumen-raycast", "vtk-fixed", "vtk-gpu" };
   std::array<int, 2> Size{ { 512, 512 } };
   int Frames = 5;
+  /**
+   * --rounds: how often each scene's mappers and settings are all timed, every other round in
+   * reverse order; a row's median pools the frames of every round.
+   */
+  int Rounds = 2;
   int Views = 3;
   /** --slices: the slice counts of methods that take one (lumen-slice3d). */
   std::vector<int> Slices;

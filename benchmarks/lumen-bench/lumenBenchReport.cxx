@@ -239,7 +239,9 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
      << "- machine: " << run.Machine.Cores << " cores (nproc), " << run.Machine.CPU
      << "; OpenGL renderer: " << run.Machine.OpenGL << "; VTK " << run.Machine.VTK << "\n"
      << "- image " << run.Size[0] << "×" << run.Size[1] << ", median of " << run.Frames
-     << " timed renders after one warm-up; error against lumen-raycast in double precision at"
+     << " timed renders after one warm-up in each of " << run.Rounds
+     << " rounds over the scene's mappers and settings (every other round in reverse order);"
+        " error against lumen-raycast in double precision at"
         " spacing/16 without early ray termination, over 8-bit RGB in [0, 1]\n"
      << "- load average (1, 5, 15 min) at the start: " << run.LoadAtStart
      << "; at the end: " << run.LoadAtEnd << "\n"

@@ -15,9 +15,10 @@ struct BenchRow
   std::string Scene, View, Mapper, Setting;
   /** The plots' series: the mapper's name and BenchSetting::Series ("lumen-slice3d +preint"). */
   std::string Series;
-  double SampleDistance = 0.0; // mm; 0 when the setting has none (slices=N)
-  double MedianMilliseconds = 0.0;
-  ImageMetrics Error;  // against the reference of the same scene and view
+  double SampleDistance = 0.0;      // mm; 0 when the setting has none (slices=N)
+  double MedianMilliseconds = 0.0;  // of Milliseconds
+  std::vector<double> Milliseconds; // every timed frame, of all rounds
+  ImageMetrics Error;               // against the reference of the same scene and view
   int SlicesDrawn = 0; // texture slicers: planes that cut the volume in the last render; else 0
 };
 
@@ -89,6 +90,7 @@ struct BenchRun
   std::string CommandLine;
   std::array<int, 2> Size{ { 0, 0 } };
   int Frames = 0;
+  int Rounds = 1;
   MachineInfo Machine;
   std::vector<SceneInfo> Scenes;
   std::vector<std::string> Mappers;

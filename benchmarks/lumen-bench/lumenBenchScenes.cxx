@@ -88,8 +88,8 @@ const std::vector<lumen::BenchSetting>& lumen::LumenRaycastBenchSettings()
     // Steps between the powers of two as well (12, 10, 7, 6, 5 and 3 times the spacing): the
     // speed-up at equal or lower error takes the fastest setting whose error is at most
     // vtk-fixed's, and with only powers of two that setting's error can be far below it.
-    std::vector<BenchSetting> v = SpacingSettings({ 1.0 / 16.0, 1.0 / 12.0, 0.1, 0.125,
-      1.0 / 7.0, 1.0 / 6.0, 0.2, 0.25, 1.0 / 3.0, 0.5, 1.0, 2.0, 4.0 });
+    std::vector<BenchSetting> v = SpacingSettings({ 1.0 / 16.0, 1.0 / 12.0, 0.1, 0.125, 1.0 / 7.0,
+      1.0 / 6.0, 0.2, 0.25, 1.0 / 3.0, 0.5, 1.0, 2.0, 4.0 });
     // Pre-integration at the powers of two.
     for (BenchSetting s : SpacingSettings({ 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0 }))
     {

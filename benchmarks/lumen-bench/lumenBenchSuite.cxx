@@ -142,6 +142,7 @@ void lumen::BenchSuite::RunScene(const std::string& name)
     const Preset preset = PresetLibrary().Load(scene.PresetName);
     this->RenderReferences(scene, preset);
     const bool gradientOpacity = !preset.GradientOpacity.empty();
+    std::vector<Timing> timings;
     for (const auto& mapper : this->Options.Mappers)
     {
       for (const auto& setting : this->SettingsFor(mapper))
@@ -154,9 +155,10 @@ void lumen::BenchSuite::RunScene(const std::string& name)
               "-no-gradient-opacity" });
           continue;
         }
-        this->RenderMapper(scene, preset, mapper, setting);
+        timings.push_back({ mapper, setting, {} });
       }
     }
+    this->RenderRounds(scene, preset, timings);
     for (const auto& mapper : this->Options.Mappers)
     {
       if (mapper == "lumen-raycast" || mapper == "vtk-fixed" || mapper == "vtk-gpu")
@@ -227,11 +229,33 @@ void lumen::BenchSuite::RunWithoutGradientOpacity(const BenchScene& scene, const
       mappers.push_back(mapper);
     }
   }
+  std::vector<Timing> timings;
   for (const auto& mapper : mappers)
   {
     for (const auto& setting : this->SettingsFor(mapper))
     {
-      this->RenderMapper(variant, plain, mapper, setting);
+      timings.push_back({ mapper, setting, {} });
+    }
+  }
+  this->RenderRounds(variant, plain, timings);
+}
+
+void lumen::BenchSuite::RenderRounds(
+  const BenchScene& scene, const Preset& preset, std::vector<Timing>& timings)
+{
+  for (int round = 0; round < this->Options.Rounds; ++round)
+  {
+    if (this->Options.Rounds > 1)
+    {
+      std::cout << "[" << scene.Name << "] timing round " << round + 1 << " of "
+                << this->Options.Rounds << (round % 2 ? " (reverse order)" : "") << std::endl;
+    }
+    const size_t n = timings.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      // Odd rounds run the list backwards: a linear drift of the machine's speed then adds the
+      // same to every setting's pooled frames.
+      this->RenderMapper(scene, preset, timings[round % 2 ? n - 1 - i : i], round);
     }
   }
 }
@@ -407,9 +431,11 @@ void lumen::BenchSuite::RenderInteraction(
   }
 }
 
-void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& preset,
-  const std::string& mapper, const BenchSetting& setting)
+void lumen::BenchSuite::RenderMapper(
+  const BenchScene& scene, const Preset& preset, Timing& timing, int round)
 {
+  const std::string& mapper = timing.Mapper;
+  const BenchSetting& setting = timing.Setting;
   const double spacing = SmallestSpacing(scene.Volume);
   try
   {
@@ -423,6 +449,22 @@ void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& pres
     {
       const auto& view = this->Views[v];
       const BenchFrame frame = window.RenderTimed(view, this->Options.Frames);
+      if (round > 0)
+      {
+        // A later round adds its frames to the first round's row (its image is the same scene's).
+        if (v < timing.Rows.size())
+        {
+          BenchRow& row = this->Rows[timing.Rows[v]];
+          row.Milliseconds.insert(
+            row.Milliseconds.end(), frame.Milliseconds.begin(), frame.Milliseconds.end());
+          row.MedianMilliseconds = Median(row.Milliseconds);
+          std::cout << "[" << scene.Name << "/" << view.Name << "] " << mapper << " "
+                    << setting.Label << " round " << round + 1 << ": median "
+                    << Number(frame.MedianMilliseconds, "%.1f") << " ms, all rounds "
+                    << Number(row.MedianMilliseconds, "%.1f") << " ms" << std::endl;
+        }
+        continue;
+      }
       BenchRow row;
       row.Scene = scene.Name;
       row.View = view.Name;
@@ -440,8 +482,10 @@ void lumen::BenchSuite::RenderMapper(const BenchScene& scene, const Preset& pres
           row.SampleDistance = scene.Volume->GetSpacing()[axis];
         }
       }
+      row.Milliseconds = frame.Milliseconds;
       row.MedianMilliseconds = frame.MedianMilliseconds;
       row.Error = CompareImages(frame.Image, this->ReferenceImages.at(view.Name));
+      timing.Rows.push_back(this->Rows.size());
       this->Rows.push_back(row);
       if (v == 0)
       {

@@ -20,8 +20,9 @@ class RenderingMethodRegistry;
 
 /**
  * The benchmark's loop: for each scene the reference images of every view, then every mapper
- * at every setting (SettingsFor), timed and compared with them. Progress lines go to stdout,
- * failures to stderr; a failed scene or mapper does not stop the others. Needs an X display.
+ * at every setting (SettingsFor), timed in rounds and compared with them. Progress lines go to
+ * stdout, failures to stderr; a failed scene or mapper does not stop the others. Needs an X
+ * display.
  */
 class BenchSuite
 {
@@ -61,8 +62,20 @@ private:
   void RunWithoutGradientOpacity(const BenchScene& scene, const Preset& preset);
   /** Sample distances, slice counts or voxel planes, by the method's capabilities. */
   std::vector<BenchSetting> SettingsFor(const std::string& mapper) const;
-  void RenderMapper(const BenchScene& scene, const Preset& preset, const std::string& mapper,
-    const BenchSetting& setting);
+  /** A mapper and setting to time, with its rows (one per view) once the first round made them. */
+  struct Timing
+  {
+    std::string Mapper;
+    BenchSetting Setting;
+    std::vector<size_t> Rows;
+  };
+  /**
+   * Times every entry in Options.Rounds rounds, every other one in reverse order (see
+   * BenchUsage, "Timing"); the first round makes the rows, later ones add their frames.
+   */
+  void RenderRounds(const BenchScene& scene, const Preset& preset, std::vector<Timing>& timings);
+  /** One round of a mapper and setting: every view timed, with a new scene and window. */
+  void RenderMapper(const BenchScene& scene, const Preset& preset, Timing& timing, int round);
   std::string ImagePath(
     const std::string& scene, const std::string& view, const std::string& what) const;
 

@@ -50,6 +50,7 @@ int main(int argc, char* argv[])
     }
     suite.Run.Size = options.Size;
     suite.Run.Frames = options.Frames;
+    suite.Run.Rounds = options.Rounds;
     suite.Run.Mappers = options.Mappers;
     suite.Run.LoadAtStart = lumen::LoadAverage();
     for (const auto& scene : options.Scenes)
