@@ -102,6 +102,10 @@ struct lumenRayCastMapper::Internals
   double TableRange[2] = { 0, 0 };
   std::optional<lumen::IsoContourSettings> IsoContour;
 
+  // Lattice gradients: 16-bit when the compact voxels' differences fit (half the memory), else
+  // float; one of the two is kept.
+  std::vector<std::int16_t> CompactGradients;
+  float CompactGradientScale = 1.f;
   std::vector<float> Gradients;
   vtkMTimeType GradientTime = 0;
   int GradientMode = -1;
@@ -823,15 +827,34 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   // Lattice gradients, kept while the data and the difference scheme stay, when a gradient is
   // needed and the interpolation is one they reproduce exactly (nearest, trilinear).
   impl.Grid.Lattice = nullptr;
+  impl.Grid.CompactLattice = nullptr;
   if (setup.NeedsGradient() && !this->CubicInterpolation)
   {
     if (impl.GradientTime != impl.VoxelTime || impl.GradientMode != this->GradientMode)
     {
-      lumen::ComputeLattice(impl.Grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Gradients);
+      const bool central = this->GradientMode == CENTRAL_DIFFERENCES;
+      if (lumen::ComputeCompactLattice(
+            impl.Grid, central, impl.CompactGradients, impl.CompactGradientScale))
+      {
+        std::vector<float>().swap(impl.Gradients);
+      }
+      else
+      {
+        std::vector<std::int16_t>().swap(impl.CompactGradients);
+        lumen::ComputeLattice(impl.Grid, central, impl.Gradients);
+      }
       impl.GradientTime = impl.VoxelTime;
       impl.GradientMode = this->GradientMode;
     }
-    impl.Grid.Lattice = impl.Gradients.data();
+    if (!impl.CompactGradients.empty())
+    {
+      impl.Grid.CompactLattice = impl.CompactGradients.data();
+      impl.Grid.CompactLatticeScale = impl.CompactGradientScale;
+    }
+    else
+    {
+      impl.Grid.Lattice = impl.Gradients.data();
+    }
   }
 
   frame.Width = width;

@@ -246,9 +246,9 @@ struct RayWalker
   void WorldGradient(const Real p[3], float value, Real g[3], Real& magnitude) const
   {
     Real gi[3];
-    if (this->S.Grid->Lattice)
+    if (this->S.Grid->HasLattice())
     {
-      this->S.Grid->LatticeSample(p, this->S.Interpolation, gi);
+      this->S.Grid->LatticeGradient(p, this->S.Interpolation, gi);
     }
     else
     {

@@ -89,6 +89,74 @@ bool lumen::MakeCompact(const float* voxels, size_t count, const double range[2]
   return true;
 }
 
+bool lumen::ComputeCompactLattice(
+  const VolumeGrid& grid, bool central, std::vector<std::int16_t>& out, float& scale)
+{
+  out.clear();
+  if (!grid.Compact)
+  {
+    return false;
+  }
+  out.resize(4 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);
+  // The compact voxels as integers, clamped to the grid like VolumeGrid::At.
+  const auto at = [&grid](int i, int j, int k)
+  {
+    i = std::clamp(i, 0, grid.Dims[0] - 1);
+    j = std::clamp(j, 0, grid.Dims[1] - 1);
+    k = std::clamp(k, 0, grid.Dims[2] - 1);
+    return static_cast<int>(
+      grid.Compact[i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2]]);
+  };
+  std::atomic<bool> fits(true);
+  vtkSMPTools::For(0, grid.Dims[2],
+    [&](vtkIdType k0, vtkIdType k1)
+    {
+      bool ok = true;
+      for (int k = static_cast<int>(k0); k < k1 && ok; ++k)
+      {
+        for (int j = 0; j < grid.Dims[1]; ++j)
+        {
+          for (int i = 0; i < grid.Dims[0]; ++i)
+          {
+            std::int16_t* v =
+              &out[4 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2])];
+            int d[3];
+            if (central)
+            {
+              d[0] = at(i + 1, j, k) - at(i - 1, j, k);
+              d[1] = at(i, j + 1, k) - at(i, j - 1, k);
+              d[2] = at(i, j, k + 1) - at(i, j, k - 1);
+            }
+            else
+            {
+              const int here = at(i, j, k);
+              d[0] = at(i + 1, j, k) - here;
+              d[1] = at(i, j + 1, k) - here;
+              d[2] = at(i, j, k + 1) - here;
+            }
+            for (int a = 0; a < 3; ++a)
+            {
+              ok = ok && d[a] >= -32768 && d[a] <= 32767;
+              v[a] = static_cast<std::int16_t>(ok ? d[a] : 0);
+            }
+            v[3] = 0;
+          }
+        }
+      }
+      if (!ok)
+      {
+        fits = false;
+      }
+    });
+  if (!fits)
+  {
+    out.clear();
+    return false;
+  }
+  scale = central ? 0.5f : 1.f;
+  return true;
+}
+
 void lumen::ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out)
 {
   out.resize(4 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);

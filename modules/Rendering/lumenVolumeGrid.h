@@ -57,6 +57,18 @@ struct VolumeGrid
    */
   const std::uint16_t* Compact = nullptr;
   float CompactOffset = 0.f;
+  /**
+   * The lattice differences as 16-bit integers (ComputeCompactLattice), (d_x, d_y, d_z, 0) per
+   * voxel with the same strides times 4, each the difference divided by CompactLatticeScale, or
+   * nullptr. Gradients read these instead of Lattice when present: half its memory and its
+   * traffic, and the same gradients (the scale, ½ or 1, commutes with the interpolation's
+   * rounding).
+   */
+  const std::int16_t* CompactLattice = nullptr;
+  float CompactLatticeScale = 1.f;
+
+  /** Whether gradients come from a precomputed lattice (Lattice or CompactLattice). */
+  bool HasLattice() const { return this->Lattice || this->CompactLattice; }
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Stride[3] = { 0, 0, 0 };
 
@@ -231,7 +243,73 @@ struct VolumeGrid
     g[2] = r[3];
     return r[0];
   }
+
+  /** Index-space gradient at p from CompactLattice or else Lattice (one must be set). */
+  template <typename Real>
+  LUMEN_ALWAYS_INLINE void LatticeGradient(
+    const Real p[3], SampleInterpolation mode, Real g[3]) const
+  {
+    if (!this->CompactLattice)
+    {
+      this->LatticeSample(p, mode, g);
+      return;
+    }
+    const float scale = this->CompactLatticeScale;
+    if (mode == SampleInterpolation::Nearest)
+    {
+      int n[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        n[a] = std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, this->Dims[a] - 1);
+      }
+      const std::int16_t* v = this->CompactLattice +
+        4 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
+      for (int a = 0; a < 3; ++a)
+      {
+        g[a] = scale * static_cast<float>(v[a]);
+      }
+      return;
+    }
+    int base[3];
+    float f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
+      base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
+      f[a] = static_cast<float>(x - static_cast<Real>(base[a]));
+    }
+    const vtkIdType di = 4 * ((base[0] + 1 < this->Dims[0]) ? this->Stride[0] : 0);
+    const vtkIdType dj = 4 * ((base[1] + 1 < this->Dims[1]) ? this->Stride[1] : 0);
+    const vtkIdType dk = 4 * ((base[2] + 1 < this->Dims[2]) ? this->Stride[2] : 0);
+    const std::int16_t* c = this->CompactLattice +
+      4 * (base[0] * this->Stride[0] + base[1] * this->Stride[1] + base[2] * this->Stride[2]);
+    // LatticeSample's interpolation on the integers, four lanes at once.
+    const auto at = [c](vtkIdType i) { return static_cast<float>(c[i]); };
+    float r[4];
+    for (int l = 0; l < 4; ++l)
+    {
+      const float c00 = at(l) + f[0] * (at(di + l) - at(l));
+      const float c10 = at(dj + l) + f[0] * (at(dj + di + l) - at(dj + l));
+      const float c01 = at(dk + l) + f[0] * (at(dk + di + l) - at(dk + l));
+      const float c11 = at(dk + dj + l) + f[0] * (at(dk + dj + di + l) - at(dk + dj + l));
+      const float c0 = c00 + f[1] * (c10 - c00);
+      const float c1 = c01 + f[1] * (c11 - c01);
+      r[l] = c0 + f[2] * (c1 - c0);
+    }
+    g[0] = scale * r[0];
+    g[1] = scale * r[1];
+    g[2] = scale * r[2];
+  }
 };
+
+/**
+ * The lattice differences of grid.Compact's whole numbers as 16-bit integers, four per voxel
+ * (d_x, d_y, d_z, 0): central f[i+1] − f[i−1] with `scale` ½, or forward f[i+1] − f[i] with
+ * `scale` 1, neighbours clamped as in ComputeLattice. False (and `out` emptied) when the grid has
+ * no compact voxels or a difference does not fit 16 bits (values more than 32767 apart).
+ */
+bool ComputeCompactLattice(
+  const VolumeGrid& grid, bool central, std::vector<std::int16_t>& out, float& scale);
 
 /**
  * The interleaved lattice, four floats per voxel: the value, then its differences along x, y and

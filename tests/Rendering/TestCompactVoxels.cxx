@@ -90,3 +90,94 @@ TEST(CompactVoxels, SampleAsTheFloatVoxels)
   lumen::test::ReportMeasured("16-bit against float voxels, max |sample difference|", worst);
   EXPECT_LE(worst, 2e-3);
 }
+
+// 16-bit lattice differences (lumen::ComputeCompactLattice): the gradients of the float lattice,
+// read from half the memory.
+TEST(CompactVoxels, LatticeGradientsAsTheFloatLattice)
+{
+  const auto ct = Voxels(-1024.f, 4.f);
+  const double range[2] = { -1024.0, 2972.0 };
+  std::vector<std::uint16_t> compact;
+  lumen::VolumeGrid floats = lumen::test::CubeGrid(ct, N);
+  lumen::VolumeGrid both = floats;
+  ASSERT_TRUE(lumen::MakeCompact(ct.data(), ct.size(), range, compact, both.CompactOffset));
+  both.Compact = compact.data();
+  for (const bool central : { true, false })
+  {
+    std::vector<float> lattice;
+    lumen::ComputeLattice(floats, central, lattice);
+    floats.Lattice = lattice.data();
+    std::vector<std::int16_t> small;
+    ASSERT_TRUE(lumen::ComputeCompactLattice(both, central, small, both.CompactLatticeScale));
+    ASSERT_EQ(small.size(), lattice.size());
+    EXPECT_EQ(both.CompactLatticeScale, central ? 0.5f : 1.f);
+    both.CompactLattice = small.data();
+    ASSERT_TRUE(both.HasLattice());
+    double worst = 0;
+    std::uint32_t state = 11u;
+    for (int n = 0; n < 20000; ++n)
+    {
+      float p[3];
+      for (float& x : p)
+      {
+        state = state * 1664525u + 1013904223u;
+        x = -1.f + (N + 1.f) * static_cast<float>(state >> 8) / 16777216.f;
+      }
+      for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear })
+      {
+        float expected[3], actual[3];
+        floats.LatticeSample(p, mode, expected);
+        both.LatticeGradient(p, mode, actual);
+        for (int a = 0; a < 3; ++a)
+        {
+          worst = std::max(worst, std::abs(static_cast<double>(actual[a]) - expected[a]));
+        }
+      }
+    }
+    lumen::test::ReportMeasured(std::string("16-bit against float lattice, ") +
+        (central ? "central" : "forward") + ", max |gradient difference|",
+      worst);
+    // Halving (central) is exact and commutes with the interpolation's rounding.
+    EXPECT_EQ(worst, 0.0);
+  }
+}
+
+TEST(CompactVoxels, LatticeOnlyWhenTheDifferencesFit16Bits)
+{
+  std::vector<std::int16_t> out(5, 1);
+  float scale = 0;
+  // No compact voxels: nothing to difference as integers.
+  const auto ct = Voxels(-1024.f, 4.f);
+  lumen::VolumeGrid floats = lumen::test::CubeGrid(ct, N);
+  EXPECT_FALSE(lumen::ComputeCompactLattice(floats, true, out, scale));
+  EXPECT_TRUE(out.empty());
+  // 0 and 65535 side by side along x: the forward difference 65535 does not fit, nor does the
+  // central one (f[i+1] − f[i−1], not halved) across them.
+  std::vector<float> steps(static_cast<size_t>(N) * N * N, 0.f);
+  for (size_t i = 0; i < steps.size(); ++i)
+  {
+    steps[i] = (i % N) >= N / 2 ? 65535.f : 0.f;
+  }
+  const double range[2] = { 0.0, 65535.0 };
+  std::vector<std::uint16_t> compact;
+  lumen::VolumeGrid grid = lumen::test::CubeGrid(steps, N);
+  ASSERT_TRUE(lumen::MakeCompact(steps.data(), steps.size(), range, compact, grid.CompactOffset));
+  grid.Compact = compact.data();
+  EXPECT_FALSE(lumen::ComputeCompactLattice(grid, false, out, scale));
+  EXPECT_TRUE(out.empty());
+  EXPECT_FALSE(lumen::ComputeCompactLattice(grid, true, out, scale));
+  EXPECT_TRUE(out.empty());
+  // Steps of 32767 fit both.
+  for (float& v : steps)
+  {
+    v = v > 0.f ? 32767.f : 0.f;
+  }
+  // Central differences span two voxels: 32767 between them still fits.
+  ASSERT_TRUE(lumen::MakeCompact(steps.data(), steps.size(), range, compact, grid.CompactOffset));
+  grid.Compact = compact.data();
+  EXPECT_TRUE(lumen::ComputeCompactLattice(grid, false, out, scale));
+  EXPECT_EQ(scale, 1.f);
+  EXPECT_TRUE(lumen::ComputeCompactLattice(grid, true, out, scale));
+  EXPECT_EQ(scale, 0.5f);
+  EXPECT_EQ(out.size(), 4 * steps.size());
+}
