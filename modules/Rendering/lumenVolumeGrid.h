@@ -199,45 +199,8 @@ struct VolumeGrid
   LUMEN_ALWAYS_INLINE float LatticeSample(
     const Real p[3], SampleInterpolation mode, Real g[3]) const
   {
-    if (mode == SampleInterpolation::Nearest)
-    {
-      int n[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        n[a] = std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, this->Dims[a] - 1);
-      }
-      const float* v = this->Lattice +
-        4 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
-      g[0] = v[1];
-      g[1] = v[2];
-      g[2] = v[3];
-      return v[0];
-    }
-    int base[3];
-    float f[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const Real x = std::clamp(p[a], Real(0), static_cast<Real>(this->Dims[a] - 1));
-      base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
-      f[a] = static_cast<float>(x - static_cast<Real>(base[a]));
-    }
-    const vtkIdType di = 4 * ((base[0] + 1 < this->Dims[0]) ? this->Stride[0] : 0);
-    const vtkIdType dj = 4 * ((base[1] + 1 < this->Dims[1]) ? this->Stride[1] : 0);
-    const vtkIdType dk = 4 * ((base[2] + 1 < this->Dims[2]) ? this->Stride[2] : 0);
-    const float* c = this->Lattice +
-      4 * (base[0] * this->Stride[0] + base[1] * this->Stride[1] + base[2] * this->Stride[2]);
-    // The same nested linear interpolations as Trilinear, four lanes at once.
     float r[4];
-    for (int l = 0; l < 4; ++l)
-    {
-      const float c00 = c[l] + f[0] * (c[di + l] - c[l]);
-      const float c10 = c[dj + l] + f[0] * (c[dj + di + l] - c[dj + l]);
-      const float c01 = c[dk + l] + f[0] * (c[dk + di + l] - c[dk + l]);
-      const float c11 = c[dk + dj + l] + f[0] * (c[dk + dj + di + l] - c[dk + dj + l]);
-      const float c0 = c00 + f[1] * (c10 - c00);
-      const float c1 = c01 + f[1] * (c11 - c01);
-      r[l] = c0 + f[2] * (c1 - c0);
-    }
+    this->LatticeLanes(this->Lattice, p, mode, r);
     g[0] = r[1];
     g[1] = r[2];
     g[2] = r[3];
@@ -254,7 +217,23 @@ struct VolumeGrid
       this->LatticeSample(p, mode, g);
       return;
     }
-    const float scale = this->CompactLatticeScale;
+    float r[4];
+    this->LatticeLanes(this->CompactLattice, p, mode, r);
+    for (int a = 0; a < 3; ++a)
+    {
+      g[a] = this->CompactLatticeScale * r[a];
+    }
+  }
+
+  /**
+   * The four lanes of a lattice with this grid's strides times 4 (Lattice or CompactLattice) at
+   * p: the nearest voxel's, or the trilinear interpolation of the eight around p (the same nested
+   * linear interpolations as Trilinear, four lanes at once).
+   */
+  template <typename Lane, typename Real>
+  LUMEN_ALWAYS_INLINE void LatticeLanes(
+    const Lane* lattice, const Real p[3], SampleInterpolation mode, float r[4]) const
+  {
     if (mode == SampleInterpolation::Nearest)
     {
       int n[3];
@@ -262,11 +241,11 @@ struct VolumeGrid
       {
         n[a] = std::clamp(static_cast<int>(std::floor(p[a] + Real(0.5))), 0, this->Dims[a] - 1);
       }
-      const std::int16_t* v = this->CompactLattice +
-        4 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
-      for (int a = 0; a < 3; ++a)
+      const Lane* v =
+        lattice + 4 * (n[0] * this->Stride[0] + n[1] * this->Stride[1] + n[2] * this->Stride[2]);
+      for (int l = 0; l < 4; ++l)
       {
-        g[a] = scale * static_cast<float>(v[a]);
+        r[l] = static_cast<float>(v[l]);
       }
       return;
     }
@@ -281,11 +260,9 @@ struct VolumeGrid
     const vtkIdType di = 4 * ((base[0] + 1 < this->Dims[0]) ? this->Stride[0] : 0);
     const vtkIdType dj = 4 * ((base[1] + 1 < this->Dims[1]) ? this->Stride[1] : 0);
     const vtkIdType dk = 4 * ((base[2] + 1 < this->Dims[2]) ? this->Stride[2] : 0);
-    const std::int16_t* c = this->CompactLattice +
+    const Lane* c = lattice +
       4 * (base[0] * this->Stride[0] + base[1] * this->Stride[1] + base[2] * this->Stride[2]);
-    // LatticeSample's interpolation on the integers, four lanes at once.
     const auto at = [c](vtkIdType i) { return static_cast<float>(c[i]); };
-    float r[4];
     for (int l = 0; l < 4; ++l)
     {
       const float c00 = at(l) + f[0] * (at(di + l) - at(l));
@@ -296,9 +273,6 @@ struct VolumeGrid
       const float c1 = c01 + f[1] * (c11 - c01);
       r[l] = c0 + f[2] * (c1 - c0);
     }
-    g[0] = scale * r[0];
-    g[1] = scale * r[1];
-    g[2] = scale * r[2];
   }
 };
 

@@ -23,6 +23,34 @@ std::vector<float> Voxels(float lo, float step)
   }
   return v;
 }
+
+// CT numbers in [-1024, 2972] as float voxels, and the same grid with their 16-bit copies.
+struct CompactCT
+{
+  std::vector<float> Values = Voxels(-1024.f, 4.f);
+  std::vector<std::uint16_t> Compact;
+  lumen::VolumeGrid Floats = lumen::test::CubeGrid(this->Values, N);
+  lumen::VolumeGrid Both = this->Floats;
+  bool Made = false;
+
+  CompactCT()
+  {
+    const double range[2] = { -1024.0, 2972.0 };
+    this->Made = lumen::MakeCompact(
+      this->Values.data(), this->Values.size(), range, this->Compact, this->Both.CompactOffset);
+    this->Both.Compact = this->Compact.data();
+  }
+};
+
+// A pseudo-random position in and around the grid (one voxel beyond each face).
+void RandomPosition(std::uint32_t& state, float p[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    state = state * 1664525u + 1013904223u;
+    p[a] = -1.f + (N + 1.f) * static_cast<float>(state >> 8) / 16777216.f;
+  }
+}
 }
 
 TEST(CompactVoxels, OnlyWholeNumbersOfA16BitRange)
@@ -51,13 +79,10 @@ TEST(CompactVoxels, OnlyWholeNumbersOfA16BitRange)
 
 TEST(CompactVoxels, SampleAsTheFloatVoxels)
 {
-  const auto ct = Voxels(-1024.f, 4.f);
-  const double range[2] = { -1024.0, 2972.0 };
-  std::vector<std::uint16_t> compact;
-  lumen::VolumeGrid floats = lumen::test::CubeGrid(ct, N);
-  lumen::VolumeGrid both = floats;
-  ASSERT_TRUE(lumen::MakeCompact(ct.data(), ct.size(), range, compact, both.CompactOffset));
-  both.Compact = compact.data();
+  CompactCT ct;
+  ASSERT_TRUE(ct.Made);
+  lumen::VolumeGrid& floats = ct.Floats;
+  lumen::VolumeGrid& both = ct.Both;
   // Voxel centres: exactly the voxels.
   for (int k = 0; k < N; ++k)
     for (int j = 0; j < N; ++j)
@@ -75,11 +100,7 @@ TEST(CompactVoxels, SampleAsTheFloatVoxels)
   for (int n = 0; n < 20000; ++n)
   {
     float p[3];
-    for (float& x : p)
-    {
-      state = state * 1664525u + 1013904223u;
-      x = -1.f + (N + 1.f) * static_cast<float>(state >> 8) / 16777216.f;
-    }
+    RandomPosition(state, p);
     for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear,
            lumen::SampleInterpolation::CatmullRom })
     {
@@ -95,13 +116,10 @@ TEST(CompactVoxels, SampleAsTheFloatVoxels)
 // read from half the memory.
 TEST(CompactVoxels, LatticeGradientsAsTheFloatLattice)
 {
-  const auto ct = Voxels(-1024.f, 4.f);
-  const double range[2] = { -1024.0, 2972.0 };
-  std::vector<std::uint16_t> compact;
-  lumen::VolumeGrid floats = lumen::test::CubeGrid(ct, N);
-  lumen::VolumeGrid both = floats;
-  ASSERT_TRUE(lumen::MakeCompact(ct.data(), ct.size(), range, compact, both.CompactOffset));
-  both.Compact = compact.data();
+  CompactCT ct;
+  ASSERT_TRUE(ct.Made);
+  lumen::VolumeGrid& floats = ct.Floats;
+  lumen::VolumeGrid& both = ct.Both;
   for (const bool central : { true, false })
   {
     std::vector<float> lattice;
@@ -118,11 +136,7 @@ TEST(CompactVoxels, LatticeGradientsAsTheFloatLattice)
     for (int n = 0; n < 20000; ++n)
     {
       float p[3];
-      for (float& x : p)
-      {
-        state = state * 1664525u + 1013904223u;
-        x = -1.f + (N + 1.f) * static_cast<float>(state >> 8) / 16777216.f;
-      }
+      RandomPosition(state, p);
       for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear })
       {
         float expected[3], actual[3];
