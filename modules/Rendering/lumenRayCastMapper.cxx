@@ -102,10 +102,9 @@ struct lumenRayCastMapper::Internals
   double TableRange[2] = { 0, 0 };
   std::optional<lumen::IsoContourSettings> IsoContour;
 
-  // Lattice gradients: 16-bit when the compact voxels' differences fit (half the memory), else
-  // float; one of the two is kept.
+  // Lattice gradients: 16-bit when the compact voxels' differences fit (half the memory; their
+  // scale is kept in Grid), else float; one of the two is kept.
   std::vector<std::int16_t> CompactGradients;
-  float CompactGradientScale = 1.f;
   std::vector<float> Gradients;
   vtkMTimeType GradientTime = 0;
   int GradientMode = -1;
@@ -834,7 +833,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
     {
       const bool central = this->GradientMode == CENTRAL_DIFFERENCES;
       if (lumen::ComputeCompactLattice(
-            impl.Grid, central, impl.CompactGradients, impl.CompactGradientScale))
+            impl.Grid, central, impl.CompactGradients, impl.Grid.CompactLatticeScale))
       {
         std::vector<float>().swap(impl.Gradients);
       }
@@ -849,7 +848,6 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
     if (!impl.CompactGradients.empty())
     {
       impl.Grid.CompactLattice = impl.CompactGradients.data();
-      impl.Grid.CompactLatticeScale = impl.CompactGradientScale;
     }
     else
     {

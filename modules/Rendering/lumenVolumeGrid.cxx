@@ -89,6 +89,39 @@ bool lumen::MakeCompact(const float* voxels, size_t count, const double range[2]
   return true;
 }
 
+namespace
+{
+// Calls visit(v, here, d) for every voxel of slice k: v its index in the lattice (4 per voxel),
+// `here` its value and d its differences along x, y and z, not halved: central f[i+1] − f[i−1]
+// or forward f[i+1] − f[i], neighbours clamped to the grid by VolumeGrid::At.
+template <typename Visit>
+void VisitDifferences(const lumen::VolumeGrid& grid, bool central, int k, Visit&& visit)
+{
+  for (int j = 0; j < grid.Dims[1]; ++j)
+  {
+    for (int i = 0; i < grid.Dims[0]; ++i)
+    {
+      const vtkIdType v = 4 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2]);
+      const float here = grid.At(i, j, k);
+      float d[3];
+      if (central)
+      {
+        d[0] = grid.At(i + 1, j, k) - grid.At(i - 1, j, k);
+        d[1] = grid.At(i, j + 1, k) - grid.At(i, j - 1, k);
+        d[2] = grid.At(i, j, k + 1) - grid.At(i, j, k - 1);
+      }
+      else
+      {
+        d[0] = grid.At(i + 1, j, k) - here;
+        d[1] = grid.At(i, j + 1, k) - here;
+        d[2] = grid.At(i, j, k + 1) - here;
+      }
+      visit(v, here, d);
+    }
+  }
+}
+}
+
 bool lumen::ComputeCompactLattice(
   const VolumeGrid& grid, bool central, std::vector<std::int16_t>& out, float& scale)
 {
@@ -98,15 +131,8 @@ bool lumen::ComputeCompactLattice(
     return false;
   }
   out.resize(4 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);
-  // The compact voxels as integers, clamped to the grid like VolumeGrid::At.
-  const auto at = [&grid](int i, int j, int k)
-  {
-    i = std::clamp(i, 0, grid.Dims[0] - 1);
-    j = std::clamp(j, 0, grid.Dims[1] - 1);
-    k = std::clamp(k, 0, grid.Dims[2] - 1);
-    return static_cast<int>(
-      grid.Compact[i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2]]);
-  };
+  // The compact voxels are whole numbers below 2^24 in magnitude, so At's values and their
+  // differences are exact in float.
   std::atomic<bool> fits(true);
   vtkSMPTools::For(0, grid.Dims[2],
     [&](vtkIdType k0, vtkIdType k1)
@@ -114,34 +140,16 @@ bool lumen::ComputeCompactLattice(
       bool ok = true;
       for (int k = static_cast<int>(k0); k < k1 && ok; ++k)
       {
-        for (int j = 0; j < grid.Dims[1]; ++j)
-        {
-          for (int i = 0; i < grid.Dims[0]; ++i)
+        VisitDifferences(grid, central, k,
+          [&](vtkIdType v, float, const float d[3])
           {
-            std::int16_t* v =
-              &out[4 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2])];
-            int d[3];
-            if (central)
-            {
-              d[0] = at(i + 1, j, k) - at(i - 1, j, k);
-              d[1] = at(i, j + 1, k) - at(i, j - 1, k);
-              d[2] = at(i, j, k + 1) - at(i, j, k - 1);
-            }
-            else
-            {
-              const int here = at(i, j, k);
-              d[0] = at(i + 1, j, k) - here;
-              d[1] = at(i, j + 1, k) - here;
-              d[2] = at(i, j, k + 1) - here;
-            }
             for (int a = 0; a < 3; ++a)
             {
-              ok = ok && d[a] >= -32768 && d[a] <= 32767;
-              v[a] = static_cast<std::int16_t>(ok ? d[a] : 0);
+              ok = ok && d[a] >= -32768.f && d[a] <= 32767.f;
+              out[v + a] = static_cast<std::int16_t>(ok ? d[a] : 0.f);
             }
-            v[3] = 0;
-          }
-        }
+            out[v + 3] = 0;
+          });
       }
       if (!ok)
       {
@@ -160,33 +168,21 @@ bool lumen::ComputeCompactLattice(
 void lumen::ComputeLattice(const VolumeGrid& grid, bool central, std::vector<float>& out)
 {
   out.resize(4 * static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2]);
+  const float scale = central ? 0.5f : 1.f;
   vtkSMPTools::For(0, grid.Dims[2],
     [&](vtkIdType k0, vtkIdType k1)
     {
       for (int k = static_cast<int>(k0); k < k1; ++k)
       {
-        for (int j = 0; j < grid.Dims[1]; ++j)
-        {
-          for (int i = 0; i < grid.Dims[0]; ++i)
+        VisitDifferences(grid, central, k,
+          [&](vtkIdType v, float here, const float d[3])
           {
-            float* v = &out[4 * (i * grid.Stride[0] + j * grid.Stride[1] + k * grid.Stride[2])];
-            const float here = grid.At(i, j, k);
-            v[0] = here;
-            float* g = v + 1;
-            if (central)
+            out[v] = here;
+            for (int a = 0; a < 3; ++a)
             {
-              g[0] = 0.5f * (grid.At(i + 1, j, k) - grid.At(i - 1, j, k));
-              g[1] = 0.5f * (grid.At(i, j + 1, k) - grid.At(i, j - 1, k));
-              g[2] = 0.5f * (grid.At(i, j, k + 1) - grid.At(i, j, k - 1));
+              out[v + 1 + a] = scale * d[a];
             }
-            else
-            {
-              g[0] = grid.At(i + 1, j, k) - here;
-              g[1] = grid.At(i, j + 1, k) - here;
-              g[2] = grid.At(i, j, k + 1) - here;
-            }
-          }
-        }
+          });
       }
     });
 }

@@ -181,12 +181,11 @@ TEST(CompactVoxels, LatticeOnlyWhenTheDifferencesFit16Bits)
   EXPECT_TRUE(out.empty());
   EXPECT_FALSE(lumen::ComputeCompactLattice(grid, true, out, scale));
   EXPECT_TRUE(out.empty());
-  // Steps of 32767 fit both.
+  // Steps of 32767 fit both: forward 32767 at the step, central 32767 across it.
   for (float& v : steps)
   {
     v = v > 0.f ? 32767.f : 0.f;
   }
-  // Central differences span two voxels: 32767 between them still fits.
   ASSERT_TRUE(lumen::MakeCompact(steps.data(), steps.size(), range, compact, grid.CompactOffset));
   grid.Compact = compact.data();
   EXPECT_TRUE(lumen::ComputeCompactLattice(grid, false, out, scale));
