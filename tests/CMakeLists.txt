@@ -71,6 +71,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestImageQuad.cxx
   Rendering/TestRayCastFootprint.cxx
   Rendering/TestCompactVoxels.cxx
+  Rendering/TestRayBundles.cxx
   LINK lumen::Rendering
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 

@@ -126,6 +126,31 @@ public:
     }
   }
 
+  /**
+   * The 1D tables as raw arrays, for lookups in SIMD lanes that repeat Position and Lookup:
+   * entry i holds the value Minimum + i / Scale, and a value's position is clamped to
+   * [0, LastEntry]. RGB is interleaved, three floats per entry.
+   */
+  struct TableView
+  {
+    const float* Alpha;
+    const float* Corrected;
+    const float* RGB;
+    float Minimum;
+    float Scale;
+    int LastEntry;
+    /** The gradient-opacity factor over magnitude · GradientScale in [0, GradientLastEntry]. */
+    bool UsesGradientOpacity;
+    const float* Gradient;
+    float GradientScale;
+    int GradientLastEntry;
+  };
+  TableView View() const
+  {
+    return { this->Alpha.data(), this->Corrected.data(), this->RGB.data(), this->Minimum,
+      this->Scale, this->LastEntry, this->UsesGradientOpacity(), this->Gradient.data(),
+      this->GradientScale, this->GradientLastEntry };
+  }
   /** True once Build has run (the tables exist). */
   bool IsBuilt() const { return !this->Alpha.empty(); }
   /** Entries of the 1D tables: the nodes of their linear interpolation, evenly over the range. */

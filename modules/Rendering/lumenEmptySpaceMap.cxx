@@ -177,7 +177,8 @@ void ChebyshevPass(unsigned char* first, vtkIdType stride, int count, std::vecto
 void lumen::EmptySpaceMap::UpdateSummaries()
 {
   constexpr int far = 255;
-  this->Distance.resize(this->Visible.size());
+  // Three bytes of padding after the distances (GetDistances).
+  this->Distance.assign(this->Visible.size() + 3, 0);
   for (size_t i = 0; i < this->Visible.size(); ++i)
   {
     this->Distance[i] = this->Visible[i] ? 0 : far;

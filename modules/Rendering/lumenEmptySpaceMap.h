@@ -105,6 +105,13 @@ public:
     return this->Distance[(static_cast<size_t>(k) * this->Blocks[1] + j) * this->Blocks[0] + i];
   }
   const int* GetBlocks() const { return this->Blocks; }
+  /** The voxel dimensions of the grid the map was built for. */
+  const int* GetDimensions() const { return this->Dims; }
+  /**
+   * Every block's distance (BlockDistance), x fastest, followed by three bytes of padding so that
+   * a 32-bit gather at the last block stays inside the allocation.
+   */
+  const unsigned char* GetDistances() const { return this->Distance.data(); }
 
   /**
    * The box, in index positions, outside which every sample lies in an empty block; false when

@@ -324,16 +324,17 @@ void ClipSpan(const SpanSetup& s, int count, const double box[3][2], double* t0,
   }
 }
 
-// Casts the rays of pixels [i0, i1) of row j into `out`, the row's first pixel; pixels outside
-// the covered rectangle, and those whose rays miss the box, stay as they are (transparent).
+// Adds the rays of pixels [i0, i1) of row j, whose first pixel is `out`, to `bundle` (which
+// fills them when it is flushed); pixels outside the covered rectangle, and those whose rays miss
+// the box, stay as they are (transparent).
 template <typename Real>
-void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* out)
+void CastSpan(
+  const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* out, RayBundle<Real>& bundle)
 {
   if (j < f.J0 || j > f.J1)
   {
     return;
   }
-  RayBundle<Real> bundle(f.Setup);
   // Along a row the pixel's homogeneous near and far points are affine in its x: those of
   // pixel 0 plus i times the inverse projection's first column scaled by the pixel width 2/W.
   const double y = 2.0 * (j + 0.5) / f.Height - 1.0;
@@ -471,7 +472,6 @@ void CastSpan(const lumenRayCastMapper::Frame& f, int j, int i0, int i1, float* 
       bundle.Add(ray, out + 4 * (first + r));
     }
   }
-  bundle.Flush();
 }
 
 // The pixels whose rays can meet the index-space box (lumen::ProjectedPixels); every pixel when
@@ -939,26 +939,39 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char
         {
           float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
           std::fill(row + 4 * i0, row + 4 * i1, 0.f);
-          if (cast && frame.Double)
+        }
+        // The tile's rays in bundles of up to lumen::MaximumBundle, across its rows.
+        if (cast && frame.Double)
+        {
+          RayBundle<double> bundle(frame.Setup);
+          for (int j = j0; j < j1; ++j)
           {
-            CastSpan<double>(frame, j, i0, i1, row);
+            CastSpan<double>(
+              frame, j, i0, i1, rgba + 4 * static_cast<size_t>(j) * frame.Width, bundle);
           }
-          else if (cast)
+          bundle.Flush();
+        }
+        else if (cast)
+        {
+          RayBundle<float> bundle(frame.Setup);
+          for (int j = j0; j < j1; ++j)
           {
-            CastSpan<float>(frame, j, i0, i1, row);
+            CastSpan<float>(
+              frame, j, i0, i1, rgba + 4 * static_cast<size_t>(j) * frame.Width, bundle);
           }
-          if (bytes)
+          bundle.Flush();
+        }
+        for (int j = j0; j < j1 && bytes; ++j)
+        {
+          // Premultiplied RGBA8, rounded to nearest; min and max (the pixels are finite) and an
+          // integer conversion, which the compiler vectorizes.
+          const float* in = rgba + 4 * (static_cast<size_t>(j) * frame.Width + i0);
+          unsigned char* out =
+            bytes + 4 * (static_cast<size_t>(j - part.Y) * part.Width + (i0 - part.X));
+          for (int c = 0; c < 4 * (i1 - i0); ++c)
           {
-            // Premultiplied RGBA8, rounded to nearest; min and max (the pixels are finite) and
-            // an integer conversion, which the compiler vectorizes.
-            unsigned char* out =
-              bytes + 4 * (static_cast<size_t>(j - part.Y) * part.Width + (i0 - part.X));
-            const float* in = row + 4 * i0;
-            for (int c = 0; c < 4 * (i1 - i0); ++c)
-            {
-              const float v = std::min(std::max(in[c], 0.f), 1.f);
-              out[c] = static_cast<unsigned char>(static_cast<int>(v * 255.f + 0.5f));
-            }
+            const float v = std::min(std::max(in[c], 0.f), 1.f);
+            out[c] = static_cast<unsigned char>(static_cast<int>(v * 255.f + 0.5f));
           }
         }
       }

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <type_traits>
+
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 bool lumen::IntegrationSetup::NeedsGradient() const
 {
@@ -1080,19 +1085,21 @@ void WalkRay(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>& 
   Finish(rgba);
 }
 
+// How many rays WalkRays interleaves (measured: 8 is no faster).
+constexpr int InterleavedRays = 4;
+
 template <typename Real, bool Labelled>
 void WalkRays(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>* rays, int count,
   Real (*rgba)[4])
 {
-  using lumen::MaximumBundle;
   using Walker = RayWalker<Real, Labelled>;
   // Front-to-back composite, the rays' walks interleaved step by step: each step is a chain of
   // dependent operations (position, block, region exit, next segment), and the processor
   // overlaps the chains of independent rays. Each ray's result is that of IntegrateRay.
-  alignas(Walker) unsigned char storage[MaximumBundle][sizeof(Walker)];
-  Walker* walkers[MaximumBundle];
-  typename Walker::Cursor cursors[MaximumBundle];
-  bool active[MaximumBundle];
+  alignas(Walker) unsigned char storage[InterleavedRays][sizeof(Walker)];
+  Walker* walkers[InterleavedRays];
+  typename Walker::Cursor cursors[InterleavedRays];
+  bool active[InterleavedRays];
   const Real stop = static_cast<Real>(setup.TerminationOpacity);
   int running = 0;
   for (int i = 0; i < count; ++i)
@@ -1135,6 +1142,690 @@ void WalkRays(const lumen::IntegrationSetup& setup, const lumen::IndexRay<Real>*
 
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+namespace
+{
+// Front-to-back composite of a bundle of float rays in SIMD lanes (AVX2), one ray per lane and
+// eight lanes to a walk: each step moves every lane one segment, with the segment's midpoint and
+// length, the empty-space test, the trilinear value, its classification, the gradient's
+// transform and magnitude, the gradient opacity, Blinn-Phong shading and the compositing as
+// eight-wide vector operations (gathers for the voxels, the block distances and the tables) and
+// no branch on the data. A lane whose ray ends takes the bundle's next ray. The walk visits the
+// segments RayWalker::Advance visits and classifies them as RayWalker::Classify does, so each
+// ray's result is IntegrateRay's up to the rounding of fused multiply-adds (tested). Lane by lane
+// remain: the opacity correction of segments shorter than Δs (the first and the last), the
+// lattice reads of the gradients, and, through the ray's scalar walker, rays of 2³⁰ segments or
+// more and the gradients of scenes without a lattice or with a fractional specular power.
+struct LaneWalk
+{
+  using Walker = RayWalker<float, false>;
+  static constexpr int Lanes = 8;
+
+  // Whether the lanes take this setup (IntegrateRays has already picked front-to-back
+  // composite): post-classified trilinear sampling of 1D tables without Levoy's contours, on a
+  // grid whose x stride is 1, at least two voxels along x and fewer than 2³¹ voxels.
+  static bool Applies(const lumen::IntegrationSetup& s)
+  {
+    const lumen::VolumeGrid& g = *s.Grid;
+    const double voxels = static_cast<double>(g.Dims[0]) * g.Dims[1] * g.Dims[2];
+    return !s.Labels && !s.PreIntegrated && !s.PreClassification &&
+      s.Interpolation == lumen::SampleInterpolation::Linear && !s.Tables->Uses2D() &&
+      !s.Tables->IsoContour && g.Stride[0] == 1 && g.Dims[0] >= 2 && voxels < 2147483647.0 &&
+      (g.Compact || g.Data) && (!s.EmptySpace || lumen::EmptySpaceMap::BlockSize == 4);
+  }
+
+  // The rays of a bundle, handed to the lanes of several walks in turn.
+  struct Queue
+  {
+    const lumen::IndexRay<float>* Rays;
+    int Count;
+    float (*Out)[4];
+    int Next = 0;
+  };
+
+  LaneWalk(const lumen::IntegrationSetup& setup, Queue& queue)
+    : S(setup)
+    , Rays(queue)
+    , Gradient(setup.NeedsGradient())
+    , StopOpacity(static_cast<float>(setup.TerminationOpacity))
+    , Tables(setup.Tables->View())
+    , VectorGradient(setup.Grid->HasLattice() &&
+        (!setup.Shade ||
+          (setup.SpecularPower >= 0.0 && setup.SpecularPower <= 1024.0 &&
+            setup.SpecularPower == std::floor(setup.SpecularPower))))
+  {
+    for (int l = 0; l < Lanes; ++l)
+    {
+      this->Ray[l] = -1;
+      this->Fill(l);
+    }
+  }
+
+  // Walks the bundle's rays in two sets of lanes, stepped alternately: each step is one chain of
+  // dependent operations (segment, block, region exit, next segment), and the processor overlaps
+  // the two sets' chains.
+  static void Run(const lumen::IntegrationSetup& setup, const lumen::IndexRay<float>* rays,
+    int count, float (*rgba)[4])
+  {
+    Queue queue{ rays, count, rgba };
+    LaneWalk first(setup, queue), second(setup, queue);
+    bool running = true;
+    while (running)
+    {
+      running = false;
+      if (first.AnyLive())
+      {
+        first.Step();
+        running = true;
+      }
+      if (second.AnyLive())
+      {
+        second.Step();
+        running = true;
+      }
+    }
+  }
+
+private:
+  const lumen::IntegrationSetup& S;
+  Queue& Rays;
+  const bool Gradient;
+  const float StopOpacity;
+  const lumen::Classifier::TableView Tables;
+  // Whether the lanes take the gradients (from the lattice), the gradient opacity and the shading
+  // of their visible samples too (with a whole specular power, raised by squaring as
+  // RayWalker::SpecularPower), or hand those samples to the scalar walker.
+  const bool VectorGradient;
+
+  // Per lane: its ray (−1: none), the scalar walker and cursor of that ray, and the walk's
+  // state as the vector step reads it.
+  int Ray[Lanes];
+  alignas(Walker) unsigned char Storage[Lanes][sizeof(Walker)];
+  Walker* Walkers[Lanes] = {};
+  Walker::Cursor Cursors[Lanes];
+  alignas(32) std::int32_t K[Lanes];    // the next segment
+  alignas(32) std::int32_t Last[Lanes]; // N − 1, the last segment
+  alignas(32) float Middle[Lanes], Stop[Lanes], Enter[Lanes], Exit[Lanes], VisibleExit[Lanes];
+  alignas(32) float Jitter[Lanes];
+  alignas(32) float Origin[3][Lanes], Direction[3][Lanes], View[3][Lanes];
+  alignas(32) float BlockScale[3][Lanes], BlockOffset[3][Lanes];
+  alignas(32) std::int32_t Ascending[3][Lanes]; // all ones where the ray ascends the axis
+  alignas(32) float Colour[4][Lanes];           // premultiplied RGBA composited so far
+
+  bool AnyLive() const
+  {
+    for (const int r : this->Ray)
+    {
+      if (r >= 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  auto Visitor(int l)
+  {
+    return [this, l](const float rgb[3], float a)
+    {
+      float rgba[4] = { this->Colour[0][l], this->Colour[1][l], this->Colour[2][l],
+        this->Colour[3][l] };
+      const bool more = Walker::Over(rgba, rgb, a, this->StopOpacity);
+      for (int c = 0; c < 4; ++c)
+      {
+        this->Colour[c][l] = rgba[c];
+      }
+      return more;
+    };
+  }
+
+  // Gives lane l the bundle's next ray that has segments to walk, finishing on the way those
+  // that have none and walking those of 2³⁰ segments or more with their scalar walker; none
+  // left: the lane is idle.
+  void Fill(int l)
+  {
+    this->Ray[l] = -1;
+    while (this->Rays.Next < this->Rays.Count)
+    {
+      const int r = this->Rays.Next++;
+      float* out = this->Rays.Out[r];
+      out[0] = out[1] = out[2] = out[3] = 0.f;
+      const lumen::IndexRay<float>& ray = this->Rays.Rays[r];
+      if (!(ray.Exit > ray.Enter))
+      {
+        continue;
+      }
+      if (this->Walkers[l])
+      {
+        this->Walkers[l]->~Walker();
+      }
+      this->Walkers[l] = new (this->Storage[l]) Walker(this->S, ray);
+      Walker& w = *this->Walkers[l];
+      Walker::Cursor& c = this->Cursors[l];
+      w.Begin(c);
+      for (int ch = 0; ch < 4; ++ch)
+      {
+        this->Colour[ch][l] = 0.f;
+      }
+      if (c.N >= (1LL << 30) || c.K >= c.N)
+      {
+        // Too many segments for the lanes' 32-bit counters: the scalar walk.
+        while (w.Advance(c, this->Visitor(l)))
+        {
+        }
+        this->Finish(l, r);
+        continue;
+      }
+      this->Ray[l] = r;
+      this->K[l] = static_cast<std::int32_t>(c.K);
+      this->Last[l] = static_cast<std::int32_t>(c.N - 1);
+      this->Middle[l] = c.Middle;
+      this->Stop[l] = c.Stop;
+      this->Enter[l] = ray.Enter;
+      this->Exit[l] = ray.Exit;
+      this->VisibleExit[l] = ray.VisibleExit;
+      this->Jitter[l] = ray.Jitter;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Origin[a][l] = ray.Origin[a];
+        this->Direction[a][l] = ray.Direction[a];
+        this->View[a][l] = ray.ViewDir[a];
+        this->BlockScale[a][l] = w.BlockScale[a];
+        this->BlockOffset[a][l] = w.BlockOffset[a];
+        this->Ascending[a][l] = w.Ascending[a] ? -1 : 0;
+      }
+      return;
+    }
+    // An idle lane samples voxel 0, harmlessly, and its results are not used.
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Origin[a][l] = this->Direction[a][l] = this->View[a][l] = 0.f;
+      this->BlockScale[a][l] = this->BlockOffset[a][l] = 0.f;
+      this->Ascending[a][l] = 0;
+    }
+    this->Middle[l] = this->Stop[l] = this->Enter[l] = this->Jitter[l] = 0.f;
+    this->Exit[l] = this->VisibleExit[l] = 0.f;
+    this->K[l] = 0;
+    this->Last[l] = 1;
+  }
+
+  void Finish(int l, int r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const float v = this->Colour[c][l];
+      this->Rays.Out[r][c] = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
+    }
+  }
+
+  // Lane l's ray is done: its result out, the next ray in.
+  void Leave(int l)
+  {
+    this->Finish(l, this->Ray[l]);
+    this->Fill(l);
+  }
+
+  static __m256 Load(const float* v) { return _mm256_load_ps(v); }
+  static __m256i Load(const std::int32_t* v)
+  {
+    return _mm256_load_si256(reinterpret_cast<const __m256i*>(v));
+  }
+
+  // Table position of eight values: its entries i, j = min(i + 1, last) and weight f.
+  void Position(__m256 value, __m256i& i, __m256i& j, __m256& f) const
+  {
+    const lumen::Classifier::TableView& t = this->Tables;
+    __m256 x =
+      _mm256_mul_ps(_mm256_sub_ps(value, _mm256_set1_ps(t.Minimum)), _mm256_set1_ps(t.Scale));
+    x = _mm256_max_ps(x, _mm256_setzero_ps()); // NaN reads as 0
+    x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(t.LastEntry)));
+    i = _mm256_cvttps_epi32(x);
+    j = _mm256_min_epi32(_mm256_add_epi32(i, _mm256_set1_epi32(1)), _mm256_set1_epi32(t.LastEntry));
+    f = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
+  }
+
+  static __m256 Lookup(const float* table, __m256i i, __m256i j, __m256 f, int stride = 1)
+  {
+    if (stride != 1)
+    {
+      i = _mm256_mullo_epi32(i, _mm256_set1_epi32(stride));
+      j = _mm256_mullo_epi32(j, _mm256_set1_epi32(stride));
+    }
+    const __m256 a = _mm256_i32gather_ps(table, i, 4);
+    const __m256 b = _mm256_i32gather_ps(table, j, 4);
+    return _mm256_fmadd_ps(f, _mm256_sub_ps(b, a), a);
+  }
+
+  // The trilinear value at eight index positions (VolumeGrid::TrilinearOf, eight at once).
+  __m256 Trilinear(const __m256 p[3]) const
+  {
+    const lumen::VolumeGrid& g = *this->S.Grid;
+    __m256i base[3];
+    __m256 f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      __m256 x = _mm256_max_ps(p[a], _mm256_setzero_ps());
+      x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(g.Dims[a] - 1)));
+      base[a] =
+        _mm256_min_epi32(_mm256_cvttps_epi32(x), _mm256_set1_epi32(std::max(g.Dims[a] - 2, 0)));
+      f[a] = _mm256_sub_ps(x, _mm256_cvtepi32_ps(base[a]));
+    }
+    const __m256i at = _mm256_add_epi32(base[0],
+      _mm256_add_epi32(
+        _mm256_mullo_epi32(base[1], _mm256_set1_epi32(static_cast<int>(g.Stride[1]))),
+        _mm256_mullo_epi32(base[2], _mm256_set1_epi32(static_cast<int>(g.Stride[2])))));
+    const int dj = g.Dims[1] > 1 ? static_cast<int>(g.Stride[1]) : 0;
+    const int dk = g.Dims[2] > 1 ? static_cast<int>(g.Stride[2]) : 0;
+    const __m256i corner[4] = { at, _mm256_add_epi32(at, _mm256_set1_epi32(dj)),
+      _mm256_add_epi32(at, _mm256_set1_epi32(dk)),
+      _mm256_add_epi32(at, _mm256_set1_epi32(dj + dk)) };
+    __m256 c[4]; // along x, at (j, k) = (0, 0), (1, 0), (0, 1), (1, 1)
+    for (int q = 0; q < 4; ++q)
+    {
+      __m256 v0, v1;
+      if (g.Compact)
+      {
+        // Both x-neighbours in one 32-bit read (x stride 1; base x is at most Dims[0] − 2).
+        const __m256i pair =
+          _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.Compact), corner[q], 2);
+        v0 = _mm256_cvtepi32_ps(_mm256_and_si256(pair, _mm256_set1_epi32(0xFFFF)));
+        v1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(pair, 16));
+      }
+      else
+      {
+        v0 = _mm256_i32gather_ps(g.Data, corner[q], 4);
+        v1 = _mm256_i32gather_ps(g.Data + 1, corner[q], 4);
+      }
+      c[q] = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v1, v0), v0);
+    }
+    const __m256 c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c[1], c[0]), c[0]);
+    const __m256 c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c[3], c[2]), c[2]);
+    const __m256 v = _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+    return g.Compact ? _mm256_add_ps(_mm256_set1_ps(g.CompactOffset), v) : v;
+  }
+
+  // The next segment of the lanes whose sample at p lies in an empty block (distance d > 0): the
+  // first beyond the block's empty region (RayWalker::SkipRegion). Unlike the scalar walk, which
+  // tests the samples near visible blocks one by one, the lanes always leap: a leap costs a lane
+  // no more than a step.
+  __m256i SkipEmpty(const __m256 p[3], __m256i k, __m256i& empty) const
+  {
+    const lumen::EmptySpaceMap& map = *this->S.EmptySpace;
+    const int* dims = map.GetDimensions();
+    const int* blocks = map.GetBlocks();
+    __m256i b[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      // EmptySpaceMap::BlockAt: the nearest voxel by truncation, clamped, over the block size.
+      __m256i v = _mm256_cvttps_epi32(_mm256_add_ps(p[a], _mm256_set1_ps(0.5f)));
+      v = _mm256_max_epi32(v, _mm256_setzero_si256());
+      v = _mm256_min_epi32(v, _mm256_set1_epi32(dims[a] - 1));
+      b[a] = _mm256_srli_epi32(v, 2);
+    }
+    const __m256i index = _mm256_add_epi32(
+      _mm256_mullo_epi32(
+        _mm256_add_epi32(_mm256_mullo_epi32(b[2], _mm256_set1_epi32(blocks[1])), b[1]),
+        _mm256_set1_epi32(blocks[0])),
+      b[0]);
+    const __m256i d = _mm256_and_si256(
+      _mm256_i32gather_epi32(reinterpret_cast<const int*>(map.GetDistances()), index, 1),
+      _mm256_set1_epi32(0xFF));
+    empty = _mm256_cmpgt_epi32(d, _mm256_setzero_si256());
+    const __m256i next = _mm256_add_epi32(k, _mm256_set1_epi32(1));
+    const __m256 leap = _mm256_castsi256_ps(empty);
+    if (_mm256_movemask_ps(leap) == 0)
+    {
+      return next;
+    }
+    // RayWalker::SkipRegion over the cube of blocks within d − 1 of b.
+    const __m256i reach = _mm256_sub_epi32(d, _mm256_set1_epi32(1));
+    __m256 exit = _mm256_set1_ps(std::numeric_limits<float>::max());
+    for (int a = 0; a < 3; ++a)
+    {
+      const __m256i lo = _mm256_sub_epi32(b[a], reach);
+      const __m256i hi = _mm256_add_epi32(_mm256_add_epi32(b[a], reach), _mm256_set1_epi32(1));
+      const __m256i edge = _mm256_blendv_epi8(lo, hi, Load(this->Ascending[a]));
+      exit = _mm256_min_ps(exit,
+        _mm256_fmadd_ps(
+          _mm256_cvtepi32_ps(edge), Load(this->BlockScale[a]), Load(this->BlockOffset[a])));
+    }
+    const float inverseStep = static_cast<float>(1.0 / this->S.SampleDistance);
+    __m256 target = _mm256_fmadd_ps(
+      _mm256_sub_ps(exit, Load(this->Enter)), _mm256_set1_ps(inverseStep), Load(this->Jitter));
+    target = _mm256_ceil_ps(_mm256_sub_ps(target, _mm256_set1_ps(0.5f)));
+    // Beyond the segments is as good as just past them (and stays inside int32).
+    target = _mm256_min_ps(
+      target, _mm256_cvtepi32_ps(_mm256_add_epi32(Load(this->Last), _mm256_set1_epi32(1))));
+    const __m256i leapTo = _mm256_max_epi32(_mm256_cvttps_epi32(target), next);
+    return _mm256_blendv_epi8(next, leapTo, _mm256_castps_si256(leap));
+  }
+
+  // The opacity of each visible lane's segment: the table corrected for Δs for segments Δs long
+  // (up to rounding), the segment's own correction of a0 for the others, lane by lane.
+  __m256 SegmentOpacity(
+    __m256i i, __m256i j, __m256 f, __m256 a0, __m256 length, __m256 visible) const
+  {
+    const float step = static_cast<float>(this->S.SampleDistance);
+    __m256 alpha = Lookup(this->Tables.Corrected, i, j, f);
+    const __m256 partial = _mm256_cmp_ps(
+      _mm256_andnot_ps(_mm256_set1_ps(-0.f), _mm256_sub_ps(length, _mm256_set1_ps(step))),
+      _mm256_set1_ps(1e-4f * step), _CMP_GT_OQ);
+    if (const int partialLanes = _mm256_movemask_ps(_mm256_and_ps(partial, visible)))
+    {
+      alignas(32) float corrected[Lanes], base[Lanes], segment[Lanes];
+      _mm256_store_ps(corrected, alpha);
+      _mm256_store_ps(base, a0);
+      _mm256_store_ps(segment, length);
+      const float unit = static_cast<float>(this->S.Tables->GetUnitDistance());
+      for (int l = 0; l < Lanes; ++l)
+      {
+        if (partialLanes & (1 << l))
+        {
+          corrected[l] = lumen::CorrectOpacity(base[l], segment[l] / unit);
+        }
+      }
+      alpha = _mm256_load_ps(corrected);
+    }
+    return alpha;
+  }
+
+  static __m256 Dot(const __m256 a[3], const __m256 b[3])
+  {
+    return _mm256_fmadd_ps(a[2], b[2], _mm256_fmadd_ps(a[1], b[1], _mm256_mul_ps(a[0], b[0])));
+  }
+
+  // RayWalker::WorldGradient (from the lattice, read lane by lane), the gradient-opacity factor
+  // on alpha, and RayWalker::Shade on rgb, for the visible lanes.
+  void GradientAndShade(const __m256 p[3], int visibleLanes, __m256& alpha, __m256 rgb[3]) const
+  {
+    alignas(32) float position[3][Lanes], index[3][Lanes] = {};
+    for (int a = 0; a < 3; ++a)
+    {
+      _mm256_store_ps(position[a], p[a]);
+    }
+    const lumen::VolumeGrid& grid = *this->S.Grid;
+    for (int l = 0; l < Lanes; ++l)
+    {
+      if (visibleLanes & (1 << l))
+      {
+        const float q[3] = { position[0][l], position[1][l], position[2][l] };
+        float gi[3];
+        grid.LatticeGradient(q, lumen::SampleInterpolation::Linear, gi);
+        for (int a = 0; a < 3; ++a)
+        {
+          index[a][l] = gi[a];
+        }
+      }
+    }
+    const __m256 gi[3] = { Load(index[0]), Load(index[1]), Load(index[2]) };
+    __m256 g[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      const double* m = this->S.GradientToWorld[r];
+      g[r] = _mm256_fmadd_ps(_mm256_set1_ps(static_cast<float>(m[2])), gi[2],
+        _mm256_fmadd_ps(_mm256_set1_ps(static_cast<float>(m[1])), gi[1],
+          _mm256_mul_ps(_mm256_set1_ps(static_cast<float>(m[0])), gi[0])));
+    }
+    __m256 magnitude = _mm256_sqrt_ps(Dot(g, g));
+    // A magnitude that is not finite (overflow) reads as no gradient.
+    const __m256 finite =
+      _mm256_cmp_ps(magnitude, _mm256_set1_ps(std::numeric_limits<float>::infinity()), _CMP_LT_OQ);
+    magnitude = _mm256_and_ps(magnitude, finite);
+    for (__m256& v : g)
+    {
+      v = _mm256_and_ps(v, finite);
+    }
+    const lumen::Classifier::TableView& t = this->Tables;
+    if (t.UsesGradientOpacity)
+    {
+      // Classifier::GradientFactor.
+      __m256 x = _mm256_mul_ps(magnitude, _mm256_set1_ps(t.GradientScale));
+      x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(t.GradientLastEntry)));
+      x = _mm256_max_ps(x, _mm256_setzero_ps());
+      const __m256i i = _mm256_cvttps_epi32(x);
+      const __m256i j = _mm256_min_epi32(
+        _mm256_add_epi32(i, _mm256_set1_epi32(1)), _mm256_set1_epi32(t.GradientLastEntry));
+      alpha =
+        _mm256_mul_ps(alpha, Lookup(t.Gradient, i, j, _mm256_sub_ps(x, _mm256_cvtepi32_ps(i))));
+    }
+    if (this->S.Shade)
+    {
+      this->Shade(rgb, g, magnitude);
+    }
+  }
+
+  // RayWalker::Shade in the lanes: Blinn-Phong with the normal −∇f/|∇f| (turned to the viewer
+  // when lighting is two-sided); the ambient term alone where |∇f| vanishes.
+  void Shade(__m256 rgb[3], const __m256 g[3], __m256 magnitude) const
+  {
+    const lumen::IntegrationSetup& s = this->S;
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.f);
+    const __m256 ka = _mm256_set1_ps(static_cast<float>(s.Ambient));
+    const __m256 kd = _mm256_set1_ps(static_cast<float>(s.Diffuse));
+    const float specular = static_cast<float>(s.Specular);
+    const __m256 ks = _mm256_set1_ps(specular);
+    __m256 out[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = _mm256_mul_ps(ka, rgb[c]);
+    }
+    const __m256 normal = _mm256_cmp_ps(magnitude, _mm256_set1_ps(1e-30f), _CMP_GT_OQ);
+    if (_mm256_movemask_ps(normal))
+    {
+      const __m256 safe = _mm256_blendv_ps(one, magnitude, normal);
+      const __m256 minus = _mm256_set1_ps(-0.f);
+      __m256 n[3], view[3], v[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        n[a] = _mm256_div_ps(_mm256_xor_ps(g[a], minus), safe);
+        view[a] = Load(this->View[a]);
+        v[a] = _mm256_xor_ps(view[a], minus);
+      }
+      if (s.TwoSidedLighting)
+      {
+        const __m256 away = _mm256_cmp_ps(Dot(n, v), zero, _CMP_LT_OQ);
+        for (__m256& c : n)
+        {
+          c = _mm256_blendv_ps(c, _mm256_xor_ps(c, minus), away);
+        }
+      }
+      __m256 lit[3] = { out[0], out[1], out[2] };
+      const size_t lights = std::min(s.Lights.size(), lumen::IntegrationSetup::MaximumLights);
+      const int power = static_cast<int>(s.SpecularPower);
+      for (size_t li = 0; li < lights; ++li)
+      {
+        const lumen::ShadingLight& light = s.Lights[li];
+        __m256 l[3], h[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          l[a] = _mm256_set1_ps(static_cast<float>(light.Direction[a]));
+          h[a] = _mm256_sub_ps(l[a], view[a]);
+        }
+        const __m256 ndl = _mm256_max_ps(zero, Dot(n, l));
+        __m256 spec = zero;
+        if (specular > 0.f)
+        {
+          const __m256 hl = _mm256_sqrt_ps(Dot(h, h));
+          const __m256 half = _mm256_cmp_ps(hl, _mm256_set1_ps(1e-30f), _CMP_GT_OQ);
+          const __m256 safeHl = _mm256_blendv_ps(one, hl, half);
+          for (__m256& c : h)
+          {
+            c = _mm256_and_ps(_mm256_div_ps(c, safeHl), half);
+          }
+          __m256 x = _mm256_min_ps(_mm256_max_ps(zero, Dot(n, h)), one);
+          __m256 raised = one;
+          for (int e = power; e > 0; e >>= 1)
+          {
+            if (e & 1)
+            {
+              raised = _mm256_mul_ps(raised, x);
+            }
+            x = _mm256_mul_ps(x, x);
+          }
+          spec = _mm256_and_ps(_mm256_mul_ps(ks, raised), half);
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          const __m256 diffuse = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(kd, ndl), rgb[c]),
+            _mm256_set1_ps(static_cast<float>(light.Diffuse[c])));
+          lit[c] = _mm256_add_ps(lit[c],
+            _mm256_fmadd_ps(spec, _mm256_set1_ps(static_cast<float>(light.Specular[c])), diffuse));
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        out[c] = _mm256_blendv_ps(out[c], lit[c], normal);
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = _mm256_min_ps(_mm256_max_ps(out[c], zero), one);
+    }
+  }
+
+  void Step()
+  {
+    const __m256i k = Load(this->K);
+    const float step = static_cast<float>(this->S.SampleDistance);
+    const __m256 stepV = _mm256_set1_ps(step);
+    const __m256 kf = _mm256_cvtepi32_ps(k);
+    alignas(32) std::int32_t lanes[Lanes];
+    for (int l = 0; l < Lanes; ++l)
+    {
+      lanes[l] = this->Ray[l] >= 0 ? -1 : 0;
+    }
+    const __m256i live = Load(lanes);
+    // RayWalker::Advance's segment: inner ones at Middle + k·Δs, Δs long, and done past Stop;
+    // the first and the last through RayWalker::Segment, done when they start past VisibleExit.
+    const __m256i boundary = _mm256_or_si256(
+      _mm256_cmpeq_epi32(k, _mm256_setzero_si256()), _mm256_cmpeq_epi32(k, Load(this->Last)));
+    __m256 t = _mm256_fmadd_ps(kf, stepV, Load(this->Middle));
+    __m256 length = stepV;
+    __m256 past = _mm256_cmp_ps(t, Load(this->Stop), _CMP_GT_OQ);
+    const int boundaryLanes =
+      _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(live, boundary)));
+    if (boundaryLanes)
+    {
+      const __m256 enter = Load(this->Enter), jitter = Load(this->Jitter);
+      const __m256 start =
+        _mm256_blendv_ps(_mm256_fmadd_ps(_mm256_sub_ps(kf, jitter), stepV, enter), enter,
+          _mm256_castsi256_ps(_mm256_cmpeq_epi32(k, _mm256_setzero_si256())));
+      const __m256 end = _mm256_min_ps(
+        _mm256_fmadd_ps(
+          _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(k, _mm256_set1_epi32(1))), jitter),
+          stepV, enter),
+        Load(this->Exit));
+      const __m256 b = _mm256_castsi256_ps(boundary);
+      t = _mm256_blendv_ps(t, _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(start, end)), b);
+      length = _mm256_blendv_ps(length, _mm256_sub_ps(end, start), b);
+      past = _mm256_blendv_ps(past, _mm256_cmp_ps(start, Load(this->VisibleExit), _CMP_GT_OQ), b);
+    }
+    const __m256i pastLanes = _mm256_and_si256(live, _mm256_castps_si256(past));
+    __m256 p[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = _mm256_fmadd_ps(t, Load(this->Direction[a]), Load(this->Origin[a]));
+    }
+    __m256i next = _mm256_add_epi32(k, _mm256_set1_epi32(1));
+    __m256i sample = _mm256_andnot_si256(pastLanes, live);
+    if (this->S.EmptySpace)
+    {
+      __m256i empty;
+      next = this->SkipEmpty(p, k, empty);
+      sample = _mm256_andnot_si256(empty, sample);
+    }
+    sample = _mm256_and_si256(
+      sample, _mm256_castps_si256(_mm256_cmp_ps(length, _mm256_setzero_ps(), _CMP_GT_OQ)));
+    __m256i stopped = _mm256_setzero_si256();
+    if (_mm256_movemask_ps(_mm256_castsi256_ps(sample)))
+    {
+      const __m256 value = this->Trilinear(p);
+      __m256i i, j;
+      __m256 f;
+      this->Position(value, i, j, f);
+      const __m256 a0 = Lookup(this->Tables.Alpha, i, j, f);
+      const __m256 visible = _mm256_and_ps(
+        _mm256_castsi256_ps(sample), _mm256_cmp_ps(a0, _mm256_setzero_ps(), _CMP_GT_OQ));
+      const int visibleLanes = _mm256_movemask_ps(visible);
+      if (visibleLanes && this->Gradient && !this->VectorGradient)
+      {
+        // Gradients, gradient opacity and shading by the scalar walker, lane by lane.
+        alignas(32) float position[3][Lanes], segment[Lanes];
+        for (int a = 0; a < 3; ++a)
+        {
+          _mm256_store_ps(position[a], p[a]);
+        }
+        _mm256_store_ps(segment, length);
+        alignas(32) std::int32_t stop[Lanes] = {};
+        for (int l = 0; l < Lanes; ++l)
+        {
+          if (visibleLanes & (1 << l))
+          {
+            const float q[3] = { position[0][l], position[1][l], position[2][l] };
+            float rgb[3], a;
+            if (this->Walkers[l]->Classify(q, segment[l], rgb, a) && !this->Visitor(l)(rgb, a))
+            {
+              stop[l] = -1;
+            }
+          }
+        }
+        stopped = Load(stop);
+      }
+      else if (visibleLanes)
+      {
+        // RayWalker::Classify and Over.
+        __m256 alpha = this->SegmentOpacity(i, j, f, a0, length, visible);
+        __m256 rgb[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          rgb[c] = Lookup(this->Tables.RGB + c, i, j, f, 3);
+        }
+        if (this->Gradient)
+        {
+          this->GradientAndShade(p, visibleLanes, alpha, rgb);
+        }
+        const __m256 transparency = _mm256_sub_ps(_mm256_set1_ps(1.f), Load(this->Colour[3]));
+        for (int c = 0; c < 3; ++c)
+        {
+          const __m256 sum =
+            _mm256_fmadd_ps(transparency, _mm256_mul_ps(rgb[c], alpha), Load(this->Colour[c]));
+          _mm256_store_ps(this->Colour[c], _mm256_blendv_ps(Load(this->Colour[c]), sum, visible));
+        }
+        const __m256 opacity = _mm256_blendv_ps(Load(this->Colour[3]),
+          _mm256_fmadd_ps(transparency, alpha, Load(this->Colour[3])), visible);
+        _mm256_store_ps(this->Colour[3], opacity);
+        stopped = _mm256_castps_si256(_mm256_and_ps(
+          visible, _mm256_cmp_ps(opacity, _mm256_set1_ps(this->StopOpacity), _CMP_NLT_UQ)));
+      }
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(this->K), next);
+    // Lanes whose ray is done: stopped, past its visible part, or past its last segment.
+    const __m256i beyond = _mm256_cmpgt_epi32(next, Load(this->Last));
+    int leaving = _mm256_movemask_ps(_mm256_castsi256_ps(
+      _mm256_and_si256(live, _mm256_or_si256(_mm256_or_si256(stopped, pastLanes), beyond))));
+    while (leaving)
+    {
+      const int l = __builtin_ctz(static_cast<unsigned>(leaving));
+      leaving &= leaving - 1;
+      this->Leave(l);
+    }
+  }
+
+public:
+  ~LaneWalk()
+  {
+    for (Walker* w : this->Walkers)
+    {
+      if (w)
+      {
+        w->~Walker();
+      }
+    }
+  }
+};
+}
+#endif
+
 template <typename Real>
 void lumen::IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4])
 {
@@ -1161,13 +1852,27 @@ void lumen::IntegrateRays(
     }
     return;
   }
-  if (setup.Labels)
+#if defined(__AVX2__) && defined(__FMA__)
+  if constexpr (std::is_same_v<Real, float>)
   {
-    WalkRays<Real, true>(setup, rays, count, rgba);
+    if (LaneWalk::Applies(setup))
+    {
+      LaneWalk::Run(setup, rays, count, rgba);
+      return;
+    }
   }
-  else
+#endif
+  for (int first = 0; first < count; first += InterleavedRays)
   {
-    WalkRays<Real, false>(setup, rays, count, rgba);
+    const int n = std::min(InterleavedRays, count - first);
+    if (setup.Labels)
+    {
+      WalkRays<Real, true>(setup, rays + first, n, rgba + first);
+    }
+    else
+    {
+      WalkRays<Real, false>(setup, rays + first, n, rgba + first);
+    }
   }
 }
 

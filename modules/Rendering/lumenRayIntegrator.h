@@ -96,7 +96,7 @@ template <typename Real>
 void IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4]);
 
 /** The most rays IntegrateRays takes at once. */
-constexpr int MaximumBundle = 4;
+constexpr int MaximumBundle = 64;
 
 /**
  * IntegrateRay for up to MaximumBundle rays at once, with the same result for each. Front-to-back
