@@ -272,9 +272,11 @@ TEST(RayBundles, EachRayAsIntegratedAlone)
     int covered = 0;
     const double difference = LargestDifference(config, covered);
     worst = std::max(worst, difference);
-    // Identical up to the rounding of fused multiply-adds where the lanes compute an expression
-    // the scalar walker's compiler did not fuse.
-    EXPECT_LE(difference, 1e-6) << config.Describe();
+    // Equal up to the rounding of fused multiply-adds where the lanes fuse an expression the
+    // scalar walk's compiler did not (measured: 2.7e-7 in the Release build, 3.8e-6 in the
+    // unoptimized sanitizer build, which fuses nothing; an opacity off by 1e-4 relative in the
+    // lanes shows as 1e-4).
+    EXPECT_LE(difference, 1e-5) << config.Describe();
     // The rays meet the blobs: the comparison is not one of empty images.
     EXPECT_GE(covered, lumen::MaximumBundle) << config.Describe();
   }
