@@ -95,13 +95,16 @@ struct IndexRay
 template <typename Real>
 void IntegrateRay(const IntegrationSetup& setup, const IndexRay<Real>& ray, Real rgba[4]);
 
-/** The most rays IntegrateRays takes at once. */
+/** The most rays IntegrateRays takes at once (the mapper's bundles of a tile's rays). */
 constexpr int MaximumBundle = 64;
-
 /**
- * IntegrateRay for up to MaximumBundle rays at once, with the same result for each. Front-to-back
- * composite walks the rays interleaved, step by step, which lets the processor overlap their
- * dependent chains of operations; the other modes integrate them one after the other.
+ * IntegrateRay for up to MaximumBundle rays at once, with the same result for each (up to the
+ * rounding of fused multiply-adds). Front-to-back composite in float, post-classified, trilinear,
+ * with 1D tables and no labels, pre-integration or Levoy contours, walks the rays in SIMD lanes
+ * where the core is built with AVX2 and FMA: eight rays a walk, two walks stepped alternately, a
+ * lane refilled from the bundle when its ray ends. Other front-to-back composites walk four rays
+ * interleaved step by step, which lets the processor overlap their dependent chains of
+ * operations; the other modes integrate the rays one after the other.
  */
 template <typename Real>
 void IntegrateRays(
