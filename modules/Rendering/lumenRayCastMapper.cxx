@@ -474,6 +474,19 @@ void CastSpan(
   }
 }
 
+// Casts the rays of pixels [i0, i1) × [j0, j1) into the image `rgba`, in bundles of up to
+// lumen::MaximumBundle across the rows.
+template <typename Real>
+void CastTile(const lumenRayCastMapper::Frame& f, int i0, int i1, int j0, int j1, float* rgba)
+{
+  RayBundle<Real> bundle(f.Setup);
+  for (int j = j0; j < j1; ++j)
+  {
+    CastSpan<Real>(f, j, i0, i1, rgba + 4 * static_cast<size_t>(j) * f.Width, bundle);
+  }
+  bundle.Flush();
+}
+
 // The pixels whose rays can meet the index-space box (lumen::ProjectedPixels); every pixel when
 // a corner lies at or behind the eye plane.
 void CoveredPixels(const double indexToClip[16], const double box[3][2], int width, int height,
@@ -940,26 +953,13 @@ void lumenRayCastMapper::CastRays(const Frame& frame, float* rgba, unsigned char
           float* row = rgba + 4 * static_cast<size_t>(j) * frame.Width;
           std::fill(row + 4 * i0, row + 4 * i1, 0.f);
         }
-        // The tile's rays in bundles of up to lumen::MaximumBundle, across its rows.
         if (cast && frame.Double)
         {
-          RayBundle<double> bundle(frame.Setup);
-          for (int j = j0; j < j1; ++j)
-          {
-            CastSpan<double>(
-              frame, j, i0, i1, rgba + 4 * static_cast<size_t>(j) * frame.Width, bundle);
-          }
-          bundle.Flush();
+          CastTile<double>(frame, i0, i1, j0, j1, rgba);
         }
         else if (cast)
         {
-          RayBundle<float> bundle(frame.Setup);
-          for (int j = j0; j < j1; ++j)
-          {
-            CastSpan<float>(
-              frame, j, i0, i1, rgba + 4 * static_cast<size_t>(j) * frame.Width, bundle);
-          }
-          bundle.Flush();
+          CastTile<float>(frame, i0, i1, j0, j1, rgba);
         }
         for (int j = j0; j < j1 && bytes; ++j)
         {

@@ -23,6 +23,13 @@ namespace
 {
 using lumen::BlendMode;
 
+// The specular power when it is a whole number up to 1024 (raised by squaring), else −1.
+int WholeSpecularPower(double power)
+{
+  return (power >= 0.0 && power <= 1024.0 && power == std::floor(power)) ? static_cast<int>(power)
+                                                                         : -1;
+}
+
 // Labelled: samples are classified through the label field (ClassifyLabelled); a separate
 // instantiation, so that the walk without labels stays the code it was.
 template <typename Real, bool Labelled = false>
@@ -91,10 +98,7 @@ struct RayWalker
     constexpr Real stepsPerLeap = 8;
     this->LeapDistance = Real(0.5) *
       (stepsPerLeap * voxelsPerStep / static_cast<Real>(lumen::EmptySpaceMap::BlockSize) + Real(1));
-    const double power = setup.SpecularPower;
-    this->IntegerPower = (power >= 0.0 && power <= 1024.0 && power == std::floor(power))
-      ? static_cast<int>(power)
-      : -1;
+    this->IntegerPower = WholeSpecularPower(setup.SpecularPower);
   }
 
   // The per-ray lights, made when the ray first shades a sample (most rays through sparse data
@@ -1189,10 +1193,8 @@ struct LaneWalk
     , Gradient(setup.NeedsGradient())
     , StopOpacity(static_cast<float>(setup.TerminationOpacity))
     , Tables(setup.Tables->View())
-    , VectorGradient(setup.Grid->HasLattice() &&
-        (!setup.Shade ||
-          (setup.SpecularPower >= 0.0 && setup.SpecularPower <= 1024.0 &&
-            setup.SpecularPower == std::floor(setup.SpecularPower))))
+    , Power(WholeSpecularPower(setup.SpecularPower))
+    , VectorGradient(setup.Grid->HasLattice() && (!setup.Shade || this->Power >= 0))
   {
     for (int l = 0; l < Lanes; ++l)
     {
@@ -1232,6 +1234,7 @@ private:
   const bool Gradient;
   const float StopOpacity;
   const lumen::Classifier::TableView Tables;
+  const int Power; // WholeSpecularPower
   // Whether the lanes take the gradients (from the lattice), the gradient opacity and the shading
   // of their visible samples too (with a whole specular power, raised by squaring as
   // RayWalker::SpecularPower), or hand those samples to the scalar walker.
@@ -1349,13 +1352,15 @@ private:
     this->Last[l] = 1;
   }
 
+  // Ray r's result from lane l, finite and clamped (::Finish).
   void Finish(int l, int r)
   {
+    float* out = this->Rays.Out[r];
     for (int c = 0; c < 4; ++c)
     {
-      const float v = this->Colour[c][l];
-      this->Rays.Out[r][c] = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
+      out[c] = this->Colour[c][l];
     }
+    ::Finish(out);
   }
 
   // Lane l's ray is done: its result out, the next ray in.
@@ -1371,17 +1376,23 @@ private:
     return _mm256_load_si256(reinterpret_cast<const __m256i*>(v));
   }
 
-  // Table position of eight values: its entries i, j = min(i + 1, last) and weight f.
+  // The entries of eight table positions x, clamped to [0, last] (NaN reads as 0): i, j =
+  // min(i + 1, last) and the weight f of j.
+  static void Entries(__m256 x, int last, __m256i& i, __m256i& j, __m256& f)
+  {
+    x = _mm256_max_ps(x, _mm256_setzero_ps());
+    x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(last)));
+    i = _mm256_cvttps_epi32(x);
+    j = _mm256_min_epi32(_mm256_add_epi32(i, _mm256_set1_epi32(1)), _mm256_set1_epi32(last));
+    f = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
+  }
+
+  // Classifier::Position of eight values, as entries.
   void Position(__m256 value, __m256i& i, __m256i& j, __m256& f) const
   {
     const lumen::Classifier::TableView& t = this->Tables;
-    __m256 x =
-      _mm256_mul_ps(_mm256_sub_ps(value, _mm256_set1_ps(t.Minimum)), _mm256_set1_ps(t.Scale));
-    x = _mm256_max_ps(x, _mm256_setzero_ps()); // NaN reads as 0
-    x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(t.LastEntry)));
-    i = _mm256_cvttps_epi32(x);
-    j = _mm256_min_epi32(_mm256_add_epi32(i, _mm256_set1_epi32(1)), _mm256_set1_epi32(t.LastEntry));
-    f = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
+    Entries(_mm256_mul_ps(_mm256_sub_ps(value, _mm256_set1_ps(t.Minimum)), _mm256_set1_ps(t.Scale)),
+      t.LastEntry, i, j, f);
   }
 
   static __m256 Lookup(const float* table, __m256i i, __m256i j, __m256 f, int stride = 1)
@@ -1578,15 +1589,12 @@ private:
     const lumen::Classifier::TableView& t = this->Tables;
     if (t.UsesGradientOpacity)
     {
-      // Classifier::GradientFactor.
-      __m256 x = _mm256_mul_ps(magnitude, _mm256_set1_ps(t.GradientScale));
-      x = _mm256_min_ps(x, _mm256_set1_ps(static_cast<float>(t.GradientLastEntry)));
-      x = _mm256_max_ps(x, _mm256_setzero_ps());
-      const __m256i i = _mm256_cvttps_epi32(x);
-      const __m256i j = _mm256_min_epi32(
-        _mm256_add_epi32(i, _mm256_set1_epi32(1)), _mm256_set1_epi32(t.GradientLastEntry));
-      alpha =
-        _mm256_mul_ps(alpha, Lookup(t.Gradient, i, j, _mm256_sub_ps(x, _mm256_cvtepi32_ps(i))));
+      // Classifier::GradientFactor (the magnitude is finite and not negative).
+      __m256i i, j;
+      __m256 f;
+      Entries(
+        _mm256_mul_ps(magnitude, _mm256_set1_ps(t.GradientScale)), t.GradientLastEntry, i, j, f);
+      alpha = _mm256_mul_ps(alpha, Lookup(t.Gradient, i, j, f));
     }
     if (this->S.Shade)
     {
@@ -1631,7 +1639,6 @@ private:
       }
       __m256 lit[3] = { out[0], out[1], out[2] };
       const size_t lights = std::min(s.Lights.size(), lumen::IntegrationSetup::MaximumLights);
-      const int power = static_cast<int>(s.SpecularPower);
       for (size_t li = 0; li < lights; ++li)
       {
         const lumen::ShadingLight& light = s.Lights[li];
@@ -1654,7 +1661,7 @@ private:
           }
           __m256 x = _mm256_min_ps(_mm256_max_ps(zero, Dot(n, h)), one);
           __m256 raised = one;
-          for (int e = power; e > 0; e >>= 1)
+          for (int e = this->Power; e > 0; e >>= 1)
           {
             if (e & 1)
             {
