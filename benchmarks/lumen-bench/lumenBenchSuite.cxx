@@ -7,9 +7,8 @@
 #include "lumenImageMetrics.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
-#include "lumenRayCastMapper.h"
 #include "lumenSegmentTable.h"
-#include "lumenSliceMapper.h"
+#include "lumenVolumeMapperBase.h"
 #include "lumenVolumeScene.h"
 
 #include <vtkImageData.h>
@@ -70,17 +69,14 @@ lumen::RenderSettings Settings(const std::string& mapper, const std::array<int, 
   return settings;
 }
 
-// The reference goes through the registry like every method, then asks the mapper for what no
-// setting expresses: double-precision accumulation and no early ray termination.
-void MakeReference(lumen::VolumeScene& scene)
+// The reference: lumen-raycast through the registry like every method, accumulating in double
+// without early ray termination.
+lumen::RenderSettings ReferenceSettings(const std::array<int, 2>& size, double step)
 {
-  auto* mapper = lumenRayCastMapper::SafeDownCast(scene.GetMapper());
-  if (!mapper)
-  {
-    throw lumen::Error("internal: the reference method did not create a lumenRayCastMapper");
-  }
-  mapper->SetDoublePrecision(true);
-  mapper->SetEarlyRayTerminationOpacity(1.0);
+  lumen::RenderSettings settings = Settings("lumen-raycast", size, step);
+  settings.DoublePrecision = true;
+  settings.EarlyTermination = 1.0;
+  return settings;
 }
 }
 
@@ -271,8 +267,7 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
   const double step = SmallestSpacing(scene.Volume) / ReferenceDivisor;
   VolumeScene reference(this->Registry);
   reference.SetImage(scene.Volume);
-  reference.Apply(preset, Settings("lumen-raycast", this->Options.Size, step));
-  MakeReference(reference);
+  reference.Apply(preset, ReferenceSettings(this->Options.Size, step));
   BenchWindow window(reference, this->Options.Size);
   this->ReferenceImages.clear();
   std::vector<ReferenceRow> rows;
@@ -295,8 +290,7 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
               << " mm): " << Number(frame.MedianMilliseconds, "%.0f") << " ms" << std::endl;
   }
   // Halving the step once more shows how far the reference itself is from converged.
-  reference.Apply(preset, Settings("lumen-raycast", this->Options.Size, step / 2));
-  MakeReference(reference);
+  reference.Apply(preset, ReferenceSettings(this->Options.Size, step / 2));
   for (size_t v = 0; v < this->Views.size(); ++v)
   {
     const BenchView& view = this->Views[v];
@@ -472,14 +466,14 @@ void lumen::BenchSuite::RenderMapper(
       row.Setting = setting.Label;
       row.Series = mapper + setting.Series;
       row.SampleDistance = setting.Divisor > 0.0 ? spacing / setting.Divisor : 0.0;
-      if (const auto* slicer = lumenSliceMapper::SafeDownCast(volume.GetMapper()))
+      if (const auto* lumenMapper = lumenVolumeMapperBase::SafeDownCast(volume.GetMapper()))
       {
         // What the last render (this view) drew: its planes, and in 2D the stack's spacing.
-        row.SlicesDrawn = slicer->GetLastSliceCount();
-        const int axis = slicer->GetLastStackAxis();
-        if (axis >= 0)
+        const lumenVolumeMapperBase::FrameReport& drawn = lumenMapper->GetLastFrame();
+        row.SlicesDrawn = drawn.Slices;
+        if (drawn.StackAxis >= 0)
         {
-          row.SampleDistance = scene.Volume->GetSpacing()[axis];
+          row.SampleDistance = scene.Volume->GetSpacing()[drawn.StackAxis];
         }
       }
       row.Milliseconds = frame.Milliseconds;

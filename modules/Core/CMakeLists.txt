@@ -4,6 +4,7 @@ lumen_add_module(Core
     lumenError.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
+    lumenRenderingCapabilities.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
   PUBLIC_LINK

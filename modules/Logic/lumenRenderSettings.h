@@ -3,6 +3,7 @@
 
 #include "lumenCamera.h"
 #include "lumenPreset.h"
+#include "lumenRenderingCapabilities.h"
 
 #include <array>
 #include <optional>
@@ -10,23 +11,6 @@
 
 namespace lumen
 {
-enum class Classification
-{
-  Pre,
-  Post
-};
-
-enum class GradientMode
-{
-  Central,
-  Forward
-};
-
-const char* ToString(Classification mode);
-const char* ToString(GradientMode mode);
-bool FromString(const std::string& text, Classification& mode);
-bool FromString(const std::string& text, GradientMode& mode);
-
 /**
  * The scene document: what to render and how, as lumen-render's options and the main window's
  * controls set it. Unset optionals leave the preset's (and then the mapper's) choice in force.
@@ -59,6 +43,7 @@ struct RenderSettings
   bool OpacityCorrection = true;          // false: no correction for the slab length (slicing)
   int Frames = 0;                         // > 0: a turntable of that many frames, timed
   bool Interactive = false;               // the mapper may coarsen sampling while the camera moves
+  bool DoublePrecision = false;           // accumulate in double (lumen-bench's reference; no option)
   std::string Output;                     // PNG path
 };
 

@@ -127,6 +127,10 @@ void lumen::RenderingMethodRegistry::Validate(
   {
     fail("--back-to-front");
   }
+  if (settings.DoublePrecision && !c.DoublePrecision)
+  {
+    fail("double-precision accumulation");
+  }
   if (settings.Slices && !c.Slices)
   {
     fail("--slices");

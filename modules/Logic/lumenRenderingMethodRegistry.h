@@ -2,6 +2,7 @@
 #define lumenRenderingMethodRegistry_h
 
 #include "lumenRenderSettings.h"
+#include "lumenRenderingCapabilities.h"
 
 #include <vtkSmartPointer.h>
 
@@ -17,31 +18,6 @@ class vtkVolumeProperty;
 namespace lumen
 {
 struct SegmentTable;
-
-/** What a rendering method can do; a request outside it is an error, never a fallback. */
-struct RenderingCapabilities
-{
-  std::set<BlendMode> Blends;
-  std::set<Interpolation> Interpolations{ Interpolation::Nearest, Interpolation::Linear };
-  std::set<Classification> Classifications{ Classification::Post };
-  std::set<GradientMode> Gradients{ GradientMode::Central };
-  bool Shading = true;
-  bool GradientOpacity = true;
-  bool TransferFunction2D = false;
-  bool IsoContourOpacity = false; // Levoy's gradient-based iso-contour opacity
-  bool SampleDistance = true;
-  bool DirectionMatrix = true; // honours vtkImageData's direction matrix
-  bool ImageSampleDistance = false;
-  bool Jitter = false;
-  bool EarlyTermination = false; // a configurable early-ray-termination opacity
-  bool BackToFront = false;
-  bool Slices = false;                  // --slices N: a slice count instead of a sample distance
-  bool PreIntegration = false;          // --pre-integration
-  bool OpacityCorrectionSwitch = false; // --no-opacity-correction
-  /** Label maps with per-segment transfer functions, in these blends (empty: no labels). */
-  std::set<BlendMode> LabelBlends;
-  bool WideLabels = false; // uint16 label maps (else uint8 only)
-};
 
 /** One way to render a volume, found by name by the CLI, the GUI, the tests and the benchmark. */
 struct RenderingMethod

@@ -6,6 +6,7 @@ lumen_add_module(Rendering
     lumenVisibleFootprint.cxx
     lumenImageQuad.cxx
     lumenPreIntegration.cxx
+    lumenRayCastFrame.cxx
     lumenRayCastMapper.cxx
     lumenRayIntegrator.cxx
     lumenSceneDepth.cxx
@@ -16,6 +17,7 @@ lumen_add_module(Rendering
     lumenSliceMapper.cxx
     lumenSliceTextures.cxx
     lumenVolumeGrid.cxx
+    lumenVolumeMapperBase.cxx
   PUBLIC_LINK
     lumen::Core lumen::LabelMap VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK

@@ -1,16 +1,15 @@
 #ifndef lumenRayCastMapper_h
 #define lumenRayCastMapper_h
 
-#include <vtkVolumeMapper.h>
+#include "lumenVolumeMapperBase.h"
 
 #include <memory>
 
 class vtkImageData;
-class vtkVolumeProperty;
 
 namespace lumen
 {
-struct SegmentTable;
+struct RayCastFrame;
 }
 
 /**
@@ -57,16 +56,15 @@ struct SegmentTable;
  * finer step is coarsened with a warning); pre-classification needs nearest or linear
  * interpolation. Axes of a single voxel are given a thickness of one voxel.
  */
-class lumenRayCastMapper : public vtkVolumeMapper
+class lumenRayCastMapper : public lumenVolumeMapperBase
 {
 public:
   static lumenRayCastMapper* New();
-  vtkTypeMacro(lumenRayCastMapper, vtkVolumeMapper)
+  vtkTypeMacro(lumenRayCastMapper, lumenVolumeMapperBase)
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** Distance between samples along a ray, in world units (mm). Default 1. */
-  vtkSetClampMacro(SampleDistance, double, 1e-6, 1e6);
-  vtkGetMacro(SampleDistance, double);
+  /** Every blend, nearest/linear/cubic, pre/post, 2D and Levoy opacity, labels in uint16. */
+  lumen::RenderingCapabilities GetCapabilities() const override;
 
   /** Pixels per ray along each image axis (1: a ray per pixel). Default 1. */
   vtkSetClampMacro(ImageSampleDistance, int, 1, 16);
@@ -96,39 +94,6 @@ public:
   vtkGetMacro(Jittering, bool);
   vtkBooleanMacro(Jittering, bool);
 
-  /** Tricubic Catmull-Rom interpolation instead of the property's nearest or linear. */
-  vtkSetMacro(CubicInterpolation, bool);
-  vtkGetMacro(CubicInterpolation, bool);
-  vtkBooleanMacro(CubicInterpolation, bool);
-
-  /** Classify voxels, then interpolate premultiplied colour and opacity. Default off (post). */
-  vtkSetMacro(PreClassification, bool);
-  vtkGetMacro(PreClassification, bool);
-  vtkBooleanMacro(PreClassification, bool);
-
-  /**
-   * Pre-integrated classification (Engel, Kraus and Ertl 2001; lumen::PreIntegrationTable): each
-   * segment of the ray is classified by the slab table entry of the values at its two ends, for
-   * slabs of the sample distance, and shaded with the mean of the two ends' gradients. Composite
-   * (front to back) and additive blends, 1D transfer functions without gradient opacity,
-   * post-classification, no labels; anything else is an error. Default off.
-   */
-  vtkSetMacro(PreIntegration, bool);
-  vtkGetMacro(PreIntegration, bool);
-  vtkBooleanMacro(PreIntegration, bool);
-
-  /** Entries per axis of the pre-integration table. Default 256. */
-  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
-  vtkGetMacro(PreIntegrationTableSize, int);
-
-  enum GradientModes
-  {
-    CENTRAL_DIFFERENCES = 0,
-    FORWARD_DIFFERENCES = 1
-  };
-  vtkSetClampMacro(GradientMode, int, CENTRAL_DIFFERENCES, FORWARD_DIFFERENCES);
-  vtkGetMacro(GradientMode, int);
-
   /** Composite back to front instead of front to back (no early termination), to verify. */
   vtkSetMacro(BackToFront, bool);
   vtkGetMacro(BackToFront, bool);
@@ -144,21 +109,6 @@ public:
   vtkGetMacro(EmptySpaceSkipping, bool);
   vtkBooleanMacro(EmptySpaceSkipping, bool);
 
-  /**
-   * The label map, uint8 or uint16 with the input's dimensions; it is taken to lie on the input's
-   * grid (lumen::PrepareLabelMap checks or resamples). nullptr (the default): no labels.
-   */
-  void SetLabelMap(vtkImageData* labels);
-  vtkImageData* GetLabelMap();
-  /** The segments of the label map: each one's transfer function, shading and visibility. */
-  void SetSegments(const lumen::SegmentTable& table);
-  const lumen::SegmentTable& GetSegments() const;
-
-  /** Classify by the nearest voxel's label instead of the smooth blend (to compare). Off. */
-  vtkSetMacro(NearestLabels, bool);
-  vtkGetMacro(NearestLabels, bool);
-  vtkBooleanMacro(NearestLabels, bool);
-
   /** Levoy's iso-contour opacity: replaces the scalar opacity by α_v at f_v falling off over r. */
   void SetIsoContourOpacity(bool enabled, double value, double opacity, double radiusMm);
 
@@ -172,47 +122,44 @@ public:
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
-  /** One frame's rays and integration setup (defined in the implementation). */
-  struct Frame;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
   lumenRayCastMapper();
   ~lumenRayCastMapper() override;
 
-  double SampleDistance = 1.0;
+  void ApplyMapperOptions(const lumen::MapperOptions& options) override;
+  const char* CheckMapperRequest(vtkVolumeProperty* property, lumen::BlendMode blend) override;
+
   int ImageSampleDistance = 1;
   int InteractiveImageSampleDistance = 2;
   bool AutoAdjustSampleDistances = true;
   double InteractiveUpdateRate = 1.0;
   double EarlyRayTerminationOpacity = 1.0 - 1.0 / 512.0;
   bool Jittering = false;
-  bool CubicInterpolation = false;
-  bool PreClassification = false;
-  bool PreIntegration = false;
-  int PreIntegrationTableSize = 256;
-  int GradientMode = CENTRAL_DIFFERENCES;
   bool BackToFront = false;
   bool DoublePrecision = false;
   bool EmptySpaceSkipping = true;
-  bool NearestLabels = false;
 
 private:
   lumenRayCastMapper(const lumenRayCastMapper&) = delete;
   void operator=(const lumenRayCastMapper&) = delete;
 
   struct Internals;
-  /** The label field for this frame (validated), or false after an error. */
-  bool PrepareLabels(vtkImageData* input, vtkVolumeProperty* property, double sampleDistance);
-  /** Prepares voxels, tables, the empty-space map and the frame; false after an error. */
+  // The phases of a frame, in order (PrepareFrame calls them; each returns false after an
+  // error it reported).
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
-    double sampleDistance, Frame& frame);
-  /**
-   * Casts the rays of the frame's covered pixels (CoveredPart) into premultiplied float RGBA
-   * `rgba`, the whole image with rows bottom to top, and, unless `bytes` is nullptr, into RGBA8
-   * `bytes`, which holds the covered part alone. Pixels outside the part are not touched.
-   */
-  void CastRays(const Frame& frame, float* rgba, unsigned char* bytes);
+    double sampleDistance, lumen::RayCastFrame& frame);
+  void PrepareGrid(const PreparedVolume& volume);
+  void PrepareEmptySpace(const PreparedVolume& volume, lumen::RayCastFrame& frame);
+  void PrepareView(vtkRenderer* ren, const PreparedVolume& volume, int width, int height,
+    double aspect, lumen::RayCastFrame& frame);
+  void PrepareIntegration(vtkRenderer* ren, const PreparedVolume& volume, double sampleDistance,
+    lumen::RayCastFrame& frame);
+  bool PreparePreIntegration(double sampleDistance, lumen::RayCastFrame& frame);
+  void PrepareLattice(const lumen::RayCastFrame& frame);
+  /** Reads the z-buffer of geometry drawn before the volume into the frame (Render only). */
+  void ReadSceneDepth(vtkRenderer* ren, int isd, int width, int height, lumen::RayCastFrame& frame);
   std::unique_ptr<Internals> Impl;
 };
 

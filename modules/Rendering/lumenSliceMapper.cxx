@@ -50,15 +50,6 @@ vtkStandardNewMacro(lumenSliceMapper)
 
 namespace
 {
-enum class Blend
-{
-  Composite,
-  Additive,
-  Maximum,
-  Minimum,
-  Average
-};
-
 // A texture list and what it was made from.
 struct Resident
 {
@@ -111,28 +102,12 @@ void ColumnMajor(const double m[3][3], float out[9])
 
 struct lumenSliceMapper::Internals
 {
-  // CPU side.
-  std::vector<float> Voxels;
-  vtkImageData* VoxelSource = nullptr;
-  vtkMTimeType VoxelTime = 0;
-  double DataVersion = 0;
-  double Range[2] = { 0, 0 };
-  bool IntegerData = false;
-  int Dims[3] = { 0, 0, 0 };
-
+  // CPU side: the arrays the textures are made from.
   std::vector<float> Lattice;
   std::string LatticeKey;
   std::vector<float> PreClassified;
   std::string PreClassifiedKey;
-
-  lumen::Classifier Tables;
-  vtkVolumeProperty* TableProperty = nullptr;
-  vtkMTimeType TableTime = 0;
-  double TableRange[2] = { 0, 0 };
-  double TableVersion = 0;
   lumen::PreIntegrationTable PreIntegrated;
-  std::string PreIntegratedKey;
-  lumen::SegmentClasses Labels;
 
   // GPU side.
   vtkOpenGLRenderWindow* Context = nullptr;
@@ -154,13 +129,9 @@ struct lumenSliceMapper::Internals
   vtkNew<vtkOpenGLBufferObject> Vertices;
   vtkNew<vtkOpenGLVertexArrayObject> Layout;
   vtkShaderProgram* LayoutProgram = nullptr;
-  std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
+  std::unique_ptr<vtkOpenGLQuadHelper> ResolveQuad;
   std::map<std::string, std::string> FragmentSources; // by the defines they were made with
   std::vector<float> DepthPixels;
-
-  int LastSlices = 0;
-  int LastBricks = 0;
-  int LastAxis = -1;
 
   void ReleaseTextures(vtkWindow* window)
   {
@@ -177,6 +148,31 @@ struct lumenSliceMapper::Internals
   }
 };
 
+// One frame of Render: what each phase leaves for the next.
+struct lumenSliceMapper::Frame
+{
+  PreparedVolume Volume;
+  lumen::BlendMode Blend = lumen::BlendMode::Composite;
+  bool Emission = true; // composite or additive
+  bool TwoD = false;
+  bool Shade = false;
+  bool GradientOpacity = false;
+  bool Gradient = false; // the textures carry lattice differences
+  int Components = 1;
+  double Inverse[3][3]; // world to index, the linear part
+  double Direction[3], Eye[3];
+  std::vector<lumen::SliceBrick> Bricks;
+  lumen::SliceStack Stack;
+  double Ratio = 1.0; // slab spacing over the unit distance
+  std::string Partition;
+  Resident* Values = nullptr;
+  Resident* Classified = nullptr;
+  int TableMode = 0; // 0: uncorrected tables, 1: corrected for the slab
+  float TableScale = 0.f;
+  int Size[2] = { 0, 0 }, LowerLeft[2] = { 0, 0 };
+  float Empty = 0.f; // the target's clear value
+};
+
 lumenSliceMapper::lumenSliceMapper()
   : Impl(new Internals)
 {
@@ -184,75 +180,94 @@ lumenSliceMapper::lumenSliceMapper()
 
 lumenSliceMapper::~lumenSliceMapper() = default;
 
+lumen::RenderingCapabilities lumenSliceMapper::GetCapabilities() const
+{
+  using lumen::BlendMode;
+  lumen::RenderingCapabilities c;
+  c.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity, BlendMode::MinimumIntensity,
+    BlendMode::AverageIntensity, BlendMode::Additive };
+  c.Classifications = { lumen::Classification::Pre, lumen::Classification::Post };
+  c.Gradients = { lumen::GradientMode::Central, lumen::GradientMode::Forward };
+  const bool threeD = this->SliceMode == SLICES_3D;
+  c.SampleDistance = threeD; // 2D: the slices are the voxel planes
+  c.Slices = threeD;
+  c.PreIntegration = true;
+  c.OpacityCorrectionSwitch = true;
+  c.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
+  c.WideLabels = true;
+  return c;
+}
+
+void lumenSliceMapper::ApplyMapperOptions(const lumen::MapperOptions& options)
+{
+  this->SetNumberOfSlices(options.Slices.value_or(0));
+  this->SetOpacityCorrection(options.OpacityCorrection);
+}
+
 int lumenSliceMapper::GetLastSliceCount() const
 {
-  return this->Impl->LastSlices;
+  return this->LastFrame.Slices;
 }
 
 int lumenSliceMapper::GetLastBrickCount() const
 {
-  return this->Impl->LastBricks;
+  return this->LastFrame.Bricks;
 }
 
 int lumenSliceMapper::GetLastStackAxis() const
 {
-  return this->Impl->LastAxis;
-}
-
-void lumenSliceMapper::SetLabelMap(vtkImageData* labels)
-{
-  if (this->Impl->Labels.SetLabelMap(labels))
-  {
-    this->Modified();
-  }
-}
-
-vtkImageData* lumenSliceMapper::GetLabelMap()
-{
-  return this->Impl->Labels.GetLabelMap();
-}
-
-void lumenSliceMapper::SetSegments(const lumen::SegmentTable& table)
-{
-  this->Impl->Labels.SetSegments(table);
-  this->Modified();
-}
-
-const lumen::SegmentTable& lumenSliceMapper::GetSegments() const
-{
-  return this->Impl->Labels.GetSegments();
+  return this->LastFrame.StackAxis;
 }
 
 void lumenSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SliceMode: " << (this->SliceMode == SLICES_2D ? "2D" : "3D") << "\n";
-  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
   os << indent << "OpacityCorrection: " << this->OpacityCorrection << "\n";
-  os << indent << "PreClassification: " << this->PreClassification << "\n";
-  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
-  os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
-  os << indent
-     << "GradientMode: " << (this->GradientMode == CENTRAL_DIFFERENCES ? "central" : "forward")
-     << "\n";
   os << indent << "MaximumTextureMemory: " << this->MaximumTextureMemory << " MiB\n";
-  os << indent << "LabelMap: " << this->Impl->Labels.GetLabelMap() << " ("
-     << this->Impl->Labels.GetSegments().Segments.size() << " segments)\n";
-  os << indent << "NearestLabels: " << this->NearestLabels << "\n";
 }
 
 void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  this->LastFrame = FrameReport();
+  Frame frame;
+  if (!this->PrepareContext(ren) || !this->PrepareVolume(vol, frame.Volume) ||
+    !this->PrepareClassification(frame) || !this->PrepareGeometry(ren, vol, frame))
+  {
+    return;
+  }
+  this->PrepareArrays(frame);
+  if (!this->UploadVolume(frame) || !this->UploadTables(frame) ||
+    !this->UploadPreIntegration(frame))
+  {
+    return;
+  }
+  ren->GetTiledSizeAndOrigin(
+    &frame.Size[0], &frame.Size[1], &frame.LowerLeft[0], &frame.LowerLeft[1]);
+  if (frame.Size[0] <= 0 || frame.Size[1] <= 0 || frame.Stack.Vertices.empty())
+  {
+    return;
+  }
+  if (!this->PrepareTarget(ren, frame) || !this->DrawSlices(ren, frame))
+  {
+    return;
+  }
+  this->LastFrame.SampleDistance = frame.Stack.Spacing;
+  this->LastFrame.Slices = frame.Stack.Polygons;
+  this->LastFrame.Bricks = static_cast<int>(frame.Bricks.size());
+  this->LastFrame.StackAxis = frame.TwoD ? frame.Stack.Axis : -1;
+}
+
+// The OpenGL context, with the float textures the slicer needs.
+bool lumenSliceMapper::PrepareContext(vtkRenderer* ren)
+{
   Internals& impl = *this->Impl;
-  impl.LastSlices = 0;
-  impl.LastBricks = 0;
-  impl.LastAxis = -1;
   auto* context = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!context)
   {
     vtkErrorMacro("lumenSliceMapper needs an OpenGL render window");
-    return;
+    return false;
   }
   if (impl.Context && impl.Context != context)
   {
@@ -262,202 +277,95 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!vtkTextureObject::IsSupported(context, true, false, false))
   {
     vtkErrorMacro("this OpenGL context has no float textures, which lumenSliceMapper needs");
-    return;
+    return false;
   }
+  return true;
+}
 
-  // Input and settings.
-  if (this->GetInputAlgorithm())
+// What the slicer alone refuses, beyond the base's checks of its capabilities.
+const char* lumenSliceMapper::CheckMapperRequest(vtkVolumeProperty*, lumen::BlendMode blend)
+{
+  const bool emission = blend == lumen::BlendMode::Composite || blend == lumen::BlendMode::Additive;
+  if (this->PreClassification && !emission)
   {
-    this->GetInputAlgorithm()->Update();
-  }
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
-  if (!input || !scalars || scalars->GetNumberOfTuples() == 0)
-  {
-    vtkErrorMacro("no input volume with point scalars");
-    return;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(
-      "only one-component scalars are supported, not " << scalars->GetNumberOfComponents());
-    return;
-  }
-  Blend blend;
-  switch (this->BlendMode)
-  {
-    case COMPOSITE_BLEND:
-      blend = Blend::Composite;
-      break;
-    case ADDITIVE_BLEND:
-      blend = Blend::Additive;
-      break;
-    case MAXIMUM_INTENSITY_BLEND:
-      blend = Blend::Maximum;
-      break;
-    case MINIMUM_INTENSITY_BLEND:
-      blend = Blend::Minimum;
-      break;
-    case AVERAGE_INTENSITY_BLEND:
-      blend = Blend::Average;
-      break;
-    default:
-      vtkErrorMacro("lumenSliceMapper has no blend mode " << this->BlendMode
-                                                          << " (blending cannot find a first hit)");
-      return;
-  }
-  const bool emission = blend == Blend::Composite || blend == Blend::Additive;
-  vtkVolumeProperty* property = vol->GetProperty();
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
-  {
-    vtkErrorMacro("lumenSliceMapper does not implement 2D transfer functions");
-    return;
-  }
-  if ((this->PreClassification || this->PreIntegration) && !emission)
-  {
-    vtkErrorMacro(<< (this->PreIntegration ? "pre-integration" : "pre-classification")
-                  << " applies to the composite and additive blends only");
-    return;
-  }
-  if (this->PreClassification && this->PreIntegration)
-  {
-    vtkErrorMacro("pre-classification and pre-integration exclude each other");
-    return;
-  }
-  const bool labelled = impl.Labels.GetLabelMap() != nullptr;
-  if (labelled && !emission)
-  {
-    vtkErrorMacro("labels need the composite or additive blend");
-    return;
-  }
-  if (labelled && (this->PreClassification || this->PreIntegration))
-  {
-    vtkErrorMacro("labels need post-classification without pre-integration");
-    return;
+    return "pre-classification applies to the composite and additive blends only";
   }
   if (this->PreIntegration && !this->OpacityCorrection)
   {
-    vtkErrorMacro("pre-integration integrates over the true slab length; it needs opacity "
-                  "correction on");
-    return;
+    return "pre-integration integrates over the true slab length; it needs opacity correction on";
   }
+  return nullptr;
+}
 
-  // Voxels.
-  const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars->GetMTime());
-  if (impl.VoxelSource != input || impl.VoxelTime != dataTime)
+// Which gradients the frame needs: without labels the property says (shading, gradient
+// opacity); with labels, the visible classes.
+bool lumenSliceMapper::PrepareClassification(Frame& frame)
+{
+  const PreparedVolume& volume = frame.Volume;
+  frame.Blend = volume.Blend;
+  frame.Emission =
+    volume.Blend == lumen::BlendMode::Composite || volume.Blend == lumen::BlendMode::Additive;
+  frame.Shade = frame.Emission && volume.Property->GetShade() != 0;
+  frame.GradientOpacity = frame.Emission && volume.Tables->UsesGradientOpacity();
+  if (volume.Labelled && !this->PrepareLabels(volume, frame.Shade, 0.0))
   {
-    if (!lumen::ConvertScalars(scalars, impl.Voxels, impl.Range))
-    {
-      vtkErrorMacro("unsupported scalar type " << scalars->GetDataTypeAsString());
-      return;
-    }
-    impl.IntegerData = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
-    input->GetDimensions(impl.Dims);
-    impl.VoxelSource = input;
-    impl.VoxelTime = dataTime;
-    impl.DataVersion += 1;
+    return false;
   }
-
-  // Classification tables of the shared core.
-  if (impl.TableProperty != property || impl.TableTime != property->GetMTime() ||
-    impl.TableRange[0] != impl.Range[0] || impl.TableRange[1] != impl.Range[1])
-  {
-    impl.Tables.Build(property, impl.Range, impl.IntegerData);
-    impl.TableProperty = property;
-    impl.TableTime = property->GetMTime();
-    impl.TableRange[0] = impl.Range[0];
-    impl.TableRange[1] = impl.Range[1];
-    impl.TableVersion += 1;
-  }
-  // Without labels the property says what needs the gradient; with labels, the visible classes.
-  bool shade = emission && property->GetShade() != 0;
-  bool gradientOpacity = emission && impl.Tables.UsesGradientOpacity();
-  if (labelled)
-  {
-    const std::string error = impl.Labels.Prepare(impl.Dims, impl.Tables, shade, impl.Range,
-      impl.IntegerData, impl.VoxelTime, 0.0,
-      this->NearestLabels ? lumen::LabelField::Lookup::Nearest : lumen::LabelField::Lookup::Smooth);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return;
-    }
-  }
-  const bool gradient = labelled ? impl.Labels.GetField().AnyGradient : (shade || gradientOpacity);
-  if (this->PreIntegration && gradientOpacity)
-  {
-    vtkErrorMacro("pre-integration does not implement gradient opacity (the slab table has no "
-                  "gradient axis)");
-    return;
-  }
-
-  // Index (relative to the extent's first voxel) to world.
-  int extent[6];
-  input->GetExtent(extent);
-  vtkNew<vtkMatrix4x4> shift;
-  for (int a = 0; a < 3; ++a)
-  {
-    shift->SetElement(a, 3, extent[2 * a]);
-  }
-  vtkNew<vtkMatrix4x4> indexToPhysical;
-  vtkMatrix4x4::Multiply4x4(input->GetIndexToPhysicalMatrix(), shift, indexToPhysical);
-  vtkNew<vtkMatrix4x4> indexToWorld;
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), indexToPhysical, indexToWorld);
-  double jacobian[3][3], inverse[3][3];
+  frame.Gradient = volume.Labelled ? this->GetLabels().GetField().AnyGradient
+                                   : (frame.Shade || frame.GradientOpacity);
+  frame.Components = frame.Gradient ? 4 : 1;
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      jacobian[r][c] = indexToWorld->GetElement(r, c);
+      frame.Inverse[r][c] = volume.GradientToWorld[c][r];
     }
   }
-  if (!(std::abs(vtkMath::Determinant3x3(jacobian)) > 0.0))
-  {
-    vtkErrorMacro("the volume's index-to-world matrix is singular (zero spacing or scale)");
-    return;
-  }
-  vtkMath::Invert3x3(jacobian, inverse);
+  return true;
+}
 
-  // Proxy geometry.
+// Proxy geometry: the stack facing the view (2D) or the view-aligned planes cut from the bricks
+// (3D).
+bool lumenSliceMapper::PrepareGeometry(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
+{
+  auto* context = this->Impl->Context;
+  const int* dims = frame.Volume.Dims;
   vtkCamera* camera = ren->GetActiveCamera();
-  double direction[3], eye[3];
-  camera->GetDirectionOfProjection(direction);
-  camera->GetPosition(eye);
-  vtkMath::Normalize(direction);
-  const bool twoD = this->SliceMode == SLICES_2D;
-  const int components = gradient ? 4 : 1;
-  std::vector<lumen::SliceBrick> bricks;
-  lumen::SliceStack stack;
+  camera->GetDirectionOfProjection(frame.Direction);
+  camera->GetPosition(frame.Eye);
+  vtkMath::Normalize(frame.Direction);
+  frame.TwoD = this->SliceMode == SLICES_2D;
   const double bytes = this->MaximumTextureMemory * 1024.0 * 1024.0;
-  const int widest = this->PreClassification ? 4 : components;
+  const int widest = this->PreClassification ? 4 : frame.Components;
   const long long maxVoxels = static_cast<long long>(std::min(bytes / (4.0 * widest), 9.0e18));
-  if (twoD)
+  if (frame.TwoD)
   {
-    const int axis = lumen::FacingStackAxis(indexToWorld->GetData(), direction);
+    const int axis = lumen::FacingStackAxis(frame.Volume.IndexToWorld, frame.Direction);
     if (axis < 0)
     {
       vtkErrorMacro("no object-aligned stack faces this view");
-      return;
+      return false;
     }
     const int limit = vtkTextureObject::GetMaximumTextureSize(context);
-    bricks = lumen::PartitionPlaneTiles(impl.Dims, axis, std::max(limit, 2), maxVoxels);
-    if (bricks.empty())
+    frame.Bricks = lumen::PartitionPlaneTiles(dims, axis, std::max(limit, 2), maxVoxels);
+    if (frame.Bricks.empty())
     {
       vtkErrorMacro("the volume's slices cannot be tiled within "
         << this->MaximumTextureMemory << " MiB per texture and " << limit << " voxels per side");
-      return;
+      return false;
     }
-    stack = lumen::ObjectAlignedSlices(indexToWorld->GetData(), impl.Dims, direction, bricks);
+    frame.Stack =
+      lumen::ObjectAlignedSlices(frame.Volume.IndexToWorld, dims, frame.Direction, frame.Bricks);
   }
   else
   {
     const int limit = vtkTextureObject::GetMaximumTextureSize3D(context);
-    bricks = lumen::PartitionBricks(impl.Dims, std::max(limit, 2), maxVoxels);
-    if (bricks.empty())
+    frame.Bricks = lumen::PartitionBricks(dims, std::max(limit, 2), maxVoxels);
+    if (frame.Bricks.empty())
     {
       vtkErrorMacro("the volume cannot be bricked within "
         << this->MaximumTextureMemory << " MiB per texture and " << limit << " voxels per axis");
-      return;
+      return false;
     }
     double spacing = this->SampleDistance;
     const int count = this->NumberOfSlices;
@@ -472,39 +380,55 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkWarningMacro("sample distance " << this->SampleDistance << " gives more than "
                                          << MaximumSlices << " slices; using " << spacing);
     }
-    stack = lumen::CutViewAlignedSlices(
-      indexToWorld->GetData(), impl.Dims, bricks, direction, spacing, count);
+    frame.Stack = lumen::CutViewAlignedSlices(
+      frame.Volume.IndexToWorld, dims, frame.Bricks, frame.Direction, spacing, count);
   }
-  const double ratio = stack.Spacing / impl.Tables.GetUnitDistance();
+  frame.Ratio = frame.Stack.Spacing / frame.Volume.Tables->GetUnitDistance();
+  for (const lumen::SliceBrick& b : frame.Bricks)
+  {
+    frame.Partition += Key({ double(b.Lo[0]), double(b.Lo[1]), double(b.Lo[2]), double(b.Hi[0]),
+      double(b.Hi[1]), double(b.Hi[2]) });
+  }
+  return true;
+}
 
-  // CPU arrays of the core: the gradient lattice, pre-classified voxels.
+// The core's CPU arrays the textures hold: the gradient lattice and the pre-classified voxels.
+void lumenSliceMapper::PrepareArrays(Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  const PreparedVolume& volume = frame.Volume;
+  const std::vector<float>& voxels = *volume.Voxels;
+  const double voxelVersion = static_cast<double>(volume.VoxelVersion);
+  const double tableVersion = static_cast<double>(volume.TableVersion);
   lumen::VolumeGrid grid;
-  grid.Data = impl.Voxels.data();
+  grid.Data = voxels.data();
   for (int a = 0; a < 3; ++a)
   {
-    grid.Dims[a] = impl.Dims[a];
+    grid.Dims[a] = volume.Dims[a];
   }
   grid.Stride[0] = 1;
-  grid.Stride[1] = impl.Dims[0];
-  grid.Stride[2] = static_cast<vtkIdType>(impl.Dims[0]) * impl.Dims[1];
-  const std::string latticeKey = Key({ impl.DataVersion, double(this->GradientMode) });
-  if (gradient && impl.LatticeKey != latticeKey)
+  grid.Stride[1] = volume.Dims[0];
+  grid.Stride[2] = static_cast<vtkIdType>(volume.Dims[0]) * volume.Dims[1];
+  const bool central = this->GradientMode == lumen::GradientMode::Central;
+  const std::string latticeKey = Key({ voxelVersion, central ? 0.0 : 1.0 });
+  if (frame.Gradient && impl.LatticeKey != latticeKey)
   {
-    lumen::ComputeLattice(grid, this->GradientMode == CENTRAL_DIFFERENCES, impl.Lattice);
+    lumen::ComputeLattice(grid, central, impl.Lattice);
     impl.LatticeKey = latticeKey;
   }
-  const std::string preKey = Key({ impl.DataVersion, impl.TableVersion });
+  const std::string preKey = Key({ voxelVersion, tableVersion });
   if (this->PreClassification && impl.PreClassifiedKey != preKey)
   {
-    impl.PreClassified.resize(4 * impl.Voxels.size());
-    vtkSMPTools::For(0, static_cast<vtkIdType>(impl.Voxels.size()),
+    const lumen::Classifier& tables = *volume.Tables;
+    impl.PreClassified.resize(4 * voxels.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(voxels.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType i = begin; i < end; ++i)
         {
           float* out = &impl.PreClassified[4 * static_cast<size_t>(i)];
-          const float a = impl.Tables.Opacity(impl.Voxels[i]);
-          impl.Tables.Color(impl.Voxels[i], out);
+          const float a = tables.Opacity(voxels[i]);
+          tables.Color(voxels[i], out);
           out[0] *= a;
           out[1] *= a;
           out[2] *= a;
@@ -513,105 +437,122 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       });
     impl.PreClassifiedKey = preKey;
   }
-  const float* volumeData = gradient ? impl.Lattice.data() : impl.Voxels.data();
-  std::string partition;
-  for (const lumen::SliceBrick& b : bricks)
-  {
-    partition += Key({ double(b.Lo[0]), double(b.Lo[1]), double(b.Lo[2]), double(b.Hi[0]),
-      double(b.Hi[1]), double(b.Hi[2]) });
-  }
-  const std::string volumeKey =
-    Key({ impl.DataVersion, double(components), gradient ? double(this->GradientMode) : -1.0 }) +
-    partition;
+}
 
-  // Textures.
-  Resident& values = twoD ? impl.Stacks[stack.Axis] : impl.Bricks;
-  Resident& classified = twoD ? impl.StacksPre[stack.Axis] : impl.BricksPre;
+// The volume's textures (values or lattice, pre-classified voxels, labels), kept while what
+// they were made from stays.
+bool lumenSliceMapper::UploadVolume(Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  auto* context = impl.Context;
+  const PreparedVolume& volume = frame.Volume;
+  const int* dims = volume.Dims;
+  const double voxelVersion = static_cast<double>(volume.VoxelVersion);
+  const bool central = this->GradientMode == lumen::GradientMode::Central;
+  const float* volumeData = frame.Gradient ? impl.Lattice.data() : volume.Voxels->data();
+  const std::string volumeKey =
+    Key({ voxelVersion, double(frame.Components), frame.Gradient ? (central ? 0.0 : 1.0) : -1.0 }) +
+    frame.Partition;
+  const int axis = frame.Stack.Axis;
+  frame.Values = frame.TwoD ? &impl.Stacks[axis] : &impl.Bricks;
+  frame.Classified = frame.TwoD ? &impl.StacksPre[axis] : &impl.BricksPre;
   auto upload = [&](Resident& r, const float* data, int c, const std::string& key)
   {
     if (r.Key == key && !r.Textures.empty())
     {
       return std::string();
     }
-    std::string error = twoD
-      ? lumen::UploadStack(context, data, c, impl.Dims, stack.Axis, bricks, r.Textures)
-      : lumen::UploadBricks(context, data, c, impl.Dims, bricks, r.Textures);
+    std::string error = frame.TwoD
+      ? lumen::UploadStack(context, data, c, dims, axis, frame.Bricks, r.Textures)
+      : lumen::UploadBricks(context, data, c, dims, frame.Bricks, r.Textures);
     r.Key = error.empty() ? key : std::string();
     return error;
   };
-  std::string error = upload(values, volumeData, components, volumeKey);
+  std::string error = upload(*frame.Values, volumeData, frame.Components, volumeKey);
   if (error.empty() && this->PreClassification)
   {
-    error = upload(classified, impl.PreClassified.data(), 4, volumeKey + preKey);
+    error = upload(*frame.Classified, impl.PreClassified.data(), 4,
+      volumeKey + Key({ voxelVersion, static_cast<double>(volume.TableVersion) }));
   }
-  if (error.empty() && labelled)
+  if (error.empty() && volume.Labelled)
   {
     error = impl.LabelTextures.UploadVoxels(
-      context, impl.Labels, impl.Dims, twoD, stack.Axis, bricks, partition);
+      context, this->GetLabels(), dims, frame.TwoD, axis, frame.Bricks, frame.Partition);
   }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
-    return;
+    return false;
   }
-  const bool linear = property->GetInterpolationType() != VTK_NEAREST_INTERPOLATION;
-  lumen::SetFiltering(values.Textures, linear);
+  const bool linear = volume.Sampling != lumen::Interpolation::Nearest;
+  lumen::SetFiltering(frame.Values->Textures, linear);
   if (this->PreClassification)
   {
-    lumen::SetFiltering(classified.Textures, linear);
+    lumen::SetFiltering(frame.Classified->Textures, linear);
   }
+  return true;
+}
 
-  // The classification table: corrected for the slab when it composites with correction on.
-  const int tableMode = emission && this->OpacityCorrection && !this->PreClassification ? 1 : 0;
-  const std::string tableKey =
-    Key({ impl.TableVersion, double(tableMode), tableMode ? ratio : 0.0 });
+// The classification table (corrected for the slab when it composites with correction on), the
+// label classes' tables and the gradient-opacity table.
+bool lumenSliceMapper::UploadTables(Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  auto* context = impl.Context;
+  lumen::Classifier& tables = *frame.Volume.Tables;
+  const double tableVersion = static_cast<double>(frame.Volume.TableVersion);
+  const double ratio = frame.Ratio;
+  frame.TableMode = frame.Emission && this->OpacityCorrection && !this->PreClassification ? 1 : 0;
+  const int tableMode = frame.TableMode;
+  const std::string tableKey = Key({ tableVersion, double(tableMode), tableMode ? ratio : 0.0 });
+  std::string error;
   if (impl.TableKey != tableKey || !impl.Table->GetHandle())
   {
     // 0: uncorrected (projections, or correction off); 1: corrected for the slab.
     if (tableMode == 1)
     {
-      impl.Tables.CorrectFor(ratio);
+      tables.CorrectFor(ratio);
     }
     std::vector<float> texels;
-    impl.TableEntries = lumen::AppendTableTexels(impl.Tables, tableMode == 1, texels);
+    impl.TableEntries = lumen::AppendTableTexels(tables, tableMode == 1, texels);
     const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
     impl.TableWidth = std::min({ impl.TableEntries, 4096, std::max(maxSize, 64) });
     error = lumen::UploadTable(context, texels, 4, impl.TableEntries, impl.TableWidth, impl.Table);
     if (!error.empty())
     {
       vtkErrorMacro(<< error);
-      return;
+      return false;
     }
     impl.TableKey = tableKey;
   }
-  if (labelled)
+  if (frame.Volume.Labelled)
   {
+    lumen::SegmentClasses& labels = this->GetLabels();
     // Each visible class's table, corrected as the volume's (tableMode), over its own unit.
     if (tableMode == 1)
     {
-      impl.Tables.CorrectFor(ratio);
-      impl.Labels.CorrectFor(stack.Spacing);
+      tables.CorrectFor(ratio);
+      labels.CorrectFor(frame.Stack.Spacing);
     }
-    error = impl.LabelTextures.UploadClasses(context, impl.Labels, tableMode == 1,
-      Key({ double(impl.Labels.GetVersion()), impl.TableVersion, double(tableMode),
-        tableMode ? stack.Spacing : 0.0 }));
+    error = impl.LabelTextures.UploadClasses(context, labels, tableMode == 1,
+      Key({ double(labels.GetVersion()), tableVersion, double(tableMode),
+        tableMode ? frame.Stack.Spacing : 0.0 }));
     if (!error.empty())
     {
       vtkErrorMacro(<< error);
-      return;
+      return false;
     }
-    shade = impl.LabelTextures.AnyShade();
-    gradientOpacity = impl.LabelTextures.AnyGradientOpacity();
+    frame.Shade = impl.LabelTextures.AnyShade();
+    frame.GradientOpacity = impl.LabelTextures.AnyGradientOpacity();
   }
-  if (gradientOpacity && !labelled &&
-    (impl.GradientKey != Key({ impl.TableVersion }) || !impl.GradientTable->GetHandle()))
+  if (frame.GradientOpacity && !frame.Volume.Labelled &&
+    (impl.GradientKey != Key({ tableVersion }) || !impl.GradientTable->GetHandle()))
   {
-    impl.GradientEntries = impl.Tables.GetGradientEntries();
+    impl.GradientEntries = tables.GetGradientEntries();
     std::vector<float> texels(impl.GradientEntries);
     for (int i = 0; i < impl.GradientEntries; ++i)
     {
-      texels[i] =
-        impl.Tables.GradientFactor(static_cast<float>(i) / impl.Tables.GetGradientScale());
+      texels[i] = tables.GradientFactor(static_cast<float>(i) / tables.GetGradientScale());
     }
     impl.GradientWidth = std::min(impl.GradientEntries, 4096);
     error = lumen::UploadTable(
@@ -619,50 +560,63 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (!error.empty())
     {
       vtkErrorMacro(<< error);
-      return;
+      return false;
     }
-    impl.GradientKey = Key({ impl.TableVersion });
+    impl.GradientKey = Key({ tableVersion });
   }
-  if (this->PreIntegration)
-  {
-    const std::string key =
-      Key({ impl.TableVersion, stack.Spacing, double(this->PreIntegrationTableSize) });
-    if (impl.PreTableKey != key || !impl.PreTable->GetHandle())
-    {
-      try
-      {
-        impl.PreIntegrated.Build(impl.Tables, stack.Spacing, this->PreIntegrationTableSize);
-      }
-      catch (const std::exception& e)
-      {
-        vtkErrorMacro(<< e.what());
-        return;
-      }
-      const int n = impl.PreIntegrated.GetResolution();
-      impl.PreTable->SetContext(context);
-      if (!impl.PreTable->Create2DFromRaw(
-            n, n, 4, VTK_FLOAT, const_cast<float*>(impl.PreIntegrated.GetData().data())))
-      {
-        vtkErrorMacro("cannot create the " << n << "x" << n << " pre-integration texture");
-        return;
-      }
-      impl.PreTable->SetWrapS(vtkTextureObject::ClampToEdge);
-      impl.PreTable->SetWrapT(vtkTextureObject::ClampToEdge);
-      impl.PreTable->SetMinificationFilter(vtkTextureObject::Linear);
-      impl.PreTable->SetMagnificationFilter(vtkTextureObject::Linear);
-      impl.PreTableKey = key;
-    }
-  }
+  const double span = frame.Volume.Range[1] - frame.Volume.Range[0];
+  frame.TableScale = span > 0.0 ? static_cast<float>((impl.TableEntries - 1) / span) : 0.f;
+  return true;
+}
 
-  int size[2], lowerLeft[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &lowerLeft[0], &lowerLeft[1]);
-  if (size[0] <= 0 || size[1] <= 0 || stack.Vertices.empty())
+// The slab table of pre-integration, for the stack's spacing.
+bool lumenSliceMapper::UploadPreIntegration(Frame& frame)
+{
+  if (!this->PreIntegration)
   {
-    return;
+    return true;
   }
+  Internals& impl = *this->Impl;
+  const std::string key = Key({ static_cast<double>(frame.Volume.TableVersion), frame.Stack.Spacing,
+    double(this->PreIntegrationTableSize) });
+  if (impl.PreTableKey == key && impl.PreTable->GetHandle())
+  {
+    return true;
+  }
+  try
+  {
+    impl.PreIntegrated.Build(
+      *frame.Volume.Tables, frame.Stack.Spacing, this->PreIntegrationTableSize);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  const int n = impl.PreIntegrated.GetResolution();
+  impl.PreTable->SetContext(impl.Context);
+  if (!impl.PreTable->Create2DFromRaw(
+        n, n, 4, VTK_FLOAT, const_cast<float*>(impl.PreIntegrated.GetData().data())))
+  {
+    vtkErrorMacro("cannot create the " << n << "x" << n << " pre-integration texture");
+    return false;
+  }
+  impl.PreTable->SetWrapS(vtkTextureObject::ClampToEdge);
+  impl.PreTable->SetWrapT(vtkTextureObject::ClampToEdge);
+  impl.PreTable->SetMinificationFilter(vtkTextureObject::Linear);
+  impl.PreTable->SetMagnificationFilter(vtkTextureObject::Linear);
+  impl.PreTableKey = key;
+  return true;
+}
 
-  // The opaque geometry's depth, per viewport pixel; a scene without any keeps a cleared texture
-  // of the viewport's size instead of reading the z-buffer back each frame.
+// The opaque geometry's depth per viewport pixel (a scene without any keeps a cleared texture of
+// the viewport's size instead of reading the z-buffer back each frame), and the float target.
+bool lumenSliceMapper::PrepareTarget(vtkRenderer* ren, Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  auto* context = impl.Context;
+  const int* size = frame.Size;
+  const int* lowerLeft = frame.LowerLeft;
   const bool geometry = lumen::SceneMayHaveDepth(ren);
   const bool sameSize = impl.Depth->GetHandle() &&
     impl.Depth->GetWidth() == static_cast<unsigned int>(size[0]) &&
@@ -681,14 +635,13 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       impl.DepthCleared = false;
       vtkErrorMacro("cannot create the depth texture");
-      return;
+      return false;
     }
     impl.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
     impl.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
     impl.DepthCleared = !geometry;
   }
 
-  // The float target.
   impl.Target->SetContext(context);
   if (impl.Target->GetWidth() != static_cast<unsigned int>(size[0]) ||
     impl.Target->GetHeight() != static_cast<unsigned int>(size[1]) || !impl.Target->GetHandle())
@@ -698,13 +651,20 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (!impl.Target->Allocate2D(size[0], size[1], 4, VTK_FLOAT))
     {
       vtkErrorMacro("cannot create a " << size[0] << "x" << size[1] << " RGBA float target");
-      return;
+      return false;
     }
     impl.Target->SetMinificationFilter(vtkTextureObject::Nearest);
     impl.Target->SetMagnificationFilter(vtkTextureObject::Nearest);
   }
+  return true;
+}
 
-  // The program for this combination.
+namespace
+{
+// The fragment shader's defines for a frame.
+std::string SliceDefines(bool twoD, lumen::BlendMode blend, bool gradient, bool pre,
+  bool preIntegrate, bool shade, bool gradientOpacity, bool correct, bool labelled)
+{
   std::string defines;
   auto define = [&](bool on, const char* name)
   {
@@ -714,15 +674,53 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   };
   define(twoD, "LUMEN_2D");
-  define(blend == Blend::Maximum || blend == Blend::Minimum, "LUMEN_PROJECTION");
-  define(blend == Blend::Average, "LUMEN_AVERAGE");
+  define(blend == lumen::BlendMode::MaximumIntensity || blend == lumen::BlendMode::MinimumIntensity,
+    "LUMEN_PROJECTION");
+  define(blend == lumen::BlendMode::AverageIntensity, "LUMEN_AVERAGE");
   define(gradient, "LUMEN_LATTICE");
-  define(this->PreClassification, "LUMEN_PRE");
-  define(this->PreIntegration, "LUMEN_PREINTEGRATE");
+  define(pre, "LUMEN_PRE");
+  define(preIntegrate, "LUMEN_PREINTEGRATE");
   define(shade, "LUMEN_SHADE");
   define(gradientOpacity, "LUMEN_GRADIENT_OPACITY");
-  define(this->OpacityCorrection, "LUMEN_CORRECT");
+  define(correct, "LUMEN_CORRECT");
   define(labelled, "LUMEN_LABELS");
+  return defines;
+}
+
+// The blending that combines the slices in the float target.
+void SetSliceBlending(vtkOpenGLState* state, lumen::BlendMode blend)
+{
+  switch (blend)
+  {
+    case lumen::BlendMode::Composite:
+    case lumen::BlendMode::IsoSurface:
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      break;
+    case lumen::BlendMode::Additive:
+    case lumen::BlendMode::AverageIntensity:
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      break;
+    case lumen::BlendMode::MaximumIntensity:
+      state->vtkglBlendEquation(GL_MAX);
+      break;
+    case lumen::BlendMode::MinimumIntensity:
+      state->vtkglBlendEquation(GL_MIN);
+      break;
+  }
+}
+}
+
+// Draws the planes into the float target with the program for this combination of settings,
+// then (Resolve) the target over the viewport. The OpenGL state is restored on return.
+bool lumenSliceMapper::DrawSlices(vtkRenderer* ren, Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  auto* context = impl.Context;
+  const std::string defines = SliceDefines(frame.TwoD, frame.Blend, frame.Gradient,
+    this->PreClassification, this->PreIntegration, frame.Shade, frame.GradientOpacity,
+    this->OpacityCorrection, frame.Volume.Labelled);
   // The fragment shader's source per combination of defines, made once.
   std::string& fragment = impl.FragmentSources[defines];
   if (fragment.empty())
@@ -750,36 +748,21 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     state->PopFramebufferBindings();
     vtkErrorMacro("this OpenGL context cannot render into an RGBA float target");
-    return;
+    return false;
   }
   const float big = std::numeric_limits<float>::max();
-  const float empty = blend == Blend::Maximum ? -big : (blend == Blend::Minimum ? big : 0.f);
-  state->vtkglViewport(0, 0, size[0], size[1]);
+  frame.Empty = frame.Blend == lumen::BlendMode::MaximumIntensity ? -big
+    : frame.Blend == lumen::BlendMode::MinimumIntensity           ? big
+                                                                  : 0.f;
+  state->vtkglViewport(0, 0, frame.Size[0], frame.Size[1]);
   state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglClearColor(empty, empty, empty, empty);
+  state->vtkglClearColor(frame.Empty, frame.Empty, frame.Empty, frame.Empty);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglEnable(GL_BLEND);
-  switch (blend)
-  {
-    case Blend::Composite:
-      state->vtkglBlendEquation(GL_FUNC_ADD);
-      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      break;
-    case Blend::Additive:
-    case Blend::Average:
-      state->vtkglBlendEquation(GL_FUNC_ADD);
-      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-      break;
-    case Blend::Maximum:
-      state->vtkglBlendEquation(GL_MAX);
-      break;
-    case Blend::Minimum:
-      state->vtkglBlendEquation(GL_MIN);
-      break;
-  }
+  SetSliceBlending(state, frame.Blend);
 
   vtkShaderProgram* program =
     context->GetShaderCache()->ReadyShaderProgram(lumenSliceVS, fragment.c_str(), "");
@@ -788,8 +771,40 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglBlendEquation(GL_FUNC_ADD);
     state->PopFramebufferBindings();
     vtkErrorMacro("the slicing shaders do not compile in this OpenGL context");
-    return;
+    return false;
   }
+  this->SetUniforms(ren, program, frame);
+  this->BindVertices(program, frame);
+  this->DrawPlanes(program, frame);
+  impl.Layout->Release();
+  if (this->PreIntegration)
+  {
+    impl.PreTable->Deactivate();
+  }
+  if (frame.Volume.Labelled)
+  {
+    impl.LabelTextures.Deactivate();
+  }
+  else if (frame.GradientOpacity)
+  {
+    impl.GradientTable->Deactivate();
+  }
+  impl.Depth->Deactivate();
+  state->vtkglBlendEquation(GL_FUNC_ADD);
+  state->PopFramebufferBindings();
+
+  // The slices over the viewport, premultiplied.
+  state->vtkglViewport(frame.LowerLeft[0], frame.LowerLeft[1], frame.Size[0], frame.Size[1]);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  return this->Resolve(frame);
+}
+
+// The program's uniforms for the frame: camera, tables, slab, gradients and lights.
+void lumenSliceMapper::SetUniforms(vtkRenderer* ren, vtkShaderProgram* program, const Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  const PreparedVolume& volume = frame.Volume;
+  vtkCamera* camera = ren->GetActiveCamera();
   vtkMatrix4x4* projection =
     camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
   vtkNew<vtkMatrix4x4> worldToClip; // transposed: vtkShaderProgram uploads row-major data
@@ -801,21 +816,19 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   program->SetUniformi("table", impl.Table->GetTextureUnit());
   program->SetUniformi("tableWidth", impl.TableWidth);
   program->SetUniformi("tableLast", impl.TableEntries - 1);
-  program->SetUniformf("tableMinimum", static_cast<float>(impl.Range[0]));
-  const double span = impl.Range[1] - impl.Range[0];
-  const float tableScale = span > 0.0 ? static_cast<float>((impl.TableEntries - 1) / span) : 0.f;
-  program->SetUniformf("tableScale", tableScale);
-  if (labelled)
+  program->SetUniformf("tableMinimum", static_cast<float>(volume.Range[0]));
+  program->SetUniformf("tableScale", frame.TableScale);
+  if (volume.Labelled)
   {
     impl.LabelTextures.Activate(program, this->NearestLabels);
   }
-  else if (gradientOpacity)
+  else if (frame.GradientOpacity)
   {
     impl.GradientTable->Activate();
     program->SetUniformi("gradientTable", impl.GradientTable->GetTextureUnit());
     program->SetUniformi("gradientWidth", impl.GradientWidth);
     program->SetUniformi("gradientLast", impl.GradientEntries - 1);
-    program->SetUniformf("gradientScale", impl.Tables.GetGradientScale());
+    program->SetUniformf("gradientScale", volume.Tables->GetGradientScale());
   }
   if (this->PreIntegration)
   {
@@ -826,35 +839,32 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const bool perspective = !camera->GetParallelProjection();
   program->SetUniformi("perspective", perspective ? 1 : 0);
+  const double* eye = frame.Eye;
+  const double* direction = frame.Direction;
+  const double* normal = frame.Stack.Normal;
   const float eyeWC[3] = { static_cast<float>(eye[0]), static_cast<float>(eye[1]),
     static_cast<float>(eye[2]) };
   const float viewWC[3] = { static_cast<float>(direction[0]), static_cast<float>(direction[1]),
     static_cast<float>(direction[2]) };
-  const float normalWC[3] = { static_cast<float>(stack.Normal[0]),
-    static_cast<float>(stack.Normal[1]), static_cast<float>(stack.Normal[2]) };
+  const float normalWC[3] = { static_cast<float>(normal[0]), static_cast<float>(normal[1]),
+    static_cast<float>(normal[2]) };
   program->SetUniform3f("eyeWC", eyeWC);
   program->SetUniform3f("viewDirectionWC", viewWC);
   program->SetUniform3f("slabNormalWC", normalWC);
+  program->SetUniformf("slabCosine", static_cast<float>(std::abs(vtkMath::Dot(direction, normal))));
+  program->SetUniformf("slabSpacing", static_cast<float>(frame.Stack.Spacing));
   program->SetUniformf(
-    "slabCosine", static_cast<float>(std::abs(vtkMath::Dot(direction, stack.Normal))));
-  program->SetUniformf("slabSpacing", static_cast<float>(stack.Spacing));
-  program->SetUniformf("extraRatio", this->PreClassification ? static_cast<float>(ratio) : 1.f);
-  if (gradient)
+    "extraRatio", this->PreClassification ? static_cast<float>(frame.Ratio) : 1.f);
+  if (frame.Gradient)
   {
-    double toWorld[3][3]; // the inverse transpose of the Jacobian
-    vtkMath::Transpose3x3(inverse, toWorld);
     float m[9];
-    ColumnMajor(toWorld, m);
+    ColumnMajor(volume.GradientToWorld, m); // the inverse transpose of the Jacobian
     program->SetUniformMatrix3x3("gradientToWorld", m);
   }
-  if (shade)
+  if (frame.Shade)
   {
     std::vector<lumen::ShadingLight> lights;
-    const size_t on = lumen::CollectLights(ren, 16, lights);
-    if (on > lights.size())
-    {
-      vtkWarningMacro("the renderer has " << on << " lights on; only the first 16 shade");
-    }
+    this->GatherLights(ren, 16, lights);
     float dirs[16][3] = {}, diffuse[16][3] = {}, specular[16][3] = {};
     for (size_t i = 0; i < lights.size(); ++i)
     {
@@ -865,6 +875,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         specular[i][a] = static_cast<float>(lights[i].Specular[a]);
       }
     }
+    vtkVolumeProperty* property = volume.Property;
     program->SetUniformi("lightCount", static_cast<int>(lights.size()));
     program->SetUniform3fv("lightDirection", 16, dirs);
     program->SetUniform3fv("lightDiffuse", 16, diffuse);
@@ -875,29 +886,42 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower()));
     program->SetUniformi("twoSided", ren->GetTwoSidedLighting() ? 1 : 0);
   }
+}
 
-  impl.Vertices->Upload(stack.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+// The planes' vertices, and their layout for this program.
+void lumenSliceMapper::BindVertices(vtkShaderProgram* program, const Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  impl.Vertices->Upload(frame.Stack.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
   impl.Layout->Bind();
-  if (impl.LayoutProgram != program)
+  if (impl.LayoutProgram == program)
   {
-    impl.Layout->ReleaseGraphicsResources();
-    impl.Layout->Bind();
-    const int stride = 6 * sizeof(float);
-    if (!impl.Layout->AddAttributeArray(
-          program, impl.Vertices, "vertexWC", 0, stride, VTK_FLOAT, 3, false) ||
-      !impl.Layout->AddAttributeArray(
-        program, impl.Vertices, "texCoordIn", 3 * sizeof(float), stride, VTK_FLOAT, 3, false))
-    {
-      vtkErrorMacro("cannot bind the slice vertices to the shader");
-    }
-    impl.LayoutProgram = program;
+    return;
   }
+  impl.Layout->ReleaseGraphicsResources();
+  impl.Layout->Bind();
+  const int stride = 6 * sizeof(float);
+  if (!impl.Layout->AddAttributeArray(
+        program, impl.Vertices, "vertexWC", 0, stride, VTK_FLOAT, 3, false) ||
+    !impl.Layout->AddAttributeArray(
+      program, impl.Vertices, "texCoordIn", 3 * sizeof(float), stride, VTK_FLOAT, 3, false))
+  {
+    vtkErrorMacro("cannot bind the slice vertices to the shader");
+  }
+  impl.LayoutProgram = program;
+}
 
-  // The draws, back to front, each with its brick's or plane's texture.
+// The draws, back to front, each with its brick's or plane's textures.
+void lumenSliceMapper::DrawPlanes(vtkShaderProgram* program, const Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  const lumen::SliceStack& stack = frame.Stack;
+  const bool twoD = frame.TwoD;
+  const bool labelled = frame.Volume.Labelled;
   for (size_t d = 0; d < stack.Draws.size(); ++d)
   {
     const lumen::SliceDraw& draw = stack.Draws[d];
-    vtkTextureObject* v = values.Textures[draw.Texture];
+    vtkTextureObject* v = frame.Values->Textures[draw.Texture];
     vtkTextureObject* back = nullptr;
     if (twoD && this->PreIntegration)
     {
@@ -906,7 +930,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         continue;
       }
-      back = values.Textures[draw.Back];
+      back = frame.Values->Textures[draw.Back];
     }
     v->Activate();
     program->SetUniformi("volume", v->GetTextureUnit());
@@ -916,7 +940,7 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       program->SetUniformi("volumeBack", back->GetTextureUnit());
     }
     vtkTextureObject* c =
-      this->PreClassification ? classified.Textures[draw.Texture].Get() : nullptr;
+      this->PreClassification ? frame.Classified->Textures[draw.Texture].Get() : nullptr;
     if (c)
     {
       c->Activate();
@@ -945,16 +969,17 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         {
           const int p = stack.Axis == 0 ? 1 : 0, q = stack.Axis == 2 ? 1 : 2;
           row = a == 0 ? p : (a == 1 ? q : stack.Axis);
-          const lumen::SliceBrick& tile = bricks[draw.Texture / impl.Dims[stack.Axis]];
+          const lumen::SliceBrick& tile =
+            frame.Bricks[draw.Texture / frame.Volume.Dims[stack.Axis]];
           scale = a == 2 ? 1.0 : 1.0 / tile.Size(row);
         }
         else
         {
-          scale = 1.0 / bricks[draw.Texture].Size(a);
+          scale = 1.0 / frame.Bricks[draw.Texture].Size(a);
         }
         for (int col = 0; col < 3; ++col)
         {
-          toTexture[a][col] = inverse[row][col] * scale;
+          toTexture[a][col] = frame.Inverse[row][col] * scale;
         }
       }
       float m[9];
@@ -977,61 +1002,47 @@ void lumenSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     v->Deactivate();
   }
-  impl.Layout->Release();
-  if (this->PreIntegration)
-  {
-    impl.PreTable->Deactivate();
-  }
-  if (labelled)
-  {
-    impl.LabelTextures.Deactivate();
-  }
-  else if (gradientOpacity)
-  {
-    impl.GradientTable->Deactivate();
-  }
-  impl.Depth->Deactivate();
-  state->vtkglBlendEquation(GL_FUNC_ADD);
-  state->PopFramebufferBindings();
+}
 
-  // The slices over the viewport, premultiplied.
-  state->vtkglViewport(lowerLeft[0], lowerLeft[1], size[0], size[1]);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (!impl.Resolve)
+// The float target over the viewport, premultiplied; projections and the average classified
+// here (the blending state is the caller's).
+bool lumenSliceMapper::Resolve(const Frame& frame)
+{
+  Internals& impl = *this->Impl;
+  auto* context = impl.Context;
+  if (!impl.ResolveQuad)
   {
     const std::string resolveSource = WithClassify(lumenSliceResolveFS, "");
-    impl.Resolve.reset(new vtkOpenGLQuadHelper(context, nullptr, resolveSource.c_str(), ""));
+    impl.ResolveQuad.reset(new vtkOpenGLQuadHelper(context, nullptr, resolveSource.c_str(), ""));
   }
   else
   {
-    context->GetShaderCache()->ReadyShaderProgram(impl.Resolve->Program);
+    context->GetShaderCache()->ReadyShaderProgram(impl.ResolveQuad->Program);
   }
-  if (!impl.Resolve->Program)
+  if (!impl.ResolveQuad->Program)
   {
     impl.Table->Deactivate();
     vtkErrorMacro("the slice resolve shader does not compile in this OpenGL context");
-    return;
+    return false;
   }
-  vtkShaderProgram* resolve = impl.Resolve->Program;
+  vtkShaderProgram* resolve = impl.ResolveQuad->Program;
   impl.Target->Activate();
   resolve->SetUniformi("slices", impl.Target->GetTextureUnit());
-  const int mode = blend == Blend::Composite ? 0
-    : blend == Blend::Additive               ? 1
-    : blend == Blend::Average                ? 3
-                                             : 2;
+  const int mode = frame.Blend == lumen::BlendMode::Composite ? 0
+    : frame.Blend == lumen::BlendMode::Additive               ? 1
+    : frame.Blend == lumen::BlendMode::AverageIntensity       ? 3
+                                                              : 2;
   resolve->SetUniformi("resolveMode", mode);
-  resolve->SetUniformf("emptyValue", empty);
+  resolve->SetUniformf("emptyValue", frame.Empty);
   resolve->SetUniformi("table", impl.Table->GetTextureUnit());
   resolve->SetUniformi("tableWidth", impl.TableWidth);
   resolve->SetUniformi("tableLast", impl.TableEntries - 1);
-  resolve->SetUniformf("tableMinimum", static_cast<float>(impl.Range[0]));
-  resolve->SetUniformf("tableScale", tableScale);
-  impl.Resolve->Render();
+  resolve->SetUniformf("tableMinimum", static_cast<float>(frame.Volume.Range[0]));
+  resolve->SetUniformf("tableScale", frame.TableScale);
+  impl.ResolveQuad->Render();
   impl.Target->Deactivate();
   impl.Table->Deactivate();
-  impl.LastSlices = stack.Polygons;
-  impl.LastBricks = static_cast<int>(bricks.size());
-  impl.LastAxis = twoD ? stack.Axis : -1;
+  return true;
 }
 
 void lumenSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -1052,6 +1063,6 @@ void lumenSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.Vertices->ReleaseGraphicsResources();
   impl.Layout->ReleaseGraphicsResources();
   impl.LayoutProgram = nullptr;
-  impl.Resolve.reset();
+  impl.ResolveQuad.reset();
   impl.Context = nullptr;
 }

@@ -1,16 +1,9 @@
 #ifndef lumenSliceMapper_h
 #define lumenSliceMapper_h
 
-#include <vtkVolumeMapper.h>
+#include "lumenVolumeMapperBase.h"
 
 #include <memory>
-
-class vtkImageData;
-
-namespace lumen
-{
-struct SegmentTable;
-}
 
 /**
  * @class lumenSliceMapper
@@ -77,12 +70,17 @@ struct SegmentTable;
  * together; pre-integration needs opacity correction on and no gradient opacity. The context
  * must offer float textures and float render targets. At most MaximumSlices planes per frame.
  */
-class lumenSliceMapper : public vtkVolumeMapper
+class vtkShaderProgram;
+
+class lumenSliceMapper : public lumenVolumeMapperBase
 {
 public:
   static lumenSliceMapper* New();
-  vtkTypeMacro(lumenSliceMapper, vtkVolumeMapper)
+  vtkTypeMacro(lumenSliceMapper, lumenVolumeMapperBase)
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Every blend but isosurface, nearest/linear, pre/post, pre-integration, uint16 labels. */
+  lumen::RenderingCapabilities GetCapabilities() const override;
 
   enum SliceModes
   {
@@ -95,10 +93,6 @@ public:
   void SetSliceModeTo2D() { this->SetSliceMode(SLICES_2D); }
   void SetSliceModeTo3D() { this->SetSliceMode(SLICES_3D); }
 
-  /** 3D mode: distance between slices along the view direction, in world units (mm). */
-  vtkSetClampMacro(SampleDistance, double, 1e-6, 1e6);
-  vtkGetMacro(SampleDistance, double);
-
   /** 3D mode: slices across the volume's depth range; 0 (the default) uses SampleDistance. */
   vtkSetClampMacro(NumberOfSlices, int, 0, 16384);
   vtkGetMacro(NumberOfSlices, int);
@@ -108,47 +102,9 @@ public:
   vtkGetMacro(OpacityCorrection, bool);
   vtkBooleanMacro(OpacityCorrection, bool);
 
-  /** Classify voxels, then interpolate premultiplied colour and opacity. Default off (post). */
-  vtkSetMacro(PreClassification, bool);
-  vtkGetMacro(PreClassification, bool);
-  vtkBooleanMacro(PreClassification, bool);
-
-  /** Pre-integrated classification over (front, back) values per slab. Default off. */
-  vtkSetMacro(PreIntegration, bool);
-  vtkGetMacro(PreIntegration, bool);
-  vtkBooleanMacro(PreIntegration, bool);
-
-  /** Entries per axis of the pre-integration table. Default 256. */
-  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
-  vtkGetMacro(PreIntegrationTableSize, int);
-
-  enum GradientModes
-  {
-    CENTRAL_DIFFERENCES = 0,
-    FORWARD_DIFFERENCES = 1
-  };
-  /** Finite differences for shading and gradient opacity. Default central. */
-  vtkSetClampMacro(GradientMode, int, CENTRAL_DIFFERENCES, FORWARD_DIFFERENCES);
-  vtkGetMacro(GradientMode, int);
-
   /** The largest one texture may be, in MiB; a larger 3D texture is bricked. Default 1024. */
   vtkSetClampMacro(MaximumTextureMemory, double, 1e-6, 1e7);
   vtkGetMacro(MaximumTextureMemory, double);
-
-  /**
-   * The label map, uint8 or uint16 with the input's dimensions, taken to lie on the input's grid
-   * (lumen::PrepareLabelMap checks or resamples). nullptr (the default): no labels.
-   */
-  void SetLabelMap(vtkImageData* labels);
-  vtkImageData* GetLabelMap();
-  /** The segments of the label map: each one's transfer function, shading and visibility. */
-  void SetSegments(const lumen::SegmentTable& table);
-  const lumen::SegmentTable& GetSegments() const;
-
-  /** Classify by the nearest voxel's label instead of the smooth blend (to compare). Off. */
-  vtkSetMacro(NearestLabels, bool);
-  vtkGetMacro(NearestLabels, bool);
-  vtkBooleanMacro(NearestLabels, bool);
 
   /** The most slices one frame draws. */
   static constexpr int MaximumSlices = 16384;
@@ -167,22 +123,34 @@ protected:
   lumenSliceMapper();
   ~lumenSliceMapper() override;
 
+  void ApplyMapperOptions(const lumen::MapperOptions& options) override;
+  const char* CheckMapperRequest(vtkVolumeProperty* property, lumen::BlendMode blend) override;
+
   int SliceMode = SLICES_3D;
-  double SampleDistance = 1.0;
   int NumberOfSlices = 0;
   bool OpacityCorrection = true;
-  bool PreClassification = false;
-  bool PreIntegration = false;
-  int PreIntegrationTableSize = 256;
-  int GradientMode = CENTRAL_DIFFERENCES;
   double MaximumTextureMemory = 1024.0;
-  bool NearestLabels = false;
 
 private:
   lumenSliceMapper(const lumenSliceMapper&) = delete;
   void operator=(const lumenSliceMapper&) = delete;
 
   struct Internals;
+  struct Frame;
+  // The phases of Render, in order; each returns false after an error it reported.
+  bool PrepareContext(vtkRenderer* ren);
+  bool PrepareClassification(Frame& frame);
+  bool PrepareGeometry(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
+  void PrepareArrays(Frame& frame);
+  bool UploadVolume(Frame& frame);
+  bool UploadTables(Frame& frame);
+  bool UploadPreIntegration(Frame& frame);
+  bool PrepareTarget(vtkRenderer* ren, Frame& frame);
+  bool DrawSlices(vtkRenderer* ren, Frame& frame);
+  void SetUniforms(vtkRenderer* ren, vtkShaderProgram* program, const Frame& frame);
+  void BindVertices(vtkShaderProgram* program, const Frame& frame);
+  void DrawPlanes(vtkShaderProgram* program, const Frame& frame);
+  bool Resolve(const Frame& frame);
   std::unique_ptr<Internals> Impl;
 };
 

@@ -5,6 +5,7 @@
 #include "lumenRayCastMapper.h"
 #include "lumenSegmentTable.h"
 #include "lumenSliceMapper.h"
+#include "lumenVolumeMapperBase.h"
 
 #include <vtkContourValues.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
@@ -12,33 +13,17 @@
 #include <vtkSmartVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
+#include <functional>
+#include <string>
+
 namespace
 {
-int VTKBlend(lumen::BlendMode mode)
-{
-  switch (mode)
-  {
-    case lumen::BlendMode::Composite:
-      return vtkVolumeMapper::COMPOSITE_BLEND;
-    case lumen::BlendMode::MaximumIntensity:
-      return vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
-    case lumen::BlendMode::MinimumIntensity:
-      return vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
-    case lumen::BlendMode::AverageIntensity:
-      return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
-    case lumen::BlendMode::Additive:
-      return vtkVolumeMapper::ADDITIVE_BLEND;
-    case lumen::BlendMode::IsoSurface:
-      return vtkVolumeMapper::ISOSURFACE_BLEND;
-  }
-  return vtkVolumeMapper::COMPOSITE_BLEND;
-}
-
-// Blend mode and iso-value, common to the three VTK mappers.
+// Blend mode and iso-value, common to every mapper.
 void ConfigureBlend(vtkVolumeMapper* mapper, vtkVolumeProperty* property,
   const lumen::Preset& preset, const lumen::RenderSettings& settings)
 {
-  mapper->SetBlendMode(VTKBlend(preset.Blend.value_or(lumen::BlendMode::Composite)));
+  mapper->SetBlendMode(
+    lumenVolumeMapperBase::ToVTKBlendMode(preset.Blend.value_or(lumen::BlendMode::Composite)));
   property->GetIsoSurfaceValues()->SetNumberOfContours(0);
   if (settings.IsoValue)
   {
@@ -56,6 +41,67 @@ T* As(vtkVolumeMapper* mapper)
     throw lumen::Error("internal: Configure received a mapper its method did not create");
   }
   return typed;
+}
+
+// A Lumen mapper's settings from the effective preset and the scene's settings; the registry has
+// checked them against the mapper's capabilities.
+lumen::MapperOptions LumenOptions(const lumen::Preset& preset, const lumen::RenderSettings& s)
+{
+  lumen::MapperOptions o;
+  o.SampleDistance = s.SampleDistance;
+  o.Sampling = preset.InterpolationMode.value_or(lumen::Interpolation::Linear);
+  o.ClassificationMode = s.ClassificationMode.value_or(lumen::Classification::Post);
+  o.Gradient = s.Gradient.value_or(lumen::GradientMode::Central);
+  o.PreIntegration = s.PreIntegration;
+  o.IsoContour = preset.IsoContour;
+  o.ImageSampleDistance = s.ImageSampleDistance;
+  o.Interactive = s.Interactive;
+  o.Jitter = s.Jitter;
+  o.EarlyTermination = s.EarlyTermination;
+  o.BackToFront = s.BackToFront;
+  o.DoublePrecision = s.DoublePrecision;
+  o.Slices = s.Slices;
+  o.OpacityCorrection = s.OpacityCorrection;
+  return o;
+}
+
+/**
+ * The registration of a Lumen mapper (a lumenVolumeMapperBase): a new mapper of the class, made
+ * into this method's variant; its capabilities as the mapper states them; its settings through
+ * lumenVolumeMapperBase::ApplyOptions; its labels through the base's label API.
+ */
+template <class Mapper>
+lumen::RenderingMethod LumenMethod(const std::string& name, const std::string& description,
+  const std::function<void(Mapper&)>& variant = {})
+{
+  lumen::RenderingMethod method;
+  method.Name = name;
+  method.Description = description;
+  method.Create = [variant]
+  {
+    auto mapper = vtkSmartPointer<Mapper>::New();
+    if (variant)
+    {
+      variant(*mapper);
+    }
+    return vtkSmartPointer<vtkVolumeMapper>(mapper);
+  };
+  method.Capabilities = As<Mapper>(method.Create())->GetCapabilities();
+  method.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property,
+                       const lumen::Preset& preset, const lumen::RenderSettings& settings)
+  {
+    auto* mapper = As<lumenVolumeMapperBase>(m);
+    ConfigureBlend(mapper, property, preset, settings);
+    mapper->ApplyOptions(LumenOptions(preset, settings));
+  };
+  method.ConfigureLabels = [](vtkVolumeMapper* m, vtkVolumeProperty*, vtkImageData* labels,
+                             const lumen::SegmentTable& table)
+  {
+    auto* mapper = As<lumenVolumeMapperBase>(m);
+    mapper->SetLabelMap(labels);
+    mapper->SetSegments(labels ? table : lumen::SegmentTable());
+  };
+  return method;
 }
 
 const std::set<lumen::BlendMode> FixedBlends = { lumen::BlendMode::Composite,
@@ -160,114 +206,15 @@ void lumen::RegisterVTKRenderingMethods(RenderingMethodRegistry& registry)
 
 void lumen::RegisterLumenRenderingMethods(RenderingMethodRegistry& registry)
 {
-  RenderingMethod raycast;
-  raycast.Name = "lumen-raycast";
-  raycast.Description = "Lumen's CPU ray caster (lumenRayCastMapper)";
-  raycast.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
-    BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive,
-    BlendMode::IsoSurface };
-  raycast.Capabilities.Interpolations = { Interpolation::Nearest, Interpolation::Linear,
-    Interpolation::Cubic };
-  raycast.Capabilities.Classifications = { Classification::Pre, Classification::Post };
-  raycast.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
-  raycast.Capabilities.IsoContourOpacity = true;
-  raycast.Capabilities.TransferFunction2D = true;
-  raycast.Capabilities.ImageSampleDistance = true;
-  raycast.Capabilities.Jitter = true;
-  raycast.Capabilities.EarlyTermination = true;
-  raycast.Capabilities.BackToFront = true;
-  raycast.Capabilities.PreIntegration = true;
-  raycast.Capabilities.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
-  raycast.Capabilities.WideLabels = true;
-  raycast.Create = []
-  { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenRayCastMapper>::New()); };
-  raycast.ConfigureLabels =
-    [](vtkVolumeMapper* m, vtkVolumeProperty*, vtkImageData* labels, const SegmentTable& table)
-  {
-    auto* mapper = As<lumenRayCastMapper>(m);
-    mapper->SetLabelMap(labels);
-    mapper->SetSegments(labels ? table : SegmentTable());
-  };
-  raycast.Configure = [](vtkVolumeMapper* m, vtkVolumeProperty* property, const Preset& preset,
-                        const RenderSettings& settings)
-  {
-    auto* mapper = As<lumenRayCastMapper>(m);
-    ConfigureBlend(mapper, property, preset, settings);
-    if (settings.SampleDistance)
-    {
-      mapper->SetSampleDistance(*settings.SampleDistance);
-    }
-    mapper->SetCubicInterpolation(preset.InterpolationMode == Interpolation::Cubic);
-    mapper->SetPreClassification(settings.ClassificationMode == Classification::Pre);
-    mapper->SetPreIntegration(settings.PreIntegration);
-    mapper->SetGradientMode(settings.Gradient == GradientMode::Forward
-        ? lumenRayCastMapper::FORWARD_DIFFERENCES
-        : lumenRayCastMapper::CENTRAL_DIFFERENCES);
-    mapper->SetAutoAdjustSampleDistances(settings.Interactive);
-    mapper->SetImageSampleDistance(settings.ImageSampleDistance.value_or(1));
-    mapper->SetJittering(settings.Jitter);
-    mapper->SetBackToFront(settings.BackToFront);
-    mapper->SetEarlyRayTerminationOpacity(settings.EarlyTermination.value_or(1.0 - 1.0 / 512.0));
-    if (preset.IsoContour)
-    {
-      mapper->SetIsoContourOpacity(
-        true, preset.IsoContour->Value, preset.IsoContour->Opacity, preset.IsoContour->Radius);
-    }
-    else
-    {
-      mapper->SetIsoContourOpacity(false, 0.0, 1.0, 1.0);
-    }
-  };
-  registry.Register(raycast);
-
-  // Texture slicing (lumenSliceMapper, docs/slice-mapper.md): 2D object-aligned stacks and 3D
-  // view-aligned slices.
-  for (const bool threeD : { false, true })
-  {
-    RenderingMethod slice;
-    slice.Name = threeD ? "lumen-slice3d" : "lumen-slice2d";
-    slice.Description = threeD
-      ? "Lumen's OpenGL texture slicer, view-aligned slices of a 3D texture (lumenSliceMapper)"
-      : "Lumen's OpenGL texture slicer, object-aligned stacks of 2D textures (lumenSliceMapper)";
-    slice.Capabilities.Blends = { BlendMode::Composite, BlendMode::MaximumIntensity,
-      BlendMode::MinimumIntensity, BlendMode::AverageIntensity, BlendMode::Additive };
-    slice.Capabilities.Classifications = { Classification::Pre, Classification::Post };
-    slice.Capabilities.Gradients = { GradientMode::Central, GradientMode::Forward };
-    slice.Capabilities.SampleDistance = threeD; // 2D: the slices are the voxel planes
-    slice.Capabilities.Slices = threeD;
-    slice.Capabilities.PreIntegration = true;
-    slice.Capabilities.OpacityCorrectionSwitch = true;
-    slice.Capabilities.LabelBlends = { BlendMode::Composite, BlendMode::Additive };
-    slice.Capabilities.WideLabels = true;
-    slice.Create = []
-    { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<lumenSliceMapper>::New()); };
-    slice.ConfigureLabels =
-      [](vtkVolumeMapper* m, vtkVolumeProperty*, vtkImageData* labels, const SegmentTable& table)
-    {
-      auto* mapper = As<lumenSliceMapper>(m);
-      mapper->SetLabelMap(labels);
-      mapper->SetSegments(labels ? table : SegmentTable());
-    };
-    slice.Configure = [threeD](vtkVolumeMapper* m, vtkVolumeProperty* property,
-                        const Preset& preset, const RenderSettings& settings)
-    {
-      auto* mapper = As<lumenSliceMapper>(m);
-      ConfigureBlend(mapper, property, preset, settings);
-      mapper->SetSliceMode(threeD ? lumenSliceMapper::SLICES_3D : lumenSliceMapper::SLICES_2D);
-      if (settings.SampleDistance)
-      {
-        mapper->SetSampleDistance(*settings.SampleDistance);
-      }
-      mapper->SetNumberOfSlices(settings.Slices.value_or(0));
-      mapper->SetPreClassification(settings.ClassificationMode == Classification::Pre);
-      mapper->SetPreIntegration(settings.PreIntegration);
-      mapper->SetOpacityCorrection(settings.OpacityCorrection);
-      mapper->SetGradientMode(settings.Gradient == GradientMode::Forward
-          ? lumenSliceMapper::FORWARD_DIFFERENCES
-          : lumenSliceMapper::CENTRAL_DIFFERENCES);
-    };
-    registry.Register(slice);
-  }
+  registry.Register(LumenMethod<lumenRayCastMapper>(
+    "lumen-raycast", "Lumen's CPU ray caster (lumenRayCastMapper)"));
+  // Texture slicing (docs/slice-mapper.md): 2D object-aligned stacks, 3D view-aligned slices.
+  registry.Register(LumenMethod<lumenSliceMapper>("lumen-slice2d",
+    "Lumen's OpenGL texture slicer, object-aligned stacks of 2D textures (lumenSliceMapper)",
+    [](lumenSliceMapper& m) { m.SetSliceModeTo2D(); }));
+  registry.Register(LumenMethod<lumenSliceMapper>("lumen-slice3d",
+    "Lumen's OpenGL texture slicer, view-aligned slices of a 3D texture (lumenSliceMapper)",
+    [](lumenSliceMapper& m) { m.SetSliceModeTo3D(); }));
 }
 
 const lumen::RenderingMethodRegistry& lumen::BuiltinRenderingMethods()

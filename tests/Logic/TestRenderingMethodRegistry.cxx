@@ -2,12 +2,14 @@
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
 #include "lumenRenderingMethodRegistry.h"
+#include "lumenVolumeMapperBase.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartVolumeMapper.h>
+#include <vtkVolumeProperty.h>
 
 namespace
 {
@@ -302,4 +304,84 @@ TEST(RenderingMethodRegistry, AMethodTakingLabelsNeedsConfigureLabels)
   EXPECT_THROW(registry.Register(m), lumen::Error);
   m.Capabilities.LabelBlends.clear();
   EXPECT_NO_THROW(registry.Register(m));
+}
+
+namespace
+{
+// Field by field: RenderingCapabilities has no operator==.
+void ExpectSameCapabilities(const lumen::RenderingCapabilities& a,
+  const lumen::RenderingCapabilities& b, const std::string& name)
+{
+  EXPECT_EQ(a.Blends, b.Blends) << name;
+  EXPECT_EQ(a.Interpolations, b.Interpolations) << name;
+  EXPECT_EQ(a.Classifications, b.Classifications) << name;
+  EXPECT_EQ(a.Gradients, b.Gradients) << name;
+  EXPECT_EQ(a.LabelBlends, b.LabelBlends) << name;
+  const bool flagsA[] = { a.Shading, a.GradientOpacity, a.TransferFunction2D, a.IsoContourOpacity,
+    a.SampleDistance, a.DirectionMatrix, a.ImageSampleDistance, a.Jitter, a.EarlyTermination,
+    a.BackToFront, a.Slices, a.PreIntegration, a.OpacityCorrectionSwitch, a.DoublePrecision,
+    a.WideLabels };
+  const bool flagsB[] = { b.Shading, b.GradientOpacity, b.TransferFunction2D, b.IsoContourOpacity,
+    b.SampleDistance, b.DirectionMatrix, b.ImageSampleDistance, b.Jitter, b.EarlyTermination,
+    b.BackToFront, b.Slices, b.PreIntegration, b.OpacityCorrectionSwitch, b.DoublePrecision,
+    b.WideLabels };
+  for (size_t i = 0; i < sizeof(flagsA) / sizeof(flagsA[0]); ++i)
+  {
+    EXPECT_EQ(flagsA[i], flagsB[i]) << name << " flag " << i;
+  }
+}
+}
+
+// Lumen's methods state no capabilities of their own: the registry holds what the mapper it
+// creates says of itself (one place), in that method's variant (the slicer's 2D and 3D modes).
+TEST(RenderingMethodRegistry, LumenMethodsHoldTheirMappersCapabilities)
+{
+  const auto& registry = lumen::BuiltinRenderingMethods();
+  for (const char* name : { "lumen-raycast", "lumen-slice2d", "lumen-slice3d" })
+  {
+    const auto& method = registry.Get(name);
+    auto mapper = method.Create();
+    auto* lumenMapper = lumenVolumeMapperBase::SafeDownCast(mapper);
+    ASSERT_NE(lumenMapper, nullptr) << name;
+    ExpectSameCapabilities(method.Capabilities, lumenMapper->GetCapabilities(), name);
+  }
+  EXPECT_FALSE(registry.Get("lumen-slice2d").Capabilities.SampleDistance);
+  EXPECT_TRUE(registry.Get("lumen-slice3d").Capabilities.SampleDistance);
+  EXPECT_TRUE(registry.Get("lumen-raycast").Capabilities.DoublePrecision);
+}
+
+// The generic Configure of Lumen's methods sets the shared settings through the base.
+TEST(RenderingMethodRegistry, LumenSettingsReachTheMapperThroughTheBase)
+{
+  for (const char* name : { "lumen-raycast", "lumen-slice3d" })
+  {
+    const auto& method = lumen::BuiltinRenderingMethods().Get(name);
+    auto mapper = method.Create();
+    vtkNew<vtkVolumeProperty> property;
+    lumen::RenderSettings settings;
+    settings.SampleDistance = 2.5;
+    settings.Gradient = lumen::GradientMode::Forward;
+    settings.ClassificationMode = lumen::Classification::Pre;
+    method.Configure(mapper, property, Composite(), settings);
+    auto* base = lumenVolumeMapperBase::SafeDownCast(mapper);
+    ASSERT_NE(base, nullptr) << name;
+    EXPECT_EQ(base->GetSampleDistance(), 2.5) << name;
+    EXPECT_EQ(base->GetGradientMode(), lumen::GradientMode::Forward) << name;
+    EXPECT_TRUE(base->GetPreClassification()) << name;
+    EXPECT_FALSE(base->GetPreIntegration()) << name;
+    EXPECT_FALSE(base->GetCubicInterpolation()) << name;
+  }
+}
+
+// Double-precision accumulation (lumen-bench's reference) is a capability like any other.
+TEST(RenderingMethodRegistry, DoublePrecisionOnlyWhereSupported)
+{
+  lumen::RenderSettings settings;
+  settings.DoublePrecision = true;
+  EXPECT_EQ(ErrorOf("lumen-raycast", Composite(), settings), "");
+  for (const char* name : { "lumen-slice3d", "vtk-fixed", "vtk-gpu" })
+  {
+    EXPECT_NE(ErrorOf(name, Composite(), settings).find("double-precision"), std::string::npos)
+      << name;
+  }
 }

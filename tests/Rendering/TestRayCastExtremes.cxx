@@ -390,7 +390,7 @@ TEST(RayCastExtremes, NonFiniteFloatVoxels)
   scene.Mapper->CubicInterpolationOn();
   ExpectSaneForEveryBlend(scene, 16, 16, "NaN and Inf voxels, cubic");
   scene.Mapper->CubicInterpolationOff();
-  scene.Mapper->SetGradientMode(lumenRayCastMapper::FORWARD_DIFFERENCES);
+  scene.Mapper->SetGradientMode(lumen::GradientMode::Forward);
   scene.Mapper->PreClassificationOn();
   ExpectSaneForEveryBlend(scene, 16, 16, "NaN and Inf voxels, forward, pre-classified");
   scene.Mapper->PreClassificationOff();
@@ -446,8 +446,7 @@ TEST(RayCastExtremes, ConstantVolumeShadedIsAmbientOnly)
   scene.Property->SetSpecular(0.5);
   scene.LookParallel(Centre(volume), { { 0, 0, -1 } }, { { 0, 1, 0 } }, 2.0);
   const double alpha = 1.0 - std::pow(0.85, 16 * 0.6);
-  for (int mode :
-    { lumenRayCastMapper::CENTRAL_DIFFERENCES, lumenRayCastMapper::FORWARD_DIFFERENCES })
+  for (lumen::GradientMode mode : { lumen::GradientMode::Central, lumen::GradientMode::Forward })
   {
     for (int interpolation : { 0, 1, 2 })
     {
@@ -462,7 +461,7 @@ TEST(RayCastExtremes, ConstantVolumeShadedIsAmbientOnly)
         for (int c = 0; c < 3; ++c)
         {
           EXPECT_NEAR(image.Pixels[4 * n + c], 0.3 * color[c] * alpha, 1e-4)
-            << "gradient mode " << mode << " interpolation " << interpolation;
+            << "gradient mode " << lumen::ToString(mode) << " interpolation " << interpolation;
         }
         EXPECT_NEAR(image.Pixels[4 * n + 3], alpha, 1e-4);
       }

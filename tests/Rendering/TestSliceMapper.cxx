@@ -272,7 +272,8 @@ TEST(SliceMapperScene, UnsupportedRequestsAreErrors)
     setUp(scene);
     scene.Render();
     ASSERT_FALSE(scene.Errors.empty()) << words;
-    EXPECT_NE(scene.Errors.front().find(words), std::string::npos) << scene.Errors.front();
+    EXPECT_NE(scene.Errors.front().find(words), std::string::npos)
+      << words << ": " << scene.Errors.front();
   };
   expectError(
     [](lumen::test::SliceScene& s) { s.Mapper->SetBlendModeToIsoSurface(); }, "no blend mode");
