@@ -28,6 +28,7 @@ set(LUMEN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(LumenWarnings)
 include(LumenModule)
+include(LumenInstallDirs)
 
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -43,9 +44,6 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 if(LUMEN_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL)
 endif()
-
-# Shipped presets are found here by the build tree; installed builds use share/lumen/presets.
-set(LUMEN_PRESET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources/presets")
 
 add_subdirectory(modules)
 add_subdirectory(app)

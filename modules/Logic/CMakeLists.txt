@@ -6,6 +6,7 @@ lumen_add_module(Logic
     lumenRenderArguments.cxx
     lumenRenderSettings.cxx
     lumenRenderingMethodRegistry.cxx
+    lumenResourceDirectory.cxx
     lumenScalarHistogram.cxx
     lumenSegmentTransferFunction.cxx
     lumenSegmentationTool.cxx
@@ -14,5 +15,6 @@ lumen_add_module(Logic
     lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
   PRIVATE_LINK
     VTK::vtksys)
-target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}"
-  LUMEN_SEGMENTS_DIR="${PROJECT_SOURCE_DIR}/resources/segments")
+# Shipped presets and segment tables are found relative to the executable (cmake/LumenInstallDirs.cmake).
+set_source_files_properties(lumenResourceDirectory.cxx PROPERTIES
+  COMPILE_DEFINITIONS LUMEN_RESOURCE_DIR_FROM_BIN="${LUMEN_RESOURCE_DIR_FROM_BIN}")

@@ -1,6 +1,7 @@
 #include "lumenPresetLibrary.h"
 
 #include "lumenError.h"
+#include "lumenResourceDirectory.h"
 
 #include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
@@ -9,22 +10,12 @@
 #include <cstdlib>
 #include <set>
 
-#ifndef LUMEN_PRESET_DIR
-#error "LUMEN_PRESET_DIR must be defined by the build"
-#endif
-
 namespace
 {
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
   return s.size() >= suffix.size() &&
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string ExecutableDirectory()
-{
-  const std::string self = vtksys::SystemTools::GetRealPath("/proc/self/exe");
-  return vtksys::SystemTools::GetFilenamePath(self);
 }
 }
 
@@ -40,8 +31,7 @@ lumen::PresetLibrary::PresetLibrary()
       }
     }
   }
-  this->Dirs.emplace_back(LUMEN_PRESET_DIR);
-  this->Dirs.push_back(ExecutableDirectory() + "/../share/lumen/presets");
+  this->Dirs.push_back(ShippedResourceDirectory("presets"));
 }
 
 lumen::PresetLibrary::PresetLibrary(std::vector<std::string> directories)
@@ -102,5 +92,5 @@ std::string lumen::SegmentTablePath(const std::string& nameOrFile)
 {
   const bool file = nameOrFile.find('/') != std::string::npos ||
     (nameOrFile.size() >= 5 && nameOrFile.compare(nameOrFile.size() - 5, 5, ".json") == 0);
-  return file ? nameOrFile : std::string(LUMEN_SEGMENTS_DIR) + "/" + nameOrFile + ".json";
+  return file ? nameOrFile : ShippedResourceDirectory("segments") + "/" + nameOrFile + ".json";
 }

@@ -10,7 +10,8 @@ namespace lumen
 {
 /**
  * Finds presets by name in the preset directories: $LUMEN_PRESET_PATH (colon-separated), then
- * the source tree's resources/presets compiled in, then <executable>/../share/lumen/presets.
+ * the shipped presets, ShippedResourceDirectory("presets") (<prefix>/share/lumen/presets beside
+ * the executable's bin folder; the source tree's resources/presets for the build tree).
  * A name ending in .json, or containing a '/', is read as a file instead.
  */
 class PresetLibrary
@@ -33,7 +34,7 @@ private:
 
 /**
  * The file of a segment table: a name without '/' and without the .json suffix is a shipped
- * table in the source tree's resources/segments ("phantom-vessels"); anything else is a path.
+ * table in ShippedResourceDirectory("segments") ("phantom-vessels"); anything else is a path.
  */
 std::string SegmentTablePath(const std::string& nameOrFile);
 }

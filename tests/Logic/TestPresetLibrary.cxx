@@ -1,8 +1,11 @@
 // Shipped presets found by name.
 #include "lumenError.h"
 #include "lumenPresetLibrary.h"
+#include "lumenResourceDirectory.h"
 
 #include <gtest/gtest.h>
+
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 
@@ -44,4 +47,20 @@ TEST(PresetLibrary, SearchesOnlyTheGivenDirectories)
   const lumen::PresetLibrary empty(std::vector<std::string>{ "/nonexistent" });
   EXPECT_TRUE(empty.Names().empty());
   EXPECT_THROW(empty.Load("mip"), lumen::Error);
+}
+
+// build/bin finds the shipped resources through build/share/lumen, links to the source tree's
+// resources/ (the installed layout, share/lumen beside bin; cmake/LumenInstallDirs.cmake).
+TEST(PresetLibrary, BuildTreeFindsTheSourceTreesResources)
+{
+  for (const char* kind : { "presets", "segments" })
+  {
+    const std::string dir = lumen::ShippedResourceDirectory(kind);
+    EXPECT_EQ(vtksys::SystemTools::GetRealPath(dir),
+      vtksys::SystemTools::GetRealPath(std::string(LUMEN_SOURCE_DIR) + "/resources/" + kind))
+      << dir;
+  }
+  EXPECT_EQ(vtksys::SystemTools::GetRealPath(lumen::SegmentTablePath("phantom-vessels")),
+    vtksys::SystemTools::GetRealPath(
+      std::string(LUMEN_SOURCE_DIR) + "/resources/segments/phantom-vessels.json"));
 }
