@@ -51,6 +51,10 @@ if(LUMEN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+# cmake --install: the commands, the resources, the libraries with their headers and the
+# Lumen CMake package.
+include(LumenInstall)
+
 if(LUMEN_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -2,13 +2,17 @@
 #
 # Declares the library target lumen<Name> (alias lumen::<Name>) from an explicit source list.
 # Headers live beside the sources; the module folder is the public include directory.
+# cmake/LumenInstall.cmake installs every module (the LUMEN_MODULES property), headers in
+# include/lumen.
 function(lumen_add_module name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
   set(target lumen${name})
   add_library(${target} STATIC ${arg_SOURCES})
   add_library(lumen::${name} ALIAS ${target})
-  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PUBLIC ${arg_PUBLIC_LINK} PRIVATE ${arg_PRIVATE_LINK} lumen::warnings)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+  target_link_libraries(${target} PUBLIC ${arg_PUBLIC_LINK}
+    PRIVATE ${arg_PRIVATE_LINK} $<BUILD_INTERFACE:lumen::warnings>)
+  set_property(GLOBAL APPEND PROPERTY LUMEN_MODULES ${name})
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # VTK's object-factory overrides (OpenGL2 implementations of rendering classes) register when a
   # translation unit that includes the module's headers is compiled with these definitions.

@@ -208,3 +208,24 @@ set_tests_properties(DICOMFuzz.Seeds PROPERTIES FIXTURES_SETUP dicom_fuzz_corpus
 add_test(NAME DICOMFuzz.Run COMMAND ${fuzz_command})
 set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120
   ENVIRONMENT "${fuzz_environment}")
+
+# The installed package (tests/install/TestInstalledPackage.cmake): cmake --install into a prefix
+# under the build tree, the installed lumen-render's resources, and examples/render-volume built
+# against find_package(Lumen) and run. It needs the whole build (everything is installed). The
+# sanitizer and fuzzing builds skip it: their libraries need instrumented consumers.
+if(NOT LUMEN_ENABLE_SANITIZERS AND NOT LUMEN_ENABLE_FUZZING)
+  add_executable(lumenImageCheck install/lumenImageCheck.cxx)
+  target_link_libraries(lumenImageCheck PRIVATE VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+    lumen::warnings)
+  set(with_gui OFF)
+  if(LUMEN_BUILD_GUI)
+    set(with_gui ON)
+  endif()
+  add_test(NAME InstalledPackage.RenderVolumeExample
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${LUMEN_TEST_OUTPUT_DIR}/installed-package
+      -DIMAGE_CHECK=$<TARGET_FILE:lumenImageCheck> -DGENERATOR=${CMAKE_GENERATOR}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+      -DWITH_GUI=${with_gui} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/TestInstalledPackage.cmake)
+  set_tests_properties(InstalledPackage.RenderVolumeExample PROPERTIES TIMEOUT 300)
+endif()
