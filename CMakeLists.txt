@@ -52,8 +52,9 @@ if(LUMEN_BUILD_BENCHMARKS)
 endif()
 
 # cmake --install: the commands, the resources, the libraries with their headers and the
-# Lumen CMake package.
+# Lumen CMake package; cpack -G DEB: the Debian packages.
 include(LumenInstall)
+include(LumenPackage)
 
 if(LUMEN_BUILD_TESTING)
   enable_testing()
