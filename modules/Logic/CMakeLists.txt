@@ -15,6 +15,7 @@ lumen_add_module(Logic
     lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
   PRIVATE_LINK
     VTK::vtksys)
-# Shipped presets and segment tables are found relative to the executable (cmake/LumenInstallDirs.cmake).
+# Shipped presets and segment tables are found relative to the executable
+# (cmake/LumenInstallDirs.cmake).
 set_source_files_properties(lumenResourceDirectory.cxx PROPERTIES
   COMPILE_DEFINITIONS LUMEN_RESOURCE_DIR_FROM_BIN="${LUMEN_RESOURCE_DIR_FROM_BIN}")
