@@ -28,6 +28,7 @@ set(LUMEN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(LumenWarnings)
 include(LumenModule)
+include(LumenInstallDirs)
 
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -44,14 +45,16 @@ if(LUMEN_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL)
 endif()
 
-# Shipped presets are found here by the build tree; installed builds use share/lumen/presets.
-set(LUMEN_PRESET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources/presets")
-
 add_subdirectory(modules)
 add_subdirectory(app)
 if(LUMEN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# cmake --install: the commands, the resources, the libraries with their headers and the
+# Lumen CMake package; cpack -G DEB: the Debian packages.
+include(LumenInstall)
+include(LumenPackage)
 
 if(LUMEN_BUILD_TESTING)
   enable_testing()
