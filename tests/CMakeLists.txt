@@ -120,6 +120,19 @@ lumen_add_test_executable(lumenImagingTests SOURCES
   Imaging/TestScatterPlot.cxx
   LINK lumen::Imaging)
 
+# lumen-bench's options, results page and machine description on synthetic input (the
+# benchmark's code is the library lumenBench, built with LUMEN_BUILD_BENCHMARKS); no display.
+if(TARGET lumenBench)
+  lumen_add_test_executable(lumenBenchTests SOURCES
+    Benchmarks/lumenBenchTestRun.cxx
+    Benchmarks/TestBenchMachine.cxx
+    Benchmarks/TestBenchOptions.cxx
+    Benchmarks/TestBenchReport.cxx
+    LINK lumenBench)
+  target_compile_definitions(lumenBenchTests PRIVATE
+    LUMEN_TEST_PROJECT_VERSION="${PROJECT_VERSION}" LUMEN_TEST_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+endif()
+
 # Segmentation (threshold, region growing, vesselness, morphology, components, split) on
 # synthetic volumes made by the tests, and the lumen-segment command; no display needed.
 lumen_add_test_executable(lumenSegmentationTests SOURCES

@@ -139,6 +139,14 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     {
       o.DataDirectory = value();
     }
+    else if (option == "--markdown")
+    {
+      o.MarkdownFile = value();
+      if (o.MarkdownFile.empty())
+      {
+        throw lumen::Error("--markdown: empty file name");
+      }
+    }
     else
     {
       throw lumen::Error("unknown option '" + option + "' (see --help)");
@@ -157,6 +165,25 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     throw lumen::Error("--out DIR is required (see --help)");
   }
   return o;
+}
+
+std::string lumen::BenchCommandLine(const std::vector<std::string>& argv)
+{
+  std::string line;
+  for (const auto& arg : argv)
+  {
+    const bool plain = !arg.empty() &&
+      arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                            "@%+=:,./_-") == std::string::npos;
+    std::string quoted = "'";
+    for (char c : arg)
+    {
+      quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    }
+    quoted += "'";
+    line += (line.empty() ? "" : " ") + (plain ? arg : quoted);
+  }
+  return line;
 }
 
 std::string lumen::BenchUsage()
@@ -195,6 +222,8 @@ std::string lumen::BenchUsage()
         "                        "
      << vtksys::SystemTools::CollapseFullPath(LUMEN_DATA_DIR)
      << "\n"
+        "  --markdown FILE       also write results.md to FILE (its folder must exist), e.g.\n"
+        "                        docs/benchmark-results.md; the plots stay in DIR\n"
         "  --help                this text\n"
         "\n"
         "Views (each with zoom 1.3 after VTK's ResetCamera):\n"
@@ -265,10 +294,15 @@ std::string lumen::BenchUsage()
         "                        mapper, setting (slices_drawn empty for non-slicers)\n"
         "  reference.csv         the reference per scene and view: its step, render time and\n"
         "                        its change against the half step\n"
-        "  results.md            per scene a table (mean over views; max_abs the maximum),\n"
-        "                        lumen-raycast's speed-up over vtk-fixed at equal or lower\n"
-        "                        error, the per-view table, reference convergence, and the\n"
-        "                        machine (nproc, CPU model, OpenGL renderer, date, load)\n"
+        "  results.md            the results page (docs/benchmark-results.md): the command,\n"
+        "                        date, machine (CPU model, logical CPUs, memory, OS, OpenGL\n"
+        "                        renderer, load) and build (Lumen version and git describe,\n"
+        "                        compiler, build type, VTK); a table of lumen-raycast's\n"
+        "                        speed-up over vtk-fixed at equal or lower error per scene\n"
+        "                        and vtk-fixed setting; per scene a table (mean over views;\n"
+        "                        max_abs the maximum), the speed-up lines, reference\n"
+        "                        convergence, the per-view table and a link to its plot.\n"
+        "                        Paths below --data-dir and --out read DATA/ and OUT/\n"
         "  pareto-SCENE.png      RMSE against median time, both log axes, a colour per series\n"
         "                        (mapper, and for the slicers +preint / no opacity correction)\n"
         "  SCENE-VIEW-MAPPER-TAG.png  each mapper and setting, first view only (TAG sN:\n"

@@ -24,6 +24,8 @@ struct BenchOptions
   /** --slices: the slice counts of methods that take one (lumen-slice3d). */
   std::vector<int> Slices;
   std::string DataDirectory; // --data-dir; the compiled-in LUMEN_DATA_DIR by default
+  /** --markdown: results.md is also written here (e.g. docs/benchmark-results.md); "" for none. */
+  std::string MarkdownFile;
   bool Help = false;
 };
 
@@ -34,6 +36,12 @@ struct BenchOptions
  * slice count.
  */
 BenchOptions ParseBenchOptions(const std::vector<std::string>& args);
+
+/**
+ * The command line as run, for results.md: the arguments (argv[0] first) joined by spaces, each
+ * one that a POSIX shell would split or expand put in single quotes.
+ */
+std::string BenchCommandLine(const std::vector<std::string>& argv);
 
 /** The --help text: every option, what is measured and what is written. */
 std::string BenchUsage();

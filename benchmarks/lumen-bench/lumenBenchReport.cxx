@@ -3,16 +3,15 @@
 #include "lumenError.h"
 #include "lumenScatterPlot.h"
 
-#include <vtkVersion.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <thread>
 
 namespace
 {
@@ -55,6 +54,65 @@ void Close(std::ofstream& out, const std::string& path)
   {
     throw lumen::Error(path + ": cannot write");
   }
+}
+
+// The items' names, comma-separated.
+template <typename T, typename Name>
+std::string Join(const std::vector<T>& items, Name name)
+{
+  std::string text;
+  for (const auto& item : items)
+  {
+    text += (text.empty() ? "" : ", ") + name(item);
+  }
+  return text.empty() ? "none" : text;
+}
+
+// The text with paths below the run's data and output directories written as DATA/... and
+// OUT/..., so that the page names files the same way on every machine. A directory counts only
+// where a path starts (at the start of the text or after a character that is not part of a
+// path), and the longer one first, should one lie inside the other.
+std::string Shorten(const std::string& text, const lumen::BenchRun& run)
+{
+  std::vector<std::pair<std::string, std::string>> prefixes;
+  for (const auto& [directory, name] :
+    { std::make_pair(run.DataDirectory, "DATA/"), std::make_pair(run.OutputDirectory, "OUT/") })
+  {
+    if (!directory.empty())
+    {
+      prefixes.emplace_back(directory + "/", name);
+    }
+  }
+  std::sort(prefixes.begin(), prefixes.end(),
+    [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  const auto inPath = [](char c)
+  {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' || c == '_' ||
+      c == '-';
+  };
+  std::string shortened;
+  for (size_t at = 0; at < text.size();)
+  {
+    bool replaced = false;
+    if (at == 0 || !inPath(text[at - 1]))
+    {
+      for (const auto& [prefix, name] : prefixes)
+      {
+        if (text.compare(at, prefix.size(), prefix) == 0)
+        {
+          shortened += name;
+          at += prefix.size();
+          replaced = true;
+          break;
+        }
+      }
+    }
+    if (!replaced)
+    {
+      shortened += text[at++];
+    }
+  }
+  return shortened;
 }
 
 // A mapper and setting of one scene, averaged over its views: times, RMSE, PSNR and SSIM are
@@ -104,94 +162,173 @@ std::vector<Summary> Summarise(const std::vector<lumen::BenchRow>& rows, const s
   return summaries;
 }
 
-// For each vtk-fixed setting, the fastest lumen-raycast setting whose mean RMSE is not larger:
-// the speed-up the project's goal (2x at equal or lower error) is about.
-void WriteSpeedUp(std::ostream& md, const std::vector<Summary>& summaries)
+// A vtk-fixed setting and the fastest lumen-raycast setting whose mean RMSE is not larger (null
+// when none is): the speed-up the project's goal (2x at equal or lower error) is about.
+struct SpeedUp
 {
-  std::vector<const Summary*> lumen, fixed;
+  const Summary* Fixed = nullptr;
+  const Summary* Best = nullptr;
+  double Ratio = 0.0; // Fixed's time over Best's; 0 without Best
+};
+
+std::vector<SpeedUp> SpeedUps(const std::vector<Summary>& summaries)
+{
+  std::vector<const Summary*> lumen;
   for (const auto& s : summaries)
   {
     if (s.Mapper == "lumen-raycast")
     {
       lumen.push_back(&s);
     }
-    else if (s.Mapper == "vtk-fixed")
-    {
-      fixed.push_back(&s);
-    }
   }
-  if (lumen.empty() || fixed.empty())
+  std::vector<SpeedUp> speedUps;
+  if (lumen.empty())
+  {
+    return speedUps;
+  }
+  for (const auto& f : summaries)
+  {
+    if (f.Mapper != "vtk-fixed")
+    {
+      continue;
+    }
+    SpeedUp speedUp;
+    speedUp.Fixed = &f;
+    for (const Summary* l : lumen)
+    {
+      if (l->RMSE <= f.RMSE &&
+        (!speedUp.Best || l->MedianMilliseconds < speedUp.Best->MedianMilliseconds))
+      {
+        speedUp.Best = l;
+      }
+    }
+    if (speedUp.Best)
+    {
+      speedUp.Ratio = f.MedianMilliseconds / speedUp.Best->MedianMilliseconds;
+    }
+    speedUps.push_back(speedUp);
+  }
+  return speedUps;
+}
+
+void WriteSpeedUp(std::ostream& md, const std::vector<Summary>& summaries)
+{
+  const auto speedUps = SpeedUps(summaries);
+  if (speedUps.empty())
   {
     return;
   }
   md << "lumen-raycast against vtk-fixed at equal or lower error (mean RMSE over views):\n\n";
   bool allTwice = true;
-  for (const Summary* f : fixed)
+  for (const auto& s : speedUps)
   {
-    const Summary* best = nullptr;
-    for (const Summary* l : lumen)
-    {
-      if (l->RMSE <= f->RMSE && (!best || l->MedianMilliseconds < best->MedianMilliseconds))
-      {
-        best = l;
-      }
-    }
-    md << "- vtk-fixed " << f->Setting << " (RMSE " << Fixed(f->RMSE, 4) << ", "
-       << Fixed(f->MedianMilliseconds, 1) << " ms): ";
-    if (!best)
+    md << "- vtk-fixed " << s.Fixed->Setting << " (RMSE " << Fixed(s.Fixed->RMSE, 4) << ", "
+       << Fixed(s.Fixed->MedianMilliseconds, 1) << " ms): ";
+    if (!s.Best)
     {
       md << "no lumen-raycast setting reaches this error\n";
       allTwice = false;
       continue;
     }
-    const double speedUp = f->MedianMilliseconds / best->MedianMilliseconds;
-    md << "fastest lumen-raycast with RMSE ≤ it is " << best->Setting << " (RMSE "
-       << Fixed(best->RMSE, 4) << ", " << Fixed(best->MedianMilliseconds, 1) << " ms): speed-up **"
-       << Fixed(speedUp, 2) << "×**\n";
-    allTwice = allTwice && speedUp >= 2.0;
+    md << "fastest lumen-raycast with RMSE ≤ it is " << s.Best->Setting << " (RMSE "
+       << Fixed(s.Best->RMSE, 4) << ", " << Fixed(s.Best->MedianMilliseconds, 1)
+       << " ms): speed-up **" << Fixed(s.Ratio, 2) << "×**\n";
+    allTwice = allTwice && s.Ratio >= 2.0;
   }
   md << "\nlumen-raycast ≥ 2× faster than vtk-fixed at equal or lower error on this scene: **"
      << (allTwice ? "yes" : "no") << "**\n\n";
 }
-}
 
-lumen::MachineInfo lumen::DescribeMachine(const std::string& openGLRenderer)
+// The run's 2x-target cells: per scene and vtk-fixed setting the speed-up and the lumen-raycast
+// setting that gives it, the lowest cell, and whether every cell reaches 2x.
+void WriteSpeedUpCells(
+  std::ostream& md, const lumen::BenchRun& run, const std::vector<lumen::BenchRow>& rows)
 {
-  MachineInfo m;
-  m.Cores = std::thread::hardware_concurrency();
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);)
+  std::vector<std::string> settings; // vtk-fixed's, in the order they ran
+  std::vector<std::pair<std::string, std::vector<Summary>>> scenes;
+  for (const auto& scene : run.Scenes)
   {
-    if (line.rfind("model name", 0) == 0)
+    if (scene.Skipped)
     {
-      const auto colon = line.find(':');
-      m.CPU =
-        colon == std::string::npos ? line : line.substr(line.find_first_not_of(" ", colon + 1));
-      break;
+      continue;
+    }
+    auto summaries = Summarise(rows, scene.Name);
+    bool cells = false;
+    for (const auto& s : SpeedUps(summaries))
+    {
+      cells = true;
+      if (std::find(settings.begin(), settings.end(), s.Fixed->Setting) == settings.end())
+      {
+        settings.push_back(s.Fixed->Setting);
+      }
+    }
+    if (cells)
+    {
+      scenes.emplace_back(scene.Name, std::move(summaries));
     }
   }
-  if (m.CPU.empty())
+  md << "## lumen-raycast against vtk-fixed at equal or lower error\n\n";
+  if (scenes.empty())
   {
-    m.CPU = "unknown";
+    md << "Not measured: the run has no scene with both lumen-raycast and vtk-fixed.\n\n";
+    return;
   }
-  m.OpenGL = openGLRenderer;
-  m.VTK = vtkVersion::GetVTKVersion();
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M %Z", std::localtime(&now));
-  m.Date = date;
-  return m;
+  md << "Each cell: vtk-fixed's median time at that setting over the time of the fastest "
+        "lumen-raycast setting (in parentheses) whose mean RMSE over the views is not higher; "
+        "\"none\": no lumen-raycast setting reaches vtk-fixed's error.\n\n"
+     << "| scene |";
+  for (const auto& setting : settings)
+  {
+    md << " vtk-fixed " << setting << " |";
+  }
+  md << "\n|---|";
+  for (size_t i = 0; i < settings.size(); ++i)
+  {
+    md << "---:|";
+  }
+  md << "\n";
+  // The lowest cell: its ratio, scene, vtk-fixed setting and lumen-raycast setting.
+  double lowest = std::numeric_limits<double>::infinity();
+  std::string lowestCell;
+  bool allTwice = true;
+  for (const auto& scene : scenes)
+  {
+    const auto speedUps = SpeedUps(scene.second);
+    md << "| " << scene.first << " |";
+    for (const auto& setting : settings)
+    {
+      const auto it = std::find_if(speedUps.begin(), speedUps.end(),
+        [&](const SpeedUp& s) { return s.Fixed->Setting == setting; });
+      if (it == speedUps.end())
+      {
+        md << " |";
+      }
+      else if (!it->Best)
+      {
+        md << " none |";
+        allTwice = false;
+      }
+      else
+      {
+        md << " " << Fixed(it->Ratio, 2) << "× (" << it->Best->Setting << ") |";
+        allTwice = allTwice && it->Ratio >= 2.0;
+        if (it->Ratio < lowest)
+        {
+          lowest = it->Ratio;
+          lowestCell =
+            scene.first + ", vtk-fixed " + setting + " against lumen-raycast " + it->Best->Setting;
+        }
+      }
+    }
+    md << "\n";
+  }
+  md << "\n";
+  if (!lowestCell.empty())
+  {
+    md << "Lowest cell: " << Fixed(lowest, 2) << "× (" << lowestCell << "). ";
+  }
+  md << "Every cell at 2× or more: **" << (allTwice ? "yes" : "no") << "**\n\n";
 }
-
-std::string lumen::LoadAverage()
-{
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  if (!(in >> one >> five >> fifteen))
-  {
-    return "unknown";
-  }
-  return one + " " + five + " " + fifteen;
 }
 
 void lumen::WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows)
@@ -234,30 +371,55 @@ void lumen::WriteResultsMarkdown(const std::string& path, const BenchRun& run,
 {
   std::ofstream md = Open(path);
   md << "# lumen-bench results\n\n"
+     << "Written by lumen-bench from one run: regenerate it, do not edit it. What is measured and "
+        "how to read the tables: docs/benchmark.md in Lumen's source tree.\n\n"
+     << "## Run\n\n"
      << "- command: `" << run.CommandLine << "`\n"
-     << "- date: " << run.Machine.Date << "\n"
-     << "- machine: " << run.Machine.Cores << " cores (nproc), " << run.Machine.CPU
-     << "; OpenGL renderer: " << run.Machine.OpenGL << "; VTK " << run.Machine.VTK << "\n"
-     << "- image " << run.Size[0] << "×" << run.Size[1] << ", median of " << run.Frames
-     << " timed renders after one warm-up in each of " << run.Rounds
-     << " rounds over the scene's mappers and settings (every other round in reverse order);"
-        " error against lumen-raycast in double precision at"
-        " spacing/16 without early ray termination, over 8-bit RGB in [0, 1]\n"
+     << "- date: " << run.Date << " (start); the whole run took " << Fixed(run.Seconds / 60.0, 1)
+     << " min\n"
+     << "- Lumen " << run.Machine.Lumen << ", " << run.Machine.BuildType << " build, "
+     << run.Machine.Compiler << ", rendering core compiled with " << run.Machine.RenderingArch
+     << "; VTK " << run.Machine.VTK << "\n"
+     << "- CPU: " << run.Machine.CPU << ", " << run.Machine.Cores << " logical CPUs; memory "
+     << run.Machine.Memory << "\n"
+     << "- OS: " << run.Machine.OS << "\n"
+     << "- OpenGL renderer (vtk-gpu and the texture slicers; lumen-raycast and vtk-fixed render "
+        "on the CPU): "
+     << run.Machine.OpenGL << "\n"
      << "- load average (1, 5, 15 min) at the start: " << run.LoadAtStart
      << "; at the end: " << run.LoadAtEnd << "\n"
-     << "- whole run: " << Fixed(run.Seconds / 60.0, 1) << " min\n\n";
+     << "- paths: DATA is --data-dir (" << run.DataDirectory << "), OUT is --out ("
+     << run.OutputDirectory << ")\n"
+     << "- scenes: " << Join(run.Scenes, [](const SceneInfo& s) { return s.Name; })
+     << "; mappers: " << Join(run.Mappers, [](const std::string& m) { return m; }) << "\n"
+     << "- timing: image " << run.Size[0] << "×" << run.Size[1] << ", median of " << run.Frames
+     << " timed renders after one warm-up per view and setting in each of " << run.Rounds
+     << " rounds over the scene's mappers and settings (every other round in reverse order)\n"
+     << "- error: against lumen-raycast in double precision at spacing/16 without early ray "
+        "termination, over 8-bit RGB in [0, 1]\n\n";
+  WriteSpeedUpCells(md, run, rows);
+  std::string directory = vtksys::SystemTools::GetFilenamePath(path);
+  if (directory.empty())
+  {
+    directory = ".";
+  }
   for (const auto& scene : run.Scenes)
   {
     md << "## " << scene.Name << "\n\n";
     if (scene.Skipped)
     {
-      md << "Skipped: " << scene.Note << "\n\n";
+      md << "Skipped: " << Shorten(scene.Note, run) << "\n\n";
       continue;
     }
-    md << scene.Source << ", " << scene.Grid << ", preset " << scene.Preset << ".";
+    const std::string plot = "pareto-" + scene.Name + ".png";
+    if (vtksys::SystemTools::FileExists(directory + "/" + plot, true))
+    {
+      md << "Error against time: [" << plot << "](" << plot << ")\n\n";
+    }
+    md << Shorten(scene.Source, run) << ", " << scene.Grid << ", preset " << scene.Preset << ".";
     if (!scene.Note.empty())
     {
-      md << " Note: " << scene.Note << ".";
+      md << " Note: " << Shorten(scene.Note, run) << ".";
     }
     const auto summaries = Summarise(rows, scene.Name);
     const bool slicers = std::any_of(

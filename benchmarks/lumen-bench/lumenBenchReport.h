@@ -1,6 +1,7 @@
 #ifndef lumenBenchReport_h
 #define lumenBenchReport_h
 
+#include "lumenBenchMachine.h"
 #include "lumenImageMetrics.h"
 
 #include <array>
@@ -72,22 +73,13 @@ struct InteractionRow
   ImageMetrics Interactive, Still; // against the reference of the same scene and view
 };
 
-struct MachineInfo
-{
-  unsigned Cores = 0;
-  std::string CPU, OpenGL, VTK, Date;
-};
-
-/** Cores (std::thread::hardware_concurrency), /proc/cpuinfo's model name, VTK, today. */
-MachineInfo DescribeMachine(const std::string& openGLRenderer);
-
-/** The 1, 5 and 15 minute load averages from /proc/loadavg ("unknown" without it). */
-std::string LoadAverage();
-
 /** What results.md says about the run besides the rows. */
 struct BenchRun
 {
-  std::string CommandLine;
+  std::string CommandLine; // the arguments as given, quoted for a POSIX shell (BenchCommandLine)
+  std::string Date;        // when the run started, CurrentDateUTC()
+  /** --data-dir and --out, absolute: results.md writes paths below them as DATA/... and OUT/... */
+  std::string DataDirectory, OutputDirectory;
   std::array<int, 2> Size{ { 0, 0 } };
   int Frames = 0;
   int Rounds = 1;
@@ -106,7 +98,13 @@ struct BenchRun
 void WriteResultsCSV(const std::string& path, const std::vector<BenchRow>& rows);
 /** reference.csv: the reference per scene and view with its convergence check. */
 void WriteReferenceCSV(const std::string& path, const std::vector<ReferenceRow>& references);
-/** results.md: per scene a summary table, the speed-up line, the per-view table, the reference. */
+/**
+ * results.md, a page to commit as docs/benchmark-results.md: the command, date, machine and
+ * build; the speed-up of lumen-raycast over vtk-fixed at equal or lower error for every scene
+ * and vtk-fixed setting; then per scene its summary table, speed-up lines, reference convergence,
+ * per-view table, labels and interaction tables, and a link to pareto-<scene>.png when that file
+ * lies beside `path` (write the plots first).
+ */
 void WriteResultsMarkdown(const std::string& path, const BenchRun& run,
   const std::vector<BenchRow>& rows, const std::vector<ReferenceRow>& references,
   const std::vector<LabelRow>& labels = {}, const std::vector<NotApplicableRow>& notApplicable = {},

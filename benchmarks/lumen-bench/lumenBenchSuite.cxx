@@ -279,7 +279,7 @@ void lumen::BenchSuite::RenderReferences(const BenchScene& scene, const Preset& 
   for (const auto& view : this->Views)
   {
     const BenchFrame frame = window.RenderOnce(view);
-    if (this->Run.Machine.OpenGL.empty())
+    if (this->Run.Machine.OpenGL.empty() || this->Run.Machine.OpenGL == "unknown")
     {
       this->Run.Machine = DescribeMachine(window.OpenGLRenderer());
     }
@@ -519,8 +519,7 @@ void lumen::BenchSuite::WriteOutputs() const
   const std::string& out = this->Options.OutputDirectory;
   WriteResultsCSV(out + "/results.csv", this->Rows);
   WriteReferenceCSV(out + "/reference.csv", this->References);
-  WriteResultsMarkdown(out + "/results.md", this->Run, this->Rows, this->References, this->Labels,
-    this->NotApplicable, this->Interaction);
+  // The plots first: results.md links those it finds beside it.
   for (const auto& scene : this->Run.Scenes)
   {
     if (!scene.Skipped)
@@ -528,5 +527,15 @@ void lumen::BenchSuite::WriteOutputs() const
       WritePareto(out + "/pareto-" + scene.Name + ".png", this->Run, scene.Name, this->Rows,
         this->References);
     }
+  }
+  std::vector<std::string> pages = { out + "/results.md" };
+  if (!this->Options.MarkdownFile.empty())
+  {
+    pages.push_back(this->Options.MarkdownFile);
+  }
+  for (const auto& page : pages)
+  {
+    WriteResultsMarkdown(page, this->Run, this->Rows, this->References, this->Labels,
+      this->NotApplicable, this->Interaction);
   }
 }

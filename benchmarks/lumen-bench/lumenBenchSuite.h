@@ -32,7 +32,8 @@ public:
   /** Loads the scene, renders its references and every mapper and setting; never throws. */
   void RunScene(const std::string& name);
 
-  /** Writes results.csv, reference.csv, results.md and pareto-<scene>.png into --out. */
+  /** Writes results.csv, reference.csv, pareto-<scene>.png and results.md into --out, and the
+   * page again to --markdown FILE when given. */
   void WriteOutputs() const;
 
   BenchRun Run;

@@ -40,14 +40,22 @@ int main(int argc, char* argv[])
     {
       throw lumen::Error("--out: cannot create the directory " + options.OutputDirectory);
     }
+    if (!options.MarkdownFile.empty())
+    {
+      const std::string folder = vtksys::SystemTools::GetFilenamePath(
+        vtksys::SystemTools::CollapseFullPath(options.MarkdownFile));
+      if (!vtksys::SystemTools::FileIsDirectory(folder))
+      {
+        throw lumen::Error("--markdown: the folder " + folder + " does not exist");
+      }
+    }
     const auto start = std::chrono::steady_clock::now();
     lumen::HeadlessDisplay display;
     lumen::BenchSuite suite(options);
-    suite.Run.CommandLine = "lumen-bench";
-    for (int i = 1; i < argc; ++i)
-    {
-      suite.Run.CommandLine += std::string(" ") + argv[i];
-    }
+    suite.Run.CommandLine = lumen::BenchCommandLine(std::vector<std::string>(argv, argv + argc));
+    suite.Run.Date = lumen::CurrentDateUTC();
+    suite.Run.DataDirectory = options.DataDirectory;
+    suite.Run.OutputDirectory = vtksys::SystemTools::CollapseFullPath(options.OutputDirectory);
     suite.Run.Size = options.Size;
     suite.Run.Frames = options.Frames;
     suite.Run.Rounds = options.Rounds;
@@ -59,7 +67,7 @@ int main(int argc, char* argv[])
       suite.Run.Seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       suite.Run.LoadAtEnd = lumen::LoadAverage();
-      if (suite.Run.Machine.Date.empty())
+      if (suite.Run.Machine.VTK.empty())
       {
         suite.Run.Machine = lumen::DescribeMachine("unknown"); // no scene rendered yet
       }
@@ -69,7 +77,9 @@ int main(int argc, char* argv[])
     char minutes[32];
     std::snprintf(minutes, sizeof(minutes), "%.1f", suite.Run.Seconds / 60.0);
     std::cout << "wrote results.csv, reference.csv, results.md and pareto-*.png in "
-              << options.OutputDirectory << " (" << minutes << " min)" << std::endl;
+              << options.OutputDirectory
+              << (options.MarkdownFile.empty() ? "" : ", and " + options.MarkdownFile) << " ("
+              << minutes << " min)" << std::endl;
     return suite.Failed ? 1 : 0;
   }
   catch (const lumen::Error& e)
