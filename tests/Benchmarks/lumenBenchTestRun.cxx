@@ -23,6 +23,17 @@ lumen::BenchRow Row(const std::string& scene, const std::string& view, const std
   row.Error.SSIM = 0.99;
   return row;
 }
+
+lumen::SceneInfo Scene(const std::string& name, const std::string& preset,
+  const std::string& source, const std::string& grid)
+{
+  lumen::SceneInfo scene;
+  scene.Name = name;
+  scene.Preset = preset;
+  scene.Source = source;
+  scene.Grid = grid;
+  return scene;
+}
 }
 
 lumen::test::BenchTestRun lumen::test::MakeBenchTestRun()
@@ -51,16 +62,10 @@ lumen::test::BenchTestRun lumen::test::MakeBenchTestRun()
   m.Compiler = "GNU 12.2.0";
   m.BuildType = "Release";
   m.RenderingArch = "-march=x86-64-v3";
-  SceneInfo box;
-  box.Name = "box";
-  box.Preset = "box-preset";
-  box.Source = "/data/box.vti";
-  box.Grid = "8×8×8 voxels of 1×1×1 mm, short";
-  SceneInfo ball;
-  ball.Name = "ball";
-  ball.Preset = "ball-preset";
-  ball.Source = "/x/out/data/ball.mha";
-  ball.Grid = "4×4×4 voxels of 1×1×1 mm, float";
+  const SceneInfo box =
+    Scene("box", "box-preset", "/data/box.vti", "8×8×8 voxels of 1×1×1 mm, short");
+  const SceneInfo ball =
+    Scene("ball", "ball-preset", "/x/out/data/ball.mha", "4×4×4 voxels of 1×1×1 mm, float");
   SceneInfo gone;
   gone.Name = "gone";
   gone.Skipped = true;
