@@ -5,7 +5,7 @@ file(MAKE_DIRECTORY ${LUMEN_TEST_OUTPUT_DIR})
 
 add_library(lumenTestSupport STATIC lumenTestSupport.cxx)
 target_include_directories(lumenTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lumenTestSupport PUBLIC lumen::Views GTest::gtest VTK::TestingRendering
+target_link_libraries(lumenTestSupport PUBLIC lumen::Views lumen::Scenes GTest::gtest VTK::TestingRendering
   VTK::IOImage VTK::vtksys PRIVATE lumen::warnings)
 target_compile_definitions(lumenTestSupport PUBLIC
   LUMEN_DATA_DIR="${LUMEN_DATA_DIR}"
@@ -79,7 +79,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
 # synthetic volumes, agreement with lumen-raycast, the 2D stacks' 45-degree jump, pre-integration
 # and baselines, through OpenGL (a display).
 lumen_add_test_executable(lumenSliceTests SOURCES
-  Rendering/lumenLabelTestScenes.cxx
+  Rendering/lumenBallError.cxx
   Rendering/lumenRayCastTestScene.cxx
   Rendering/lumenSliceTestSupport.cxx
   Rendering/TestSliceGeometry.cxx
@@ -96,7 +96,7 @@ lumen_add_test_executable(lumenLabelMapTests SOURCES
   LabelMap/TestLabelMapFile.cxx
   LINK lumen::LabelMap)
 lumen_add_test_executable(lumenLabelRenderingTests SOURCES
-  Rendering/lumenLabelTestScenes.cxx
+  Rendering/lumenBallError.cxx
   Rendering/lumenRayCastTestScene.cxx
   Rendering/TestRayCastLabels.cxx
   LabelMap/TestGPULabelMap.cxx
@@ -105,13 +105,14 @@ lumen_add_test_executable(lumenLabelRenderingTests SOURCES
 
 # The main window's label editing, headless (Logic): the edit model (apply, undo/redo, seeds)
 # and the segmentation tools run through it; no display needed.
-# It links only Logic (not lumenTestSupport's Views), so it builds without OpenGL modules.
+# It links only Logic and Scenes (not lumenTestSupport's Views), so it builds without OpenGL modules.
 add_executable(lumenLabelEditTests
-  Imaging/lumenSyntheticVolumes.cxx
+  Imaging/lumenVoxelValues.cxx
   Logic/TestLabelEditModel.cxx
   Logic/TestSegmentationTool.cxx)
 target_include_directories(lumenLabelEditTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
-target_link_libraries(lumenLabelEditTests PRIVATE lumen::Logic GTest::gtest_main lumen::warnings)
+target_link_libraries(lumenLabelEditTests PRIVATE lumen::Logic lumen::Scenes GTest::gtest_main
+  lumen::warnings)
 gtest_discover_tests(lumenLabelEditTests DISCOVERY_TIMEOUT 60)
 
 # Image metrics and the benchmark's plot writer (OpenCV inside lumen::Imaging); no display needed.
@@ -121,9 +122,9 @@ lumen_add_test_executable(lumenImagingTests SOURCES
   LINK lumen::Imaging)
 
 # Segmentation (threshold, region growing, vesselness, morphology, components, split) on
-# synthetic volumes made by the tests, and the lumen-segment command; no display needed.
+# synthetic volumes (lumen::Scenes), and the lumen-segment command; no display needed.
 lumen_add_test_executable(lumenSegmentationTests SOURCES
-  Imaging/lumenSyntheticVolumes.cxx
+  Imaging/lumenVoxelValues.cxx
   Imaging/TestGaussianDerivatives.cxx
   Imaging/TestThreshold.cxx
   Imaging/TestRegionGrowing.cxx
@@ -162,7 +163,7 @@ lumen_add_test_executable(lumenWidgetsTests SOURCES
   Widgets/TestRenderSettingsPanel.cxx
   Widgets/TestSegmentPanels.cxx
   Widgets/TestTransferFunctionEditor.cxx
-  Imaging/lumenSyntheticVolumes.cxx
+  Imaging/lumenVoxelValues.cxx
   LINK lumenSyntheticDICOM lumen::Widgets lumen::IO
   PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 target_include_directories(lumenWidgetsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)

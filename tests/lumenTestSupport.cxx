@@ -1,7 +1,7 @@
 #include "lumenTestSupport.h"
 
 #include "lumenHeadlessDisplay.h"
-#include "lumenPhantom.h"
+#include "lumenSceneCameras.h"
 
 #include <gtest/gtest.h>
 
@@ -42,23 +42,9 @@ std::string lumen::test::OutputDirectory()
   return LUMEN_TEST_OUTPUT_DIR;
 }
 
-vtkImageData* lumen::test::DefaultPhantomVolume()
-{
-  static const lumen::Phantom phantom = lumen::MakePhantom();
-  return phantom.Image;
-}
-
 std::string lumen::test::CurrentTestName()
 {
   return ::testing::UnitTest::GetInstance()->current_test_info()->name();
-}
-
-lumen::CameraSpec lumen::test::AnteriorCamera()
-{
-  CameraSpec anterior;
-  anterior.Elevation = -90;
-  anterior.Zoom = 1.3;
-  return anterior;
 }
 
 lumen::RenderSettings lumen::test::BaselineSettings(const std::string& mapper)
@@ -66,7 +52,7 @@ lumen::RenderSettings lumen::test::BaselineSettings(const std::string& mapper)
   RenderSettings s;
   s.Mapper = mapper;
   s.Size = { { 301, 300 } };
-  s.Camera = AnteriorCamera();
+  s.Camera = lumen::scenes::AnteriorView().Camera;
   return s;
 }
 

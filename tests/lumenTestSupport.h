@@ -1,7 +1,6 @@
 #ifndef lumenTestSupport_h
 #define lumenTestSupport_h
 
-#include "lumenCamera.h"
 #include "lumenRenderSettings.h"
 
 #include <vtkSmartPointer.h>
@@ -22,16 +21,10 @@ std::string DataFile(const std::string& name);
 /** Where tests write what they produce (images, differences): build/Testing/Temporary. */
 std::string OutputDirectory();
 
-/** The default phantom's HU volume (lumen::MakePhantom()), generated once per test process. */
-vtkImageData* DefaultPhantomVolume();
-
 /** The running GoogleTest case's name: a baseline test is named after its baseline. */
 std::string CurrentTestName();
 
-/** The baselines' view: the anterior camera, head up (Elevation −90, Zoom 1.3). */
-CameraSpec AnteriorCamera();
-
-/** Settings for a baseline render: the mapper at 301 × 300 with AnteriorCamera(). */
+/** Settings for a baseline render: the mapper at 301 × 300 with lumen::scenes::AnteriorView(). */
 RenderSettings BaselineSettings(const std::string& mapper);
 
 /**

@@ -2,7 +2,8 @@
 // are known: three cubes of 27, 8 and 1 voxels and a pair touching only at a corner.
 #include "lumenConnectedComponents.h"
 #include "lumenError.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenSceneVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
@@ -10,8 +11,8 @@
 
 #include <map>
 
+using lumen::scenes::MakeVolume;
 using lumen::test::Foreground;
-using lumen::test::MakeVolume;
 using lumen::test::Values;
 
 namespace

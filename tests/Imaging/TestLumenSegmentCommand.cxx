@@ -1,10 +1,11 @@
 // lumen-segment: results read back against masks computed here; usage errors exit 2 and other
 // failures 1, each with one line on stderr naming the problem.
+#include "lumenSceneVolumes.h"
 #include "lumenSyntheticDICOM.h"
-#include "lumenSyntheticVolumes.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeFileWriter.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
@@ -13,7 +14,7 @@
 #include <algorithm>
 #include <filesystem>
 
-using lumen::test::MakeVolume;
+using lumen::scenes::MakeVolume;
 using lumen::test::RunProgram;
 using lumen::test::Values;
 
@@ -261,8 +262,8 @@ TEST(LumenSegmentCommand, FailuresExitOneNamingTheProblem)
   EXPECT_NE(r.Err.find("outside the image"), std::string::npos) << r.Err;
   // A float volume is not a label map.
   const std::string real = dir + "/real.mha";
-  lumen::WriteVolumeFile(
-    MakeVolume({ { 4, 4, 4 } }, { { 1, 1, 1 } }, VTK_FLOAT, [](int, int, int) { return 1.5; }),
+  lumen::WriteVolumeFile(lumen::scenes::ConstantVolume(
+                           { { 4, 4, 4 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT, 1.5),
     real);
   r = RunProgram("lumen-segment", { "fill-holes", "--labels", real, "--out", out });
   EXPECT_EQ(r.ExitCode, 1);
@@ -327,8 +328,8 @@ TEST(LumenSegmentCommand, IntoAppliesTheResultIntoALabelMap)
     { "vesselness", "--input", in, "--into", base, "--out", dir + "/x.mha" }, "--into");
   // A map on another grid: exit 1 naming it.
   const std::string small = dir + "/small.mha";
-  lumen::WriteVolumeFile(MakeVolume({ { 4, 4, 4 } }, { { 0.5, 0.5, 2.0 } }, VTK_UNSIGNED_CHAR,
-                           [](int, int, int) { return 0.0; }),
+  lumen::WriteVolumeFile(lumen::scenes::ConstantVolume({ { 4, 4, 4 } }, { { 0.5, 0.5, 2.0 } },
+                           { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 0.0),
     small);
   r = RunProgram("lumen-segment",
     { "threshold", "--input", in, "--lower", "0", "--upper", "1", "--into", small, "--out",

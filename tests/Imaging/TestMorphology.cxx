@@ -3,7 +3,8 @@
 // force over the structuring element; fill holes on shells.
 #include "lumenError.h"
 #include "lumenMorphology.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenSceneVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
@@ -11,9 +12,9 @@
 
 #include <cmath>
 
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Foreground;
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
 
 namespace
 {
@@ -189,7 +190,7 @@ TEST(Morphology, BadParametersAreErrors)
   EXPECT_THROW(lumen::Morphology(mask, Op::Dilate, ball, std::nan("")), lumen::Error);
   EXPECT_THROW(lumen::Morphology(mask, Op::Dilate, ball, 1, -1, 0), lumen::Error);
   auto real =
-    MakeVolume({ { 5, 5, 5 } }, { { 1, 1, 1 } }, VTK_FLOAT, [](int, int, int) { return 1; });
+    lumen::scenes::ConstantVolume({ { 5, 5, 5 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT, 1);
   EXPECT_THROW(lumen::Morphology(real, Op::Dilate, ball, 1), lumen::Error); // not a label map
   EXPECT_THROW(lumen::FillHoles(real), lumen::Error);
 }

@@ -2,7 +2,8 @@
 // world seeds, and ITK-style confidence intervals.
 #include "lumenError.h"
 #include "lumenRegionGrowing.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenSceneVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
@@ -11,9 +12,9 @@
 
 #include <cmath>
 
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Foreground;
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
 
 namespace
 {
@@ -98,7 +99,7 @@ TEST(RegionGrowing, RangeExcludesOutsideValues)
 TEST(RegionGrowing, WorldSeedsMapThroughOriginSpacingAndDirection)
 {
   auto image =
-    MakeVolume({ { 20, 20, 20 } }, { { 0.5, 0.8, 2.0 } }, VTK_SHORT, Scene, { { 10, -20, 30 } });
+    MakeVolume({ { 20, 20, 20 } }, { { 0.5, 0.8, 2.0 } }, { { 10, -20, 30 } }, VTK_SHORT, Scene);
   const double direction[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 }; // i along +y, j along -x
   image->SetDirectionMatrix(direction);
   // Voxel (14, 15, 13) is in the second cube: world = origin + D (i s_i, j s_j, k s_k).

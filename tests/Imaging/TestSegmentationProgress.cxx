@@ -3,8 +3,8 @@
 #include "lumenConnectedComponents.h"
 #include "lumenMorphology.h"
 #include "lumenRegionGrowing.h"
+#include "lumenSceneVolumes.h"
 #include "lumenSplit.h"
-#include "lumenSyntheticVolumes.h"
 #include "lumenThreshold.h"
 #include "lumenVesselness.h"
 
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-using lumen::test::MakeVolume;
+using lumen::scenes::MakeVolume;
 
 namespace
 {

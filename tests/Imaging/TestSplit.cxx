@@ -1,15 +1,16 @@
 // Split: a seeded watershed separates touching structures inside one mask, on the intensity
 // edge between them, wherever the seeds are put.
 #include "lumenError.h"
+#include "lumenSceneVolumes.h"
 #include "lumenSplit.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
 #include <gtest/gtest.h>
 
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 namespace
@@ -100,8 +101,8 @@ TEST(Split, BadSeedsAndGridsAreErrors)
   p.GradientScale = 0;
   EXPECT_THROW(lumen::SplitBySeeds(image, mask, p), lumen::Error);
   p.GradientScale = 1;
-  auto other = MakeVolume({ { NX, NY, NZ + 1 } }, { { 0.8, 0.8, 1.0 } }, VTK_UNSIGNED_CHAR,
-    [](int, int, int) { return 1; });
+  auto other = lumen::scenes::ConstantVolume(
+    { { NX, NY, NZ + 1 } }, { { 0.8, 0.8, 1.0 } }, { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 1);
   EXPECT_THROW(lumen::SplitBySeeds(image, other, p), lumen::Error);
   auto moved = Mask();
   moved->SetOrigin(0, 0, 0.5);

@@ -1,7 +1,8 @@
 // Threshold and window: exact against masks computed here from the voxel values.
 #include "lumenError.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenSceneVolumes.h"
 #include "lumenThreshold.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
@@ -11,8 +12,8 @@
 #include <cmath>
 #include <limits>
 
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 namespace
@@ -61,8 +62,8 @@ TEST(Threshold, BoundsAreInclusiveAndInfiniteSidesOpen)
 
 TEST(Threshold, OutputKeepsOriginAndDirection)
 {
-  auto image = MakeVolume({ { 4, 4, 4 } }, { { 1, 2, 3 } }, VTK_SHORT,
-    [](int i, int, int) { return i; }, { { -5, 7, 11 } });
+  auto image = MakeVolume({ { 4, 4, 4 } }, { { 1, 2, 3 } }, { { -5, 7, 11 } }, VTK_SHORT,
+    [](int i, int, int) { return i; });
   const double direction[9] = { 0, 1, 0, -1, 0, 0, 0, 0, 1 };
   image->SetDirectionMatrix(direction);
   auto labels = lumen::Threshold(image, 1, 2);
@@ -89,7 +90,7 @@ TEST(Threshold, WindowIsCentreAndWidthClippedToTheRange)
 TEST(Threshold, BadParametersAreErrors)
 {
   auto image =
-    MakeVolume({ { 3, 3, 3 } }, { { 1, 1, 1 } }, VTK_SHORT, [](int, int, int) { return 0; });
+    lumen::scenes::ConstantVolume({ { 3, 3, 3 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT, 0);
   EXPECT_THROW(lumen::Threshold(image, 5, 1), lumen::Error);
   EXPECT_THROW(lumen::Threshold(image, std::nan(""), 1), lumen::Error);
   EXPECT_THROW(lumen::Threshold(image, 0, 1, 0), lumen::Error);
@@ -103,6 +104,6 @@ TEST(Threshold, BadParametersAreErrors)
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   EXPECT_THROW(lumen::Threshold(rgb, 0, 1), lumen::Error);
   auto flat =
-    MakeVolume({ { 3, 3, 3 } }, { { 1, 0, 1 } }, VTK_SHORT, [](int, int, int) { return 0; });
+    lumen::scenes::ConstantVolume({ { 3, 3, 3 } }, { { 1, 0, 1 } }, { { 0, 0, 0 } }, VTK_SHORT, 0);
   EXPECT_THROW(lumen::Threshold(flat, 0, 1), lumen::Error);
 }

@@ -2,8 +2,9 @@
 // is largest on the axis and at the scale sqrt(2) σ nearest the radius; plates and blobs
 // respond little.
 #include "lumenError.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenSceneVolumes.h"
 #include "lumenVesselness.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
@@ -12,7 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
-using lumen::test::MakeVolume;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 namespace
@@ -243,6 +244,6 @@ TEST(Vesselness, BadParametersAreErrors)
   p.C = -1;
   EXPECT_THROW(lumen::Vesselness(tube, p), lumen::Error);
   auto flat =
-    MakeVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, VTK_SHORT, [](int, int, int) { return 7; });
+    lumen::scenes::ConstantVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT, 7);
   EXPECT_THROW(lumen::Vesselness(flat, {}), lumen::Error); // no automatic c for a constant image
 }

@@ -8,6 +8,7 @@
 #include "lumenGPULabelMapAdapter.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
+#include "lumenScenePhantoms.h"
 #include "lumenSegmentTable.h"
 
 #include <gtest/gtest.h>
@@ -31,13 +32,7 @@ namespace
 {
 const lumen::Phantom& SmallPhantomWithLabels()
 {
-  static const lumen::Phantom phantom = []
-  {
-    lumen::PhantomParameters p;
-    p.Dimensions = { { 64, 64, 50 } };
-    return lumen::MakePhantom(p);
-  }();
-  return phantom;
+  return lumen::scenes::SharedPhantom(lumen::scenes::SmallPhantomSize);
 }
 
 lumen::Segment Segment(std::uint16_t id, double r, double g, double b, double opacity)
@@ -156,9 +151,9 @@ std::array<std::array<double, 3>, 3> SlabColours(
   const std::array<int, 3>& ids, const std::array<bool, 3>& defined)
 {
   lumen::test::EnsureDisplay();
-  auto volume = lumen::test::MakeVolume({ { 30, 10, 10 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
-    VTK_UNSIGNED_CHAR, [](int, int, int) { return 100.0; });
-  auto mask = lumen::test::MakeVolume({ { 30, 10, 10 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::ConstantVolume(
+    { { 30, 10, 10 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 100.0);
+  auto mask = lumen::scenes::MakeVolume({ { 30, 10, 10 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_UNSIGNED_CHAR, [&](int i, int, int) { return static_cast<double>(ids[i / 10]); });
   vtkNew<vtkVolumeProperty> property;
   vtkNew<vtkColorTransferFunction> grey;
@@ -272,10 +267,10 @@ TEST(GPULabelMap, LookupIsRightWhenTheMaskHoldsLabelZero)
 TEST(GPULabelMap, LabelOpacityIsCorrectedForTheSampleDistance)
 {
   lumen::test::EnsureDisplay();
-  auto volume = lumen::test::MakeVolume({ { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
-    VTK_UNSIGNED_CHAR, [](int, int, int) { return 100.0; });
+  auto volume = lumen::scenes::ConstantVolume(
+    { { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 100.0);
   // Label 0 on the x = 0 face (the lookup needs it), label 1 elsewhere.
-  auto mask = lumen::test::MakeVolume({ { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+  auto mask = lumen::scenes::MakeVolume({ { 12, 12, 11 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_UNSIGNED_CHAR, [&](int i, int, int) { return i == 0 ? 0.0 : 1.0; });
   lumen::SegmentTable table;
   lumen::Segment s;

@@ -2,8 +2,9 @@
 // into segments, undo/redo with bounded memory, seeds from world points.
 #include "lumenError.h"
 #include "lumenLabelEditModel.h"
+#include "lumenSceneVolumes.h"
 #include "lumenSegmentTransferFunction.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
@@ -16,8 +17,8 @@
 
 namespace
 {
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 lumen::Segment MakeSegment(std::uint16_t id, const std::string& name)
@@ -55,8 +56,8 @@ vtkSmartPointer<vtkImageData> RandomLabels(vtkImageData* image)
 
 vtkSmartPointer<vtkImageData> Image()
 {
-  return MakeVolume(Dims, { { 0.7, 0.8, 1.5 } }, VTK_SHORT,
-    [](int i, int j, int k) { return std::floor(1000 * Hash01(i, j, k, 3)); }, { { -10, 5, 30 } });
+  return MakeVolume(Dims, { { 0.7, 0.8, 1.5 } }, { { -10, 5, 30 } }, VTK_SHORT,
+    [](int i, int j, int k) { return std::floor(1000 * Hash01(i, j, k, 3)); });
 }
 
 // A mask: voxels where the hash of salt 11 is below a half.
@@ -188,7 +189,8 @@ TEST(LabelEditModel, HistoryMemoryIsBounded)
   model.Reset(image, nullptr, ThreeSegments());
   const std::size_t voxels = static_cast<std::size_t>(image->GetNumberOfPoints());
   // Each step flips every voxel between 0 and segment 1: 8 bytes a voxel.
-  auto all = MakeVolume(Dims, { { 1, 1, 1 } }, VTK_UNSIGNED_CHAR, [](int, int, int) { return 1; });
+  auto all =
+    lumen::scenes::ConstantVolume(Dims, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 1);
   model.ApplyMask(all, 1, lumen::ApplyMode::Add, "step 0");
   const std::size_t oneStep = model.HistoryBytes();
   EXPECT_GE(oneStep, 8 * voxels);
@@ -307,8 +309,8 @@ TEST(LabelEditModel, ComponentsBecomeSegments)
 TEST(LabelEditModel, MismatchedLabelsAreRefused)
 {
   auto image = Image();
-  auto labels = MakeVolume(
-    { { 5, 5, 5 } }, { { 1, 1, 1 } }, VTK_UNSIGNED_CHAR, [](int, int, int) { return 0; });
+  auto labels = lumen::scenes::ConstantVolume(
+    { { 5, 5, 5 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_UNSIGNED_CHAR, 0);
   lumen::LabelEditModel model;
   EXPECT_THROW(model.Reset(image, labels, ThreeSegments(), "small.mha"), lumen::Error);
   EXPECT_EQ(model.GetLabels(), nullptr);

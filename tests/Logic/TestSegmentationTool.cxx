@@ -2,9 +2,10 @@
 // modules/Imaging, and the result applied into a segment.
 #include "lumenError.h"
 #include "lumenLabelEditModel.h"
+#include "lumenSceneVolumes.h"
 #include "lumenSegmentationTool.h"
 #include "lumenSplit.h"
-#include "lumenSyntheticVolumes.h"
+#include "lumenVoxelValues.h"
 
 #include <vtkImageData.h>
 
@@ -14,8 +15,8 @@
 
 namespace
 {
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 const std::array<int, 3> Dims{ { 24, 20, 16 } };
@@ -38,14 +39,12 @@ bool InC(int i, int j, int k)
 // Box A at 300, box B touching it at 900, box C apart at 300; the rest near 0 with noise.
 vtkSmartPointer<vtkImageData> Image()
 {
-  return MakeVolume(
-    Dims, Spacing, VTK_SHORT,
+  return MakeVolume(Dims, Spacing, Origin, VTK_SHORT,
     [](int i, int j, int k)
     {
       const double noise = std::floor(20 * Hash01(i, j, k, 5));
       return (InA(i, j, k) || InC(i, j, k) ? 300 : InB(i, j, k) ? 900 : 0) + noise;
-    },
-    Origin);
+    });
 }
 
 lumen::SegmentTable Table()
@@ -84,9 +83,8 @@ TEST(SegmentationTool, ThresholdIntoSegment2ChangesOnlyThoseVoxels)
 {
   auto image = Image();
   // Segment 1 on the lower half in k, segment 3 on one column; the rest unlabelled.
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
-    [](int i, int, int k) { return i == 2 ? 3.0 : (k < 8 ? 1.0 : 0.0); }, Origin);
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
+    [](int i, int, int k) { return i == 2 ? 3.0 : (k < 8 ? 1.0 : 0.0); });
   const std::vector<double> before = Values(labels);
   const std::vector<double> values = Values(image);
   lumen::LabelEditModel model;
@@ -131,12 +129,10 @@ TEST(SegmentationTool, MorphologyAndFillHolesWorkOnTheSourceSegment)
 {
   auto image = Image();
   // Segment 1: box A with a hole at its centre; segment 2: box C.
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
     [](int i, int j, int k) {
       return InA(i, j, k) && !(i == 6 && j == 9 && k == 7) ? 1.0 : InC(i, j, k) ? 2.0 : 0.0;
-    },
-    Origin);
+    });
   lumen::LabelEditModel model;
   model.Reset(image, labels, Table());
   lumen::SegmentationToolParameters p;
@@ -161,9 +157,8 @@ TEST(SegmentationTool, SplitBySeedsOfTwoSegments)
 {
   auto image = Image();
   // Segment 1 holds both touching boxes; seeds of 1 in A and of 2 in B split them on the edge.
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
-    [](int i, int j, int k) { return InA(i, j, k) || InB(i, j, k) ? 1.0 : 0.0; }, Origin);
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InA(i, j, k) || InB(i, j, k) ? 1.0 : 0.0; });
   lumen::LabelEditModel model;
   model.Reset(image, labels, Table());
   lumen::SegmentationToolParameters p;
@@ -212,9 +207,8 @@ TEST(SegmentationTool, SplitBySeedsOfTwoSegments)
 TEST(SegmentationTool, ComponentsAndKeepLargest)
 {
   auto image = Image();
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
-    [](int i, int j, int k) { return InA(i, j, k) || InC(i, j, k) ? 3.0 : 0.0; }, Origin);
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InA(i, j, k) || InC(i, j, k) ? 3.0 : 0.0; });
   lumen::LabelEditModel model;
   model.Reset(image, labels, Table());
   lumen::SegmentationToolParameters p;

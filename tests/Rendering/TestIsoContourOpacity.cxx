@@ -11,8 +11,8 @@ namespace
 // Levoy's opacity with f_v = 200, α_v and r = 1.5 mm is a tent of half-width r around x = 20 mm.
 float CentreAlpha(double alphaV, double radius, double step)
 {
-  auto ramp = lumen::test::MakeVolume({ { 41, 9, 9 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
-    [](int i, int, int) { return 10.0 * i; });
+  auto ramp = lumen::scenes::MakeVolume({ { 41, 9, 9 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    VTK_FLOAT, [](int i, int, int) { return 10.0 * i; });
   lumen::test::RayCastScene scene(ramp);
   scene.Color->AddRGBPoint(0, 1, 1, 1);
   scene.Color->AddRGBPoint(400, 1, 1, 1);

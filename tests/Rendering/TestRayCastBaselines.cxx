@@ -6,6 +6,8 @@
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastTestScene.h"
+#include "lumenScenePhantoms.h"
+#include "lumenScenePresets.h"
 #include "lumenTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -23,7 +25,7 @@ vtkSmartPointer<vtkImageData> Render(const lumen::Preset& preset, const lumen::R
 {
   lumen::test::EnsureDisplay();
   return lumen::RenderScene(
-    lumen::test::DefaultPhantomVolume(), preset, s, lumen::BuiltinRenderingMethods())
+    lumen::scenes::SharedPhantom().Image, preset, s, lumen::BuiltinRenderingMethods())
     .Image;
 }
 
@@ -151,9 +153,10 @@ std::array<double, 2> Centroid(vtkImageData* image, int x0, int x1)
 // which stretched the image by W/(W − 1) and moved these spots by 0.11 and 0.19 pixel.)
 TEST(RayCastAgreement, ImagePixelsLandWhereTheirRaysWereCast)
 {
-  auto volume = lumen::test::MakeVolume({ 32, 32, 32 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_UNSIGNED_CHAR,
-    [](int i, int j, int)
-    { return (i == 10 && j == 20) ? 255.0 : (i == 25 && j == 5 ? 200.0 : 0.0); });
+  auto volume =
+    lumen::scenes::MakeVolume({ 32, 32, 32 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_UNSIGNED_CHAR,
+      [](int i, int j, int)
+      { return (i == 10 && j == 20) ? 255.0 : (i == 25 && j == 5 ? 200.0 : 0.0); });
   auto preset = lumen::PresetLibrary().Load("mip");
   preset.InterpolationMode = lumen::Interpolation::Nearest;
   lumen::RenderSettings settings;
@@ -199,20 +202,20 @@ TEST(RayCastBaseline, TestRayCastPhantomMinIP)
 {
   auto settings = lumen::test::BaselineSettings("lumen-raycast");
   settings.Camera.Elevation = 0;
-  EXPECT_EQ(CompareWithBaseline(Render(lumen::test::MinIPTestPreset(), settings)), "");
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::scenes::PhantomMinIPPreset(), settings)), "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomAverage)
 {
-  EXPECT_EQ(CompareWithBaseline(Render(
-              lumen::test::AverageTestPreset(), lumen::test::BaselineSettings("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::scenes::PhantomAveragePreset(),
+              lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 
 TEST(RayCastBaseline, TestRayCastPhantomAdditive)
 {
-  EXPECT_EQ(CompareWithBaseline(Render(
-              lumen::test::AdditiveTestPreset(), lumen::test::BaselineSettings("lumen-raycast"))),
+  EXPECT_EQ(CompareWithBaseline(Render(lumen::scenes::PhantomAdditivePreset(),
+              lumen::test::BaselineSettings("lumen-raycast"))),
     "");
 }
 

@@ -24,8 +24,8 @@ const double Color[3] = { 0.8, 0.5, 0.3 };
 
 vtkSmartPointer<vtkImageData> Box()
 {
-  return lumen::test::MakeVolume({ { N, N, N } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
-    [](int, int, int) { return 100.0; });
+  return lumen::scenes::ConstantVolume(
+    { { N, N, N } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT, 100.0);
 }
 
 void Classify(RayCastScene& scene)

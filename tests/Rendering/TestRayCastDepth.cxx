@@ -23,8 +23,8 @@ namespace
 std::array<double, 3> CentrePixel(double planeZ)
 {
   lumen::test::EnsureDisplay();
-  auto box = lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
-    VTK_FLOAT, [](int, int, int) { return 1.0; });
+  auto box = lumen::scenes::ConstantVolume(
+    { { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT, 1.0);
   lumen::test::RayCastScene scene(box);
   scene.Color->AddRGBPoint(0, 1, 0, 0);
   scene.Color->AddRGBPoint(2, 1, 0, 0);

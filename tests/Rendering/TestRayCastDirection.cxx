@@ -27,7 +27,7 @@ std::array<double, 2> Centroid(const lumen::test::RGBAImage& image)
 // A 32³ volume, 1 mm voxels, with a bright cube in its +i, +j corner.
 vtkSmartPointer<vtkImageData> Corner()
 {
-  return lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
+  return lumen::scenes::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
     [](int i, int j, int) { return (i >= 20 && i < 28 && j >= 20 && j < 28) ? 1.0 : 0.0; });
 }
 

@@ -32,14 +32,13 @@ double Wave(int i, int j, int k)
 vtkSmartPointer<vtkImageData> WaveVolume(
   const std::array<int, 3>& dims, const Vec3& spacing, const Vec3& origin = { { 0, 0, 0 } })
 {
-  return lumen::test::MakeVolume(
+  return lumen::scenes::MakeVolume(
     dims, spacing, origin, VTK_FLOAT, [](int i, int j, int k) { return 1000.0 * Wave(i, j, k); });
 }
 
 vtkSmartPointer<vtkImageData> ConstantVolume(const std::array<int, 3>& dims, const Vec3& spacing)
 {
-  return lumen::test::MakeVolume(
-    dims, spacing, { { 0, 0, 0 } }, VTK_FLOAT, [](int, int, int) { return 7.0; });
+  return lumen::scenes::ConstantVolume(dims, spacing, { { 0, 0, 0 } }, VTK_FLOAT, 7.0);
 }
 
 void RampTransferFunction(RayCastScene& scene, double lo, double hi, double maxOpacity)
@@ -323,7 +322,7 @@ TEST(RayCastExtremes, FullRangeInt16)
 {
   // Values from −32768 to 32767 (65536 table entries); the MIP of a column is its largest voxel.
   auto volume =
-    lumen::test::MakeVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT,
+    lumen::scenes::MakeVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT,
       [](int i, int j, int k)
       { return std::round(-32768.0 + (i + 8 * j + 64 * k) * (65535.0 / 511.0)); });
   double range[2];
@@ -362,7 +361,7 @@ TEST(RayCastExtremes, NonFiniteFloatVoxels)
   // NaN reads as the lowest finite value, ±Inf as the extreme finite values.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  auto volume = lumen::test::MakeVolume({ { 12, 12, 12 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::MakeVolume({ { 12, 12, 12 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [=](int i, int j, int k)
     {

@@ -108,7 +108,7 @@ TEST(RayCastFootprint, CoversTheVisibleBlocksAndNotTheEmptyImage)
 // sparse volume seen in perspective from outside and inside, shaded, and in parallel.
 TEST(RayCastFootprint, RaysLeftUncastChangeNothing)
 {
-  auto volume = lumen::test::MakeVolume(
+  auto volume = lumen::scenes::MakeVolume(
     { { N, N, N } }, { { 0.9, 1.1, 1.3 } }, { { -20, 5, 100 } }, VTK_SHORT, TwoBalls);
   RayCastScene scene(volume);
   scene.Opacity->AddPoint(0, 0);

@@ -76,8 +76,8 @@ double WorstError(const lumen::test::RGBAImage& image, const double color[3], do
 
 vtkSmartPointer<vtkImageData> HomogeneousBox()
 {
-  return lumen::test::MakeVolume({ { 7, 9, 23 } }, { { 0.8, 1.1, 0.45 } }, { { -3.1, 2.7, 10.0 } },
-    VTK_FLOAT, [](int, int, int) { return 100.0; });
+  return lumen::scenes::ConstantVolume(
+    { { 7, 9, 23 } }, { { 0.8, 1.1, 0.45 } }, { { -3.1, 2.7, 10.0 } }, VTK_FLOAT, 100.0);
 }
 
 void SetConstantTransferFunction(
@@ -251,7 +251,7 @@ TEST(RayCastIntegral, LinearRampMatchesClosedForm)
   // v = 10·k on 41 slices 0.5 mm apart: v runs 0..400 over L = 20 mm, linear under trilinear
   // interpolation, and the transfer function tables (16384 entries for float data) are exact
   // for linear functions.
-  auto volume = lumen::test::MakeVolume({ { 5, 5, 41 } }, { { 1.0, 1.0, 0.5 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::MakeVolume({ { 5, 5, 41 } }, { { 1.0, 1.0, 0.5 } }, { { 0, 0, 0 } },
     VTK_FLOAT, [](int, int, int k) { return 10.0 * k; });
   lumen::test::RayCastScene scene(volume);
   scene.Mapper->SetEarlyRayTerminationOpacity(1.0);

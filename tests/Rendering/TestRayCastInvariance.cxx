@@ -69,7 +69,7 @@ namespace
 // step, so what remains of the difference between sample distances is the quadrature error.
 vtkSmartPointer<vtkImageData> SmoothBlobs()
 {
-  return lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
+  return lumen::scenes::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_FLOAT,
     [](int i, int j, int k)
     {
       const double a = (i - 13.0) * (i - 13.0) + (j - 15.0) * (j - 15.0) + (k - 16.0) * (k - 16.0);
@@ -231,7 +231,7 @@ TEST(RayCastInvariance, EmptySpaceSkippingLeavesImageUnchangedAtLongSteps)
 // makes that undershoot the only visible thing near the step, and skipping must keep it.
 TEST(RayCastInvariance, EmptySpaceSkippingKeepsCubicOvershoot)
 {
-  auto volume = lumen::test::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::MakeVolume({ { 32, 32, 32 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_FLOAT, [](int i, int, int) { return i < 4 ? 0.0 : (i < 16 ? 500.0 : 1000.0); });
   RayCastScene scene(volume);
   scene.Opacity->AddPoint(290.0, 0.0);
@@ -264,7 +264,7 @@ TEST(RayCastInvariance, EmptySpaceSkippingKeepsCubicOvershoot)
 // block. A sphere of radius 9.3 mm in a 48³ distance field of 1 mm voxels, shaded.
 TEST(RayCastInvariance, EmptySpaceSkippingKeepsFirstHit)
 {
-  auto volume = lumen::test::MakeVolume({ { 48, 48, 48 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::MakeVolume({ { 48, 48, 48 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [](int i, int j, int k) {
       return std::sqrt((i - 23.2) * (i - 23.2) + (j - 24.6) * (j - 24.6) + (k - 22.9) * (k - 22.9));
@@ -309,7 +309,7 @@ TEST(RayCastInvariance, EmptySpaceSkippingKeepsFirstHitNextToSkippedBlocks)
 {
   for (int step : { 9, 21 })
   {
-    auto volume = lumen::test::MakeVolume({ { 32, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
+    auto volume = lumen::scenes::MakeVolume({ { 32, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } },
       VTK_FLOAT, [step](int i, int, int) { return (i <= step) == (step == 9) ? 100.0 : 0.0; });
     RayCastScene scene(volume);
     scene.Opacity->AddPoint(0.0, 1.0);

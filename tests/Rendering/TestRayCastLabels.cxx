@@ -1,6 +1,7 @@
 // Rendering with segments: each sample classified by the transfer functions of the labels around
 // it (lumenLabelField.h), through lumenRayCastMapper::RenderToImage (no display).
-#include "lumenLabelTestScenes.h"
+#include "lumenBallError.h"
+#include "lumenLabelScenes.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenTestSupport.h"
 
@@ -22,14 +23,10 @@ namespace
 {
 using lumen::test::Vec3;
 
-constexpr int N = lumen::test::LabelSceneSize;
+// The label scenes and their transfer functions (lumenLabelScenes.h).
+using namespace lumen::scenes;
 
-using lumen::test::LabelRampPreset;
-using lumen::test::LabelRampVolume;
-using lumen::test::MakeSegment;
-using lumen::test::TransparentPreset;
-using lumen::test::TwoBalls;
-using lumen::test::VoxelDistance;
+constexpr int N = LabelSceneSize;
 
 struct LabelScene : lumen::test::RayCastScene
 {
@@ -137,7 +134,7 @@ TEST(RayCastLabels, WideIdsRenderAsNarrowOnes)
   wide.Segments = { MakeSegment(65535, LabelRampPreset(0.6, true)),
     MakeSegment(300, LabelRampPreset(0.3, false)) };
   auto small = TwoBalls(1, 2);
-  auto large = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
+  auto large = lumen::scenes::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
     { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_SHORT,
     [&](int i, int j, int k)
     {
@@ -217,14 +214,11 @@ TEST(RayCastLabels, HiddenSegmentBlocksAreEmptySpace)
 // smaller over the whole disk too.
 TEST(RayCastLabels, SmoothBoundariesBeatNearestLabelsOnASphere)
 {
-  const Vec3 centre{ { 15.3, 16.1, 15.7 } };
-  const double radius = 9.37, alpha = 0.05;
-  auto volume = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } },
-    { { 0.0, 0.0, 0.0 } }, VTK_SHORT, [](int, int, int) { return 200.0; });
-  auto ball = lumen::test::MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
-    VTK_UNSIGNED_CHAR,
-    [&](int i, int j, int k) { return VoxelDistance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
-  LabelScene scene(volume, TransparentPreset());
+  const lumen::scenes::BallLabelScene ballScene = lumen::scenes::MakeBallLabelScene();
+  const Vec3 centre = ballScene.Centre;
+  const double radius = ballScene.Radius, alpha = ballScene.Alpha;
+  const auto& ball = ballScene.Labels;
+  LabelScene scene(ballScene.Volume, TransparentPreset());
   const int size = 256;
   const double halfHeight = 16.0; // voxels: 8 pixels per voxel
   scene.LookParallel(centre, { { 0, 0, -1 } }, { { 0, 1, 0 } }, halfHeight);
@@ -272,8 +266,8 @@ TEST(RayCastLabels, UnsupportedCombinationsRenderNothing)
   scene.Mapper->SetCubicInterpolation(true);
   EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
   scene.Mapper->SetCubicInterpolation(false);
-  auto small = lumen::test::MakeVolume({ { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } },
-    { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR, [](int, int, int) { return 1.0; });
+  auto small = lumen::scenes::ConstantVolume(
+    { { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR, 1.0);
   scene.Mapper->SetLabelMap(small);
   EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
   vtkObject::GlobalWarningDisplayOn();

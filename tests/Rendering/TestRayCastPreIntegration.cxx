@@ -3,6 +3,7 @@
 // Through RenderToImage (no display).
 #include "lumenRayCastTestScene.h"
 
+#include "lumenScenePresets.h"
 #include "lumenVolumePropertyBuilder.h"
 
 #include <gtest/gtest.h>
@@ -13,15 +14,15 @@
 
 namespace
 {
-using lumen::test::MakeVolume;
+using lumen::scenes::MakeVolume;
 using lumen::test::ReportMeasured;
 
 struct ShellScene : lumen::test::RayCastScene
 {
   explicit ShellScene(bool shade)
-    : RayCastScene(lumen::test::SteepShellVolume())
+    : RayCastScene(lumen::scenes::SteepShellVolume())
   {
-    lumen::ApplyPreset(lumen::test::SteepShellPreset(shade), this->Property);
+    lumen::ApplyPreset(lumen::scenes::SteepShellPreset(shade), this->Property);
     this->LookParallel({ { 15.75, 15.75, 15.75 } }, { { 0.2, -0.3, -1.0 } }, { { 0, 1, 0 } }, 13.0);
   }
 
@@ -66,8 +67,8 @@ TEST(RayCastPreIntegration, RemovesTheRingsOfASteepTransferFunction)
 // correction, so pre-integration gives the post-classified image (Beer–Lambert through the box).
 TEST(RayCastPreIntegration, AConstantBoxIsThePostClassifiedBox)
 {
-  auto box = MakeVolume({ { 20, 20, 20 } }, { { 1.0, 1.0, 1.0 } }, { { 0, 0, 0 } }, VTK_SHORT,
-    [](int, int, int) { return 100.0; });
+  auto box = lumen::scenes::ConstantVolume(
+    { { 20, 20, 20 } }, { { 1.0, 1.0, 1.0 } }, { { 0, 0, 0 } }, VTK_SHORT, 100.0);
   lumen::test::RayCastScene scene(box);
   scene.Color->AddRGBPoint(0, 0.9, 0.6, 0.3);
   scene.Color->AddRGBPoint(200, 0.9, 0.6, 0.3);

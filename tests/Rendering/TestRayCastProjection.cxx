@@ -106,7 +106,7 @@ vtkSmartPointer<vtkImageData> RandomVolume()
   {
     v = -500.0 + 2000.0 * next();
   }
-  return lumen::test::MakeVolume({ { 7, 9, 12 } }, { { 0.7, 0.7, 0.7 } }, { { 5.0, -3.0, 1.0 } },
+  return lumen::scenes::MakeVolume({ { 7, 9, 12 } }, { { 0.7, 0.7, 0.7 } }, { { 5.0, -3.0, 1.0 } },
     VTK_FLOAT, [&values](int i, int j, int k) { return values[(k * 9 + j) * 7 + i]; });
 }
 
@@ -200,7 +200,7 @@ TEST(RayCastProjection, LinearProjectionsAlongLatticeLinesAreExact)
 {
   const int line[20] = { 300, 250, 410, 520, 900, 900, 900, 900, 640, 80, -300, -300, -300, -300,
     -120, 15, 230, 199, 77, 150 };
-  auto volume = lumen::test::MakeVolume({ { 6, 5, 20 } }, { { 0.5, 0.5, 1.2 } }, { { 0, 0, 0 } },
+  auto volume = lumen::scenes::MakeVolume({ { 6, 5, 20 } }, { { 0.5, 0.5, 1.2 } }, { { 0, 0, 0 } },
     VTK_SHORT, [&line](int i, int j, int k) { return (i == 2 && j == 3) ? line[k] : 100.0; });
   RayCastScene scene(volume);
   const LinearClassification tf{ -300.0, 900.0 };
@@ -261,7 +261,7 @@ namespace
 // The distance |x − c| in mm on a 41³ grid of 0.5 mm voxels, c at the centre voxel.
 vtkSmartPointer<vtkImageData> DistanceField()
 {
-  return lumen::test::MakeVolume({ { 41, 41, 41 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } },
+  return lumen::scenes::MakeVolume({ { 41, 41, 41 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } },
     VTK_FLOAT,
     [](int i, int j, int k)
     {

@@ -8,6 +8,8 @@
 #include "lumenTestSupport.h"
 
 #include "lumenBatchRender.h"
+#include "lumenScenePhantoms.h"
+#include "lumenScenePresets.h"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +27,7 @@ using lumen::test::ReportMeasured;
 vtkSmartPointer<vtkImageData> RenderPhantom(
   const lumen::Preset& preset, const lumen::RenderSettings& settings)
 {
-  return lumen::test::RenderVolume(lumen::test::DefaultPhantomVolume(), preset, settings);
+  return lumen::test::RenderVolume(lumen::scenes::SharedPhantom().Image, preset, settings);
 }
 
 lumen::Preset Shipped(const std::string& name)
@@ -71,11 +73,12 @@ TEST(SliceAgreement, ThreeDimensionalProjectionsMatchTheRayCaster)
   settings.SampleDistance = 0.35;
   ExpectAgreesWithRayCast("lumen-slice3d", Shipped("mip"), settings, 0.0015, 0.15);
   ExpectAgreesWithRayCast(
-    "lumen-slice3d", lumen::test::AverageTestPreset(), settings, 0.0015, 0.15);
+    "lumen-slice3d", lumen::scenes::PhantomAveragePreset(), settings, 0.0015, 0.15);
   ExpectAgreesWithRayCast(
-    "lumen-slice3d", lumen::test::AdditiveTestPreset(), settings, 0.0015, 0.15);
+    "lumen-slice3d", lumen::scenes::PhantomAdditivePreset(), settings, 0.0015, 0.15);
   settings.Camera.Elevation = 0;
-  ExpectAgreesWithRayCast("lumen-slice3d", lumen::test::MinIPTestPreset(), settings, 0.0015, 0.15);
+  ExpectAgreesWithRayCast(
+    "lumen-slice3d", lumen::scenes::PhantomMinIPPreset(), settings, 0.0015, 0.15);
 }
 
 TEST(SliceAgreement, ThreeDimensionalPreClassificationMatchesTheRayCaster)
@@ -93,7 +96,7 @@ namespace
 // from each side.
 vtkSmartPointer<vtkImageData> Blobs()
 {
-  return lumen::test::MakeVolume({ 64, 64, 64 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_SHORT,
+  return lumen::scenes::MakeVolume({ 64, 64, 64 }, { 1, 1, 1 }, { 0, 0, 0 }, VTK_SHORT,
     [](int i, int j, int k)
     {
       auto ball = [&](double x, double y, double z, double r)
@@ -186,13 +189,13 @@ TEST(SliceTurntable, TwoDimensionalStacksJumpWhereTheStackSwitches)
 // slice count and shrinks as slices are added.
 TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
 {
-  auto volume = lumen::test::SteepShellVolume();
+  auto volume = lumen::scenes::SteepShellVolume();
   auto settings = lumen::test::SmallParallel("lumen-raycast", 128);
   settings.Camera.Azimuth = 20;
   settings.Camera.Elevation = 30;
   settings.SampleDistance = 0.02;
   const auto reference =
-    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
+    lumen::test::RenderVolume(volume, lumen::scenes::SteepShellPreset(), settings);
   lumen::WritePNG(reference,
     lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() + "-reference.png");
   settings.SampleDistance.reset();
@@ -205,10 +208,10 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
       "-" + std::to_string(slices);
     settings.PreIntegration = false;
     const auto plainImage =
-      lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
+      lumen::test::RenderVolume(volume, lumen::scenes::SteepShellPreset(), settings);
     settings.PreIntegration = true;
     const auto integratedImage =
-      lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings);
+      lumen::test::RenderVolume(volume, lumen::scenes::SteepShellPreset(), settings);
     lumen::WritePNG(plainImage, stem + "-post.png");
     lumen::WritePNG(integratedImage, stem + "-preintegrated.png");
     const double plain = lumen::test::Difference(plainImage, reference).Mean;
@@ -224,11 +227,11 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
   settings.Slices.reset();
   settings.PreIntegration = false;
   const double plain = lumen::test::Difference(
-    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings), reference)
+    lumen::test::RenderVolume(volume, lumen::scenes::SteepShellPreset(), settings), reference)
                          .Mean;
   settings.PreIntegration = true;
   const double integrated = lumen::test::Difference(
-    lumen::test::RenderVolume(volume, lumen::test::SteepShellPreset(), settings), reference)
+    lumen::test::RenderVolume(volume, lumen::scenes::SteepShellPreset(), settings), reference)
                               .Mean;
   ReportMeasured("2D mean |diff|, post-classified", plain);
   ReportMeasured("2D mean |diff|, pre-integrated", integrated);
@@ -240,7 +243,7 @@ TEST(SlicePreIntegration, RemovesSlabArtifactsOfASteepTransferFunction)
 // by the ambient term alone, darker than the reference (found by lumen-bench on the aneurysm).
 TEST(SlicePreIntegration, ShadedSlabsAreLitLikeTheReference)
 {
-  auto volume = lumen::test::MakeVolume({ 64, 64, 64 }, { 0.5, 0.5, 0.5 }, { 0, 0, 0 }, VTK_FLOAT,
+  auto volume = lumen::scenes::MakeVolume({ 64, 64, 64 }, { 0.5, 0.5, 0.5 }, { 0, 0, 0 }, VTK_FLOAT,
     [](int i, int j, int k)
     {
       const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
@@ -350,11 +353,11 @@ lumen::Preset BlendPreset(lumen::BlendMode blend)
     case lumen::BlendMode::MaximumIntensity:
       return Shipped("mip");
     case lumen::BlendMode::MinimumIntensity:
-      return lumen::test::MinIPTestPreset();
+      return lumen::scenes::PhantomMinIPPreset();
     case lumen::BlendMode::AverageIntensity:
-      return lumen::test::AverageTestPreset();
+      return lumen::scenes::PhantomAveragePreset();
     case lumen::BlendMode::Additive:
-      return lumen::test::AdditiveTestPreset();
+      return lumen::scenes::PhantomAdditivePreset();
     default:
       return Shipped("ct-angio");
   }

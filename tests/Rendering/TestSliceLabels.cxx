@@ -2,9 +2,10 @@
 // around it (lumenLabelField.h, shaders/lumenSliceLabelClassify.glsl), in both modes, through
 // OpenGL (Mesa llvmpipe under Xvfb here). The same physics the ray caster's label tests check
 // (TestRayCastLabels.cxx), and agreement with the ray caster's label rendering on the phantom.
+#include "lumenBallError.h"
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
-#include "lumenLabelTestScenes.h"
+#include "lumenLabelScenes.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastTestScene.h"
 #include "lumenSegmentTable.h"
@@ -12,7 +13,7 @@
 #include "lumenTestSupport.h"
 #include "lumenVolumePropertyBuilder.h"
 
-#include "lumenPhantom.h"
+#include "lumenScenePhantoms.h"
 
 #include <gtest/gtest.h>
 
@@ -24,18 +25,13 @@
 
 namespace
 {
-using lumen::test::MakeVolume;
 using lumen::test::ReportMeasured;
 using lumen::test::Vec3;
 
-constexpr int N = lumen::test::LabelSceneSize;
+// The label scenes and their transfer functions (lumenLabelScenes.h).
+using namespace lumen::scenes;
 
-using lumen::test::LabelRampPreset;
-using lumen::test::LabelRampVolume;
-using lumen::test::MakeSegment;
-using lumen::test::TransparentPreset;
-using lumen::test::TwoBalls;
-using lumen::test::VoxelDistance;
+constexpr int N = LabelSceneSize;
 
 lumen::SegmentTable Table(std::initializer_list<lumen::Segment> segments)
 {
@@ -228,12 +224,12 @@ TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
   scene.Mapper->PreIntegrationOn();
   expectError("pre-integration");
   scene.Mapper->PreIntegrationOff();
-  auto small = MakeVolume({ { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
-    VTK_UNSIGNED_CHAR, [](int, int, int) { return 1.0; });
+  auto small = lumen::scenes::ConstantVolume(
+    { { 8, 8, 8 } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR, 1.0);
   scene.Mapper->SetLabelMap(small);
   expectError("8x8x8 voxels");
-  auto floats = MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_FLOAT,
-    [](int, int, int) { return 1.0; });
+  auto floats = lumen::scenes::ConstantVolume(
+    { { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_FLOAT, 1.0);
   scene.Mapper->SetLabelMap(floats);
   expectError("uint8 or uint16");
   // What was set before stays usable: the same labels render again.
@@ -251,13 +247,11 @@ INSTANTIATE_TEST_SUITE_P(Modes, SliceLabels,
 // be below 3/4 of the nearest lookup's, and smaller over the whole disk too.
 TEST(SliceLabelsBoundary, SmoothBoundariesBeatNearestLabelsOnASphere)
 {
-  const Vec3 centre{ { 15.3, 16.1, 15.7 } };
-  const double radius = 9.37, alpha = 0.05;
-  auto volume = MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_SHORT,
-    [](int, int, int) { return 200.0; });
-  auto ball =
-    MakeVolume({ { N, N, N } }, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, VTK_UNSIGNED_CHAR,
-      [&](int i, int j, int k) { return VoxelDistance(i, j, k, centre) <= radius ? 1.0 : 0.0; });
+  const lumen::scenes::BallLabelScene ballScene = lumen::scenes::MakeBallLabelScene();
+  const Vec3 centre = ballScene.Centre;
+  const double radius = ballScene.Radius, alpha = ballScene.Alpha;
+  const auto& volume = ballScene.Volume;
+  const auto& ball = ballScene.Labels;
   const int size = 256;
   const double halfHeight = 16.0; // voxels: 8 pixels per voxel
   lumen::Preset white = LabelRampPreset(alpha, false);
@@ -301,13 +295,7 @@ namespace
 {
 const lumen::Phantom& PhantomWithLabels()
 {
-  static const lumen::Phantom phantom = []
-  {
-    lumen::PhantomParameters p;
-    p.Dimensions = { { 128, 128, 100 } };
-    return lumen::MakePhantom(p);
-  }();
-  return phantom;
+  return lumen::scenes::SharedPhantom(lumen::scenes::HalfPhantomSize);
 }
 
 vtkSmartPointer<vtkImageData> RenderPhantom(const std::string& mapper, const std::string& segments,

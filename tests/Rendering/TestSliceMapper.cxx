@@ -3,6 +3,7 @@
 // off, the projections' known extremes, opaque geometry, bricking, 16-bit data and the errors.
 #include "lumenError.h"
 #include "lumenRayCastTestScene.h"
+#include "lumenScenePresets.h"
 #include "lumenSliceTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -19,8 +20,8 @@
 
 namespace
 {
-using lumen::test::ConstantPreset;
-using lumen::test::MakeVolume;
+using lumen::scenes::ConstantPreset;
+using lumen::scenes::MakeVolume;
 using lumen::test::RenderVolume;
 using lumen::test::SmallParallel;
 

@@ -1,16 +1,9 @@
 #include "lumenRayCastTestScene.h"
 
-#include "lumenTestSupport.h"
-
-#include "lumenCamera.h"
-#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
+#include "lumenSceneCameras.h"
+#include "lumenScenePhantoms.h"
 #include "lumenVolumePropertyBuilder.h"
-
-#include <vtkCamera.h>
-#include <vtkDataArray.h>
-#include <vtkMath.h>
-#include <vtkPointData.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,31 +33,6 @@ lumen::VolumeGrid lumen::test::CubeGrid(const std::vector<float>& voxels, int n)
   return grid;
 }
 
-vtkSmartPointer<vtkImageData> lumen::test::MakeVolume(const std::array<int, 3>& dims,
-  const Vec3& spacing, const Vec3& origin, int scalarType,
-  const std::function<double(int, int, int)>& value)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  image->SetSpacing(spacing.data());
-  image->SetOrigin(origin.data());
-  image->AllocateScalars(scalarType, 1);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  vtkIdType n = 0;
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        scalars->SetComponent(n++, 0, value(i, j, k));
-      }
-    }
-  }
-  scalars->Modified();
-  return image;
-}
-
 lumen::test::RayCastScene::RayCastScene(vtkImageData* volume)
   : Image(volume)
 {
@@ -82,42 +50,13 @@ lumen::test::RayCastScene::RayCastScene(vtkImageData* volume)
 void lumen::test::RayCastScene::LookParallel(
   const Vec3& focal, const Vec3& direction, const Vec3& viewUp, double scale)
 {
-  double bounds[6];
-  this->Image->GetBounds(bounds);
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  // Room for the volume and its one-voxel-thick single-voxel axes on both sides of the focus,
-  // in proportion to the volume (so that scaling the volume scales the whole view).
-  const double* spacing = this->Image->GetSpacing();
-  const double reach = diagonal + std::max({ spacing[0], spacing[1], spacing[2] });
-  Vec3 d = direction;
-  vtkMath::Normalize(d.data());
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(focal.data());
-  camera->SetPosition(
-    focal[0] - 2.0 * reach * d[0], focal[1] - 2.0 * reach * d[1], focal[2] - 2.0 * reach * d[2]);
-  camera->SetViewUp(viewUp.data());
-  camera->OrthogonalizeViewUp();
-  camera->SetParallelScale(scale);
-  camera->SetClippingRange(0.5 * reach, 3.5 * reach);
+  lumen::scenes::LookParallel(
+    this->Renderer->GetActiveCamera(), this->Image, focal, direction, viewUp, scale);
 }
 
 lumen::test::Vec3 lumen::test::RayCastScene::PixelCentre(int i, int j, int width, int height) const
 {
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
-  double focal[3], up[3], d[3], right[3];
-  camera->GetFocalPoint(focal);
-  camera->GetViewUp(up);
-  camera->GetDirectionOfProjection(d);
-  vtkMath::Cross(d, up, right);
-  const double scale = camera->GetParallelScale();
-  const double aspect = static_cast<double>(width) / height;
-  const double x = (2.0 * (i + 0.5) / width - 1.0) * scale * aspect;
-  const double y = (2.0 * (j + 0.5) / height - 1.0) * scale;
-  return { { focal[0] + x * right[0] + y * up[0], focal[1] + x * right[1] + y * up[1],
-    focal[2] + x * right[2] + y * up[2] } };
+  return lumen::scenes::ParallelPixelCentre(this->Renderer->GetActiveCamera(), i, j, width, height);
 }
 
 lumen::test::RGBAImage lumen::test::RayCastScene::Render(int width, int height)
@@ -187,22 +126,11 @@ int lumen::test::CountCovered(const RGBAImage& image, float threshold)
   return n;
 }
 
-vtkImageData* lumen::test::SmallPhantom()
-{
-  static const lumen::Phantom phantom = []
-  {
-    lumen::PhantomParameters p;
-    p.Dimensions = { { 64, 64, 50 } };
-    return lumen::MakePhantom(p);
-  }();
-  return phantom.Image;
-}
-
 lumen::test::PhantomScene::PhantomScene(const std::string& preset)
-  : RayCastScene(SmallPhantom())
+  : RayCastScene(lumen::scenes::SharedPhantom(lumen::scenes::SmallPhantomSize).Image)
 {
   lumen::ApplyPreset(lumen::PresetLibrary().Load(preset), this->Property);
-  lumen::ApplyCamera(AnteriorCamera(), this->Renderer);
+  lumen::ApplyCamera(lumen::scenes::AnteriorView().Camera, this->Renderer);
   // Half the smallest spacing, as every method gets in lumen::VolumeScene.
   this->Mapper->SetSampleDistance(1.4);
 }
@@ -211,50 +139,4 @@ void lumen::test::ReportMeasured(const std::string& what, double value)
 {
   std::printf("[ measured ] %s = %.6g\n", what.c_str(), value);
   std::fflush(stdout);
-}
-
-lumen::Preset lumen::test::MinIPTestPreset()
-{
-  return ParsePreset(R"({ "name": "minip-test",
-    "color": [[-200, 0, 0, 0], [120, 1, 1, 1]], "opacity": [[-600, 0], [-400, 1]],
-    "interpolation": "linear", "blend": "minip" })",
-    "minip-test");
-}
-
-lumen::Preset lumen::test::AverageTestPreset()
-{
-  return ParsePreset(R"({ "name": "average-test",
-    "color": [[-700, 0, 0, 0], [-100, 1, 1, 1]], "opacity": [[-950, 0], [-800, 1]],
-    "interpolation": "linear", "blend": "average" })",
-    "average-test");
-}
-
-lumen::Preset lumen::test::AdditiveTestPreset()
-{
-  return ParsePreset(R"({ "name": "additive-test",
-    "color": [[150, 0.8, 0.2, 0.1], [400, 1, 0.9, 0.8], [3071, 1, 1, 1]],
-    "opacity": [[150, 0], [350, 0.03], [1000, 0.015], [3071, 0.02]],
-    "interpolation": "linear", "blend": "additive" })",
-    "additive-test");
-}
-
-vtkSmartPointer<vtkImageData> lumen::test::SteepShellVolume()
-{
-  return MakeVolume({ { 64, 64, 64 } }, { { 0.5, 0.5, 0.5 } }, { { 0, 0, 0 } }, VTK_FLOAT,
-    [](int i, int j, int k)
-    {
-      const double x = 0.5 * (i - 31.5), y = 0.5 * (j - 31.5), z = 0.5 * (k - 31.5);
-      return 10.0 * std::sqrt(x * x + y * y + z * z);
-    });
-}
-
-lumen::Preset lumen::test::SteepShellPreset(bool shade)
-{
-  Preset p;
-  p.Name = "shell";
-  p.Color = { { 90, 1, 0.8, 0.5 }, { 110, 0.5, 0.8, 1 } };
-  p.Opacity = { { 96, 0 }, { 100, 0.9 }, { 104, 0 } };
-  p.InterpolationMode = Interpolation::Linear;
-  p.Shade = shade;
-  return p;
 }

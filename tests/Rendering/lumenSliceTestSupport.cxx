@@ -27,18 +27,6 @@ lumen::RenderSettings lumen::test::SmallParallel(const std::string& mapper, int 
   return s;
 }
 
-lumen::Preset lumen::test::ConstantPreset(
-  double lo, double hi, double alpha, double r, double g, double b)
-{
-  Preset p;
-  p.Name = "constant-test";
-  p.Color = { { lo, r, g, b }, { hi, r, g, b } };
-  p.Opacity = { { lo - 1e-3, 0.0 }, { lo, alpha }, { hi, alpha }, { hi + 1e-3, 0.0 } };
-  p.InterpolationMode = Interpolation::Linear;
-  p.Shade = false;
-  return p;
-}
-
 void lumen::test::Pixel(vtkImageData* image, int i, int j, double rgb[3])
 {
   const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(i, j, 0));

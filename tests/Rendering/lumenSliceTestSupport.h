@@ -1,8 +1,8 @@
 #ifndef lumenSliceTestSupport_h
 #define lumenSliceTestSupport_h
 
-// Helpers of the texture-slicing tests: scenes rendered the way lumen-render renders them
-// (lumen::RenderScene, a display), simple presets, and image differences.
+// Helpers of the texture-slicing tests: scenes (from lumen::Scenes) rendered the way lumen-render
+// renders them (lumen::RenderScene, a display), and image differences.
 
 #include "lumenPreset.h"
 #include "lumenRenderSettings.h"
@@ -32,12 +32,6 @@ vtkSmartPointer<vtkImageData> RenderVolume(
 
 /** Settings for a small parallel render with `mapper` at size × size, camera at +z. */
 RenderSettings SmallParallel(const std::string& mapper, int size = 64);
-
-/**
- * A preset with linear interpolation, a constant colour (r, g, b), opacity `alpha` per unit
- * distance for every value in [lo, hi] (0 outside, with 1e-3-wide ramps), unshaded.
- */
-Preset ConstantPreset(double lo, double hi, double alpha, double r = 1, double g = 1, double b = 1);
 
 /** RGB of pixel (i, j) in [0, 1]. */
 void Pixel(vtkImageData* image, int i, int j, double rgb[3]);

@@ -3,6 +3,7 @@
 #include "lumenBatchRender.h"
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenPresetLibrary.h"
+#include "lumenScenePhantoms.h"
 #include "lumenSliceScene.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeFileReader.h"
@@ -50,7 +51,7 @@ vtkSmartPointer<vtkImageData> RenderSlice(lumen::SliceOrientation orientation)
 {
   lumen::test::EnsureDisplay();
   lumen::SliceScene scene(orientation);
-  scene.SetImage(lumen::test::DefaultPhantomVolume());
+  scene.SetImage(lumen::scenes::SharedPhantom().Image);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -64,7 +65,7 @@ vtkSmartPointer<vtkImageData> RenderSlice(lumen::SliceOrientation orientation)
 TEST(Baseline, TestPhantomGPUComposite)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-gpu", "ct-angio")),
+              Render(lumen::scenes::SharedPhantom().Image, Anterior("vtk-gpu", "ct-angio")),
               lumen::test::CurrentTestName()),
     "");
 }
@@ -72,7 +73,7 @@ TEST(Baseline, TestPhantomGPUComposite)
 TEST(Baseline, TestPhantomGPUMIP)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-gpu", "mip")),
+              Render(lumen::scenes::SharedPhantom().Image, Anterior("vtk-gpu", "mip")),
               lumen::test::CurrentTestName()),
     "");
 }
@@ -80,7 +81,7 @@ TEST(Baseline, TestPhantomGPUMIP)
 TEST(Baseline, TestPhantomFixedComposite)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-fixed", "ct-angio")),
+              Render(lumen::scenes::SharedPhantom().Image, Anterior("vtk-fixed", "ct-angio")),
               lumen::test::CurrentTestName()),
     "");
 }
@@ -88,7 +89,7 @@ TEST(Baseline, TestPhantomFixedComposite)
 TEST(Baseline, TestPhantomFixedMIP)
 {
   EXPECT_EQ(lumen::test::CompareWithBaseline(
-              Render(lumen::test::DefaultPhantomVolume(), Anterior("vtk-fixed", "mip")),
+              Render(lumen::scenes::SharedPhantom().Image, Anterior("vtk-fixed", "mip")),
               lumen::test::CurrentTestName()),
     "");
 }

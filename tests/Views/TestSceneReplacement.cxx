@@ -4,6 +4,7 @@
 #include "lumenError.h"
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
+#include "lumenScenePhantoms.h"
 #include "lumenSliceScene.h"
 #include "lumenTestSupport.h"
 #include "lumenVolumeScene.h"
@@ -20,10 +21,7 @@ namespace
 {
 lumen::Phantom SmallPhantom(std::uint64_t seed)
 {
-  lumen::PhantomParameters p;
-  p.Dimensions = { { 48, 48, 40 } };
-  p.Seed = seed;
-  return lumen::MakePhantom(p);
+  return lumen::MakePhantom(lumen::scenes::PhantomParametersOfSize({ { 48, 48, 40 } }, seed));
 }
 }
 

@@ -7,13 +7,14 @@
 #include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenQtTestApplication.h"
+#include "lumenSceneVolumes.h"
 #include "lumenSegmentPanel.h"
 #include "lumenSegmentationTool.h"
 #include "lumenSegmentationToolPanel.h"
 #include "lumenSliceInteractorStyle.h"
 #include "lumenSliceScene.h"
-#include "lumenSyntheticVolumes.h"
 #include "lumenTestSupport.h"
+#include "lumenVoxelValues.h"
 
 #include <QAction>
 #include <QApplication>
@@ -38,8 +39,8 @@
 
 namespace
 {
-using lumen::test::Hash01;
-using lumen::test::MakeVolume;
+using lumen::scenes::Hash01;
+using lumen::scenes::MakeVolume;
 using lumen::test::Values;
 
 QApplication& App()
@@ -63,16 +64,14 @@ bool InSlab(int i, int, int)
 // A tube at 350 and a slab at 900 over a background near 0.
 vtkSmartPointer<vtkImageData> Image()
 {
-  return MakeVolume(
-    Dims, Spacing, VTK_SHORT,
+  return MakeVolume(Dims, Spacing, Origin, VTK_SHORT,
     [](int i, int j, int k)
     {
       return (InTube(i, j, k)      ? 350
                  : InSlab(i, j, k) ? 900
                                    : 0) +
         std::floor(30 * Hash01(i, j, k, 9));
-    },
-    Origin);
+    });
 }
 
 lumen::SegmentTable Table()
@@ -239,9 +238,8 @@ TEST(SegmentPanel, AddRemoveAndFiles)
   EXPECT_EQ(panel.selectedSegment(), 4);
   EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
   // Give segment 4 some voxels, then remove it: the voxels go back to 0.
-  auto slab = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
-    [](int i, int j, int k) { return InSlab(i, j, k) ? 1.0 : 0.0; }, Origin);
+  auto slab = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
+    [](int i, int j, int k) { return InSlab(i, j, k) ? 1.0 : 0.0; });
   model.ApplyMask(slab, 4, lumen::ApplyMode::Replace, "slab");
   EXPECT_GT(model.CountVoxels(4), 0u);
   auto* table = panel.findChild<QTableWidget*>("SegmentTable");
@@ -270,9 +268,8 @@ TEST(SegmentPanel, AddRemoveAndFiles)
   ASSERT_EQ(model.GetTable().Segments.size(), 4u);
   EXPECT_EQ(model.GetTable().Find(4)->Name, "segment 4");
   // A map one voxel off in x is refused, or resampled by nearest label when asked.
-  auto shifted =
-    MakeVolume(Dims, Spacing, VTK_UNSIGNED_CHAR, [](int i, int, int) { return i == 5 ? 1.0 : 0.0; },
-      { { Origin[0] + Spacing[0], Origin[1], Origin[2] } });
+  auto shifted = MakeVolume(Dims, Spacing, { { Origin[0] + Spacing[0], Origin[1], Origin[2] } },
+    VTK_UNSIGNED_CHAR, [](int i, int, int) { return i == 5 ? 1.0 : 0.0; });
   lumen::WriteLabelMap(shifted, dir + "/shifted.mha");
   const QString shiftedPath = QString::fromStdString(dir + "/shifted.mha");
   EXPECT_TRUE(panel.loadLabels(shiftedPath).contains("grid"))
@@ -290,7 +287,7 @@ TEST(SegmentationToolPanel, ThresholdAndGrowThroughThePanelEqualTheHeadlessCalls
   App();
   auto image = Image();
   auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR, [](int, int, int k) { return k < 5 ? 3.0 : 0.0; }, Origin);
+    Dims, Spacing, Origin, VTK_UNSIGNED_CHAR, [](int, int, int k) { return k < 5 ? 3.0 : 0.0; });
   lumen::LabelEditModel model;
   model.Reset(image, labels, Table());
   lumenSegmentationToolPanel panel(model);
@@ -421,12 +418,10 @@ TEST(SliceOverlay, LabelColoursFollowTheTable)
 {
   lumen::SliceScene scene(lumen::SliceOrientation::Axial);
   auto image = Image();
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
     [](int i, int j, int k) { return InTube(i, j, k) ? 1.0
                                 : InSlab(i, j, k)    ? 2.0
-                                                     : 7.0; },
-    Origin);
+                                                     : 7.0; });
   scene.SetImage(image);
   lumen::SegmentTable table = Table();
   table.Segments[1].Visible = false;
@@ -445,12 +440,10 @@ TEST(SliceOverlay, RendersSegmentsOverTheSliceAndCtrlClickPicksSeeds)
   lumen::test::EnsureDisplay();
   lumen::SliceScene scene(lumen::SliceOrientation::Axial);
   auto image = Image();
-  auto labels = MakeVolume(
-    Dims, Spacing, VTK_UNSIGNED_CHAR,
+  auto labels = MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
     [](int i, int j, int k) { return InTube(i, j, k) ? 1.0
                                 : InSlab(i, j, k)    ? 2.0
-                                                     : 0.0; },
-    Origin);
+                                                     : 0.0; });
   scene.SetImage(image);
   lumen::SegmentTable table = Table();
   table.Segments[1].Visible = false; // the slab (bone) hidden
