@@ -9,7 +9,7 @@ lumen_add_executable(lumen-bench
     lumen-bench/lumenBenchScenes.cxx
     lumen-bench/lumenBenchSuite.cxx
   LINK
-    lumen::Views lumen::Imaging VTK::vtksys)
+    lumen::Views lumen::Imaging lumen::Scenes VTK::vtksys)
 target_include_directories(lumen-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lumen-bench)
 # The default --data-dir: the same third-party data folder the tests use.
 target_compile_definitions(lumen-bench PRIVATE LUMEN_DATA_DIR="${LUMEN_DATA_DIR}")

@@ -119,7 +119,7 @@ lumen::BenchOptions lumen::ParseBenchOptions(const std::vector<std::string>& arg
     }
     else if (option == "--views")
     {
-      o.Views = ParseInteger(option, value(), 1, static_cast<int>(BenchViews().size()));
+      o.Views = ParseInteger(option, value(), 1, static_cast<int>(scenes::StandardViews().size()));
     }
     else if (option == "--slices")
     {

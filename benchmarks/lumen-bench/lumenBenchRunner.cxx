@@ -60,7 +60,7 @@ lumen::BenchWindow::~BenchWindow()
 lumen::BenchFrame lumen::BenchWindow::RenderTimed(const BenchView& view, int frames)
 {
   VTKMessageCapture capture;
-  ApplyBenchView(view, this->Impl->Scene->GetRenderer());
+  scenes::ApplyView(view, this->Impl->Scene->GetRenderer());
   this->Impl->TimedRender();
   BenchFrame frame;
   for (int f = 0; f < frames; ++f)
@@ -76,7 +76,7 @@ lumen::BenchFrame lumen::BenchWindow::RenderTimed(const BenchView& view, int fra
 lumen::BenchFrame lumen::BenchWindow::RenderOnce(const BenchView& view)
 {
   VTKMessageCapture capture;
-  ApplyBenchView(view, this->Impl->Scene->GetRenderer());
+  scenes::ApplyView(view, this->Impl->Scene->GetRenderer());
   BenchFrame frame;
   frame.Milliseconds.push_back(this->Impl->TimedRender());
   capture.ThrowIfError("rendering with " + this->Impl->Scene->GetMethodName());

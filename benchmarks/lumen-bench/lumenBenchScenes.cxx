@@ -1,60 +1,17 @@
 #include "lumenBenchScenes.h"
 
 #include "lumenError.h"
-#include "lumenPhantom.h"
+#include "lumenScenePhantoms.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeLoader.h"
 
-#include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
-#include <vtkNew.h>
-#include <vtkRenderer.h>
 #include <vtksys/Process.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <utility>
-
-const std::vector<lumen::BenchView>& lumen::BenchViews()
-{
-  static const std::vector<BenchView> views = []
-  {
-    std::vector<BenchView> v(3);
-    v[0].Name = "anterior";
-    v[0].Description = "elevation -90 (rays along the patient's y axis)";
-    v[0].Camera.Elevation = -90.0;
-    // Lateral is the anterior view turned about its view-up axis, so that the head stays up
-    // and rays run along x; azimuth before elevation would only roll the anterior view.
-    v[1].Name = "lateral";
-    v[1].Description = "elevation -90, then azimuth 90 (rays along x)";
-    v[1].Camera.Elevation = -90.0;
-    v[1].AzimuthAfterElevation = 90.0;
-    v[2].Name = "axial";
-    v[2].Description = "VTK's default camera (rays along z)";
-    for (auto& view : v)
-    {
-      view.Camera.Zoom = 1.3;
-    }
-    return v;
-  }();
-  return views;
-}
-
-void lumen::ApplyBenchView(const BenchView& view, vtkRenderer* renderer)
-{
-  // ResetCamera keeps the current view direction and view-up, so on a renderer that already
-  // showed another view lumen::ApplyCamera would turn from there: start from a new camera.
-  vtkNew<vtkCamera> camera;
-  renderer->SetActiveCamera(camera);
-  ApplyCamera(view.Camera, renderer);
-  if (view.AzimuthAfterElevation != 0.0)
-  {
-    camera->Azimuth(view.AzimuthAfterElevation);
-    camera->OrthogonalizeViewUp();
-    renderer->ResetCameraClippingRange();
-  }
-}
 
 namespace
 {
@@ -279,7 +236,7 @@ lumen::BenchScene lumen::LoadBenchScene(
   {
     scene.PresetName = "ct-angio";
     scene.Source = "lumen::MakePhantom()";
-    scene.Volume = MakePhantom().Image;
+    scene.Volume = scenes::SharedPhantom().Image;
   }
   else if (name == "aneurism")
   {

@@ -1,7 +1,7 @@
 #ifndef lumenBenchScenes_h
 #define lumenBenchScenes_h
 
-#include "lumenCamera.h"
+#include "lumenSceneCameras.h"
 
 #include <vtkSmartPointer.h>
 
@@ -9,25 +9,14 @@
 #include <vector>
 
 class vtkImageData;
-class vtkRenderer;
 
 namespace lumen
 {
-/** A camera of the benchmark: lumen-render's camera, then an optional turn about view-up. */
-struct BenchView
-{
-  std::string Name;
-  std::string Description;
-  CameraSpec Camera;
-  /** Degrees of azimuth applied after Camera's elevation (lumen-render applies it before). */
-  double AzimuthAfterElevation = 0.0;
-};
-
-/** anterior, lateral, axial: --views N takes the first N. */
-const std::vector<BenchView>& BenchViews();
-
-/** Resets the camera on the renderer's props and applies the view. */
-void ApplyBenchView(const BenchView& view, vtkRenderer* renderer);
+/**
+ * A camera of the benchmark: the scene library's named views (lumen::scenes::StandardViews():
+ * anterior, lateral, axial; --views N takes the first N), applied with lumen::scenes::ApplyView.
+ */
+using BenchView = scenes::View;
 
 /**
  * A mapper setting: a sample distance as a fraction of the smallest voxel spacing (ray casters,
@@ -98,8 +87,8 @@ struct BenchScene
 };
 
 /**
- * Loads a scene's volume: phantom (lumen::MakePhantom), aneurism (DATA/aneurism.vti), aorta
- * (DATA/vessel-aorta-vmtk.tar.xz, extracted with tar into workDir) or abdomen
+ * Loads a scene's volume: phantom (lumen::scenes::SharedPhantom()), aneurism (DATA/aneurism.vti),
+ * aorta (DATA/vessel-aorta-vmtk.tar.xz, extracted with tar into workDir) or abdomen
  * (DATA/ct-abdomen-totalseg.tar.xz extracted likewise, its dicom/ folder loaded with ScanDICOM,
  * SelectDICOMSeries and LoadDICOMSeries). Missing data gives a scene
  * without a volume and a note; a file that exists but cannot be read throws lumen::Error.

@@ -5,9 +5,9 @@
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
 #include "lumenImageMetrics.h"
-#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
 #include "lumenRayCastMapper.h"
+#include "lumenScenePhantoms.h"
 #include "lumenSegmentTable.h"
 #include "lumenSliceMapper.h"
 #include "lumenVolumeScene.h"
@@ -88,7 +88,7 @@ lumen::BenchSuite::BenchSuite(const BenchOptions& options)
   : Options(options)
   , Registry(BuiltinRenderingMethods())
 {
-  const auto& views = BenchViews();
+  const auto& views = scenes::StandardViews();
   this->Views.assign(views.begin(), views.begin() + options.Views);
 }
 
@@ -319,7 +319,7 @@ void lumen::BenchSuite::RenderLabels(
   const std::string tablePath = SegmentTablePath("phantom-vessels");
   try
   {
-    const Phantom phantom = MakePhantom();
+    const Phantom& phantom = scenes::SharedPhantom();
     SegmentTable same;
     for (std::uint16_t id = LabelSoftTissue; id <= LabelAneurysm; ++id)
     {
