@@ -10,7 +10,7 @@ add_library(lumenBench STATIC
   lumen-bench/lumenBenchSuite.cxx)
 target_include_directories(lumenBench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lumen-bench
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(lumenBench PUBLIC lumen::Views lumen::Imaging VTK::vtksys
+target_link_libraries(lumenBench PUBLIC lumen::Views lumen::Imaging lumen::Scenes VTK::vtksys
   PRIVATE lumen::warnings)
 # The default --data-dir: the same third-party data folder the tests use.
 target_compile_definitions(lumenBench PRIVATE LUMEN_DATA_DIR="${LUMEN_DATA_DIR}")

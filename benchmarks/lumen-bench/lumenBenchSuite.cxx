@@ -5,8 +5,8 @@
 #include "lumenBuiltinRenderingMethods.h"
 #include "lumenError.h"
 #include "lumenImageMetrics.h"
-#include "lumenPhantom.h"
 #include "lumenPresetLibrary.h"
+#include "lumenScenePhantoms.h"
 #include "lumenSegmentTable.h"
 #include "lumenVolumeMapperBase.h"
 #include "lumenVolumeScene.h"
@@ -84,7 +84,7 @@ lumen::BenchSuite::BenchSuite(const BenchOptions& options)
   : Options(options)
   , Registry(BuiltinRenderingMethods())
 {
-  const auto& views = BenchViews();
+  const auto& views = scenes::StandardViews();
   this->Views.assign(views.begin(), views.begin() + options.Views);
 }
 
@@ -313,7 +313,7 @@ void lumen::BenchSuite::RenderLabels(
   const std::string tablePath = SegmentTablePath("phantom-vessels");
   try
   {
-    const Phantom phantom = MakePhantom();
+    const Phantom& phantom = scenes::SharedPhantom();
     SegmentTable same;
     for (std::uint16_t id = LabelSoftTissue; id <= LabelAneurysm; ++id)
     {
