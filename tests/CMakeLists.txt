@@ -157,7 +157,9 @@ target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COM
 if(LUMEN_BUILD_GUI)
 # The DICOM series browser (Widgets) on synthetic scans, with Qt's offscreen platform.
 # The segment panel and segmentation tools (offscreen Qt) and the MPR label overlay (a display).
+# The worker thread behind the main window's loads and the segmentation tools.
 lumen_add_test_executable(lumenWidgetsTests SOURCES
+  Widgets/TestBackgroundTask.cxx
   Widgets/TestDICOMSeriesBrowser.cxx
   Widgets/TestRenderSettingsPanel.cxx
   Widgets/TestSegmentPanels.cxx

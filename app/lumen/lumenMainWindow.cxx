@@ -5,6 +5,7 @@
 #include "lumenDICOMSeriesBrowser.h"
 #include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
+#include "lumenImagingProgress.h"
 #include "lumenLabelEditModel.h"
 #include "lumenPhantom.h"
 #include "lumenPresetComboBox.h"
@@ -33,15 +34,11 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QStatusBar>
-#include <QThread>
-#include <QTimer>
 #include <QToolBar>
 
 #include <vtkImageData.h>
 
-#include <atomic>
 #include <iostream>
-#include <new>
 #include <utility>
 
 struct lumenMainWindow::LoadResult
@@ -49,25 +46,11 @@ struct lumenMainWindow::LoadResult
   QString Path; // empty: the phantom
   bool ReportInDialog = true;
   vtkSmartPointer<vtkImageData> Image;
-  QString Error;
   bool HasWindow = false; // a DICOM series' WindowWidth/WindowCenter
   double WindowCenter = 0.0;
   double WindowWidth = 0.0;
   lumen::DICOMScanResult Scan;       // Open DICOM's scan
   std::vector<std::string> Warnings; // the DICOM loader's (tilt, spacing, decoder output, ...)
-  bool Cancelled = false;
-  std::atomic<bool> Cancel{ false };
-  std::atomic<int> Permille{ -1 }; // -1: no percentage known
-
-  /** The loader's progress callback: records the fraction, asks to stop once cancelled. */
-  lumen::DICOMProgress Reporter(double from, double to)
-  {
-    return [this, from, to](double fraction)
-    {
-      this->Permille = static_cast<int>(1000 * (from + (to - from) * fraction));
-      return !this->Cancel.load();
-    };
-  }
 
   void TakeVolume(const lumen::DICOMVolume& volume)
   {
@@ -103,8 +86,24 @@ QString DescribeVolume(vtkImageData* image)
 lumenMainWindow::lumenMainWindow(QWidget* parent)
   : QMainWindow(parent)
   , LabelModel(std::make_unique<lumen::LabelEditModel>())
+  , Task(new lumenBackgroundTask(this))
 {
   this->setWindowTitle(tr("Lumen"));
+  connect(this->Task, &lumenBackgroundTask::progressed, this,
+    [this](int permille)
+    {
+      // Busy (no range) until the work reports a fraction. The task's closing 1000 comes after
+      // the run, when the dialog is about to close: a modal dialog's setValue would spin the
+      // event loop there.
+      if (this->Progress && this->Task->isRunning())
+      {
+        this->Progress->setMaximum(1000);
+        this->Progress->setValue(permille);
+      }
+    });
+  connect(this->Task, &lumenBackgroundTask::finished, this,
+    [this](bool, bool cancelled, const QString& error)
+    { (this->*this->Finisher)(cancelled, error); });
 
   auto* central = new QWidget(this);
   auto* grid = new QGridLayout(central);
@@ -149,12 +148,9 @@ lumenMainWindow::lumenMainWindow(QWidget* parent)
 
 lumenMainWindow::~lumenMainWindow()
 {
-  // A load cannot be interrupted; its thread must end before the window it reports to.
-  if (this->Loader)
-  {
-    this->Loader->wait();
-    delete this->Loader;
-  }
+  // A run's thread must end before the window it reports to: the task cancels what can stop
+  // (the DICOM loader) and waits for the rest (the file readers, the phantom).
+  delete this->Task;
   // The docks observe the label model, a member that goes before the window's children do.
   this->LabelModel->RemoveObserver(this->LabelObserver);
   delete this->SegmentDock;
@@ -353,7 +349,7 @@ void lumenMainWindow::CreateActions()
 
 void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
 {
-  if (this->Loader)
+  if (this->Task->isRunning())
   {
     return;
   }
@@ -367,11 +363,13 @@ void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
     const std::string folder = path.toStdString();
     this->StartWork(
       pending, tr("Loading DICOM from %1…").arg(what), true,
-      [folder](LoadResult& r)
+      [folder](LoadResult& r, const lumenBackgroundTask::Progress& progress)
       {
-        const lumen::DICOMScanResult scan = lumen::ScanDICOM(folder, r.Reporter(0, 0.2));
+        const lumen::DICOMScanResult scan =
+          lumen::ScanDICOM(folder, lumen::ProgressStage(progress, folder, 0, 0.2).Callback());
         const lumen::DICOMSeries& series = lumen::SelectDICOMSeries(scan, "", folder);
-        r.TakeVolume(lumen::LoadDICOMSeries(series, {}, r.Reporter(0.2, 1)));
+        r.TakeVolume(lumen::LoadDICOMSeries(
+          series, {}, lumen::ProgressStage(progress, folder, 0.2, 0.8).Callback()));
       },
       &lumenMainWindow::FinishLoad);
     return;
@@ -383,13 +381,14 @@ void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
   // progress and cannot be stopped: no percentage, no Cancel.
   this->StartWork(
     pending, tr("Loading %1…").arg(what), false,
-    [settings](LoadResult& r) { r.Image = lumen::LoadSceneVolume(settings); },
+    [settings](LoadResult& r, const lumenBackgroundTask::Progress&)
+    { r.Image = lumen::LoadSceneVolume(settings); },
     &lumenMainWindow::FinishLoad);
 }
 
 void lumenMainWindow::OpenDICOM(const QString& chosen)
 {
-  if (this->Loader)
+  if (this->Task->isRunning())
   {
     return;
   }
@@ -405,14 +404,16 @@ void lumenMainWindow::OpenDICOM(const QString& chosen)
   const std::string path = folder.toStdString();
   this->StartWork(
     pending, tr("Scanning %1…").arg(folder), true,
-    [path](LoadResult& r) { r.Scan = lumen::ScanDICOM(path, r.Reporter(0, 1)); },
+    [path](LoadResult& r, const lumenBackgroundTask::Progress& progress)
+    { r.Scan = lumen::ScanDICOM(path, progress); },
     &lumenMainWindow::FinishScan);
 }
 
 void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label,
-  bool cancellable, Work work, void (lumenMainWindow::*finish)())
+  bool cancellable, Work work, Finish finish)
 {
   this->Pending = pending;
+  this->Finisher = finish;
   this->OpenAction->setEnabled(false);
   this->OpenDICOMAction->setEnabled(false);
   this->statusBar()->showMessage(label);
@@ -423,54 +424,19 @@ void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, cons
   this->Progress->setAutoClose(false);
   this->Progress->setAutoReset(false);
   connect(this->Progress, &QProgressDialog::canceled, this,
-    [this, pending]
+    [this]
     {
-      pending->Cancel = true;
+      this->Task->cancel();
       this->statusBar()->showMessage(tr("Cancelling…"));
     });
-  auto* timer = new QTimer(this->Progress);
-  connect(timer, &QTimer::timeout, this->Progress,
-    [this, pending]
-    {
-      const int permille = pending->Permille;
-      if (this->Progress && permille >= 0)
-      {
-        this->Progress->setMaximum(1000);
-        this->Progress->setValue(permille);
-      }
-    });
-  timer->start(50);
   this->Progress->show();
-  this->Loader = QThread::create(
-    [pending, work]
-    {
-      try
-      {
-        work(*pending);
-      }
-      catch (const lumen::Cancelled&)
-      {
-        pending->Cancelled = true;
-      }
-      catch (const std::bad_alloc&)
-      {
-        pending->Error =
-          (pending->Path.isEmpty() ? QString("phantom") : pending->Path) + ": out of memory";
-      }
-      catch (const std::exception& e)
-      {
-        pending->Error = QString::fromUtf8(e.what());
-      }
-    });
-  connect(this->Loader, &QThread::finished, this, finish);
-  this->Loader->start();
+  this->Task->start([pending, work](const lumenBackgroundTask::Progress& progress)
+    { work(*pending, progress); },
+    pending->Path.isEmpty() ? QString("phantom") : pending->Path);
 }
 
 std::shared_ptr<lumenMainWindow::LoadResult> lumenMainWindow::EndWork()
 {
-  this->Loader->wait();
-  this->Loader->deleteLater();
-  this->Loader = nullptr;
   this->Progress->deleteLater();
   this->Progress = nullptr;
   this->OpenAction->setEnabled(true);
@@ -478,17 +444,17 @@ std::shared_ptr<lumenMainWindow::LoadResult> lumenMainWindow::EndWork()
   return std::move(this->Pending);
 }
 
-void lumenMainWindow::FinishScan()
+void lumenMainWindow::FinishScan(bool cancelled, const QString& error)
 {
   const std::shared_ptr<LoadResult> scan = this->EndWork();
-  if (scan->Cancelled)
+  if (cancelled)
   {
     this->statusBar()->showMessage(tr("Scan of %1 cancelled").arg(scan->Path), 5000);
     return;
   }
-  if (!scan->Error.isEmpty())
+  if (!error.isEmpty())
   {
-    this->ReportError(scan->Error, true);
+    this->ReportError(error, true);
     return;
   }
   this->LastDirectory = scan->Path;
@@ -505,14 +471,15 @@ void lumenMainWindow::FinishScan()
     series.SeriesDescription.empty() ? series.SeriesNumber : series.SeriesDescription);
   this->StartWork(
     pending, tr("Loading series %1…").arg(what), true,
-    [series](LoadResult& r) { r.TakeVolume(lumen::LoadDICOMSeries(series, {}, r.Reporter(0, 1))); },
+    [series](LoadResult& r, const lumenBackgroundTask::Progress& progress)
+    { r.TakeVolume(lumen::LoadDICOMSeries(series, {}, progress)); },
     &lumenMainWindow::FinishLoad);
 }
 
-void lumenMainWindow::FinishLoad()
+void lumenMainWindow::FinishLoad(bool cancelled, const QString& loadError)
 {
   const std::shared_ptr<LoadResult> result = this->EndWork();
-  if (result->Cancelled)
+  if (cancelled)
   {
     const QString message = tr("Loading %1 cancelled; the previous volume stays").arg(result->Path);
     this->statusBar()->showMessage(message, 5000);
@@ -520,7 +487,7 @@ void lumenMainWindow::FinishLoad()
     return;
   }
 
-  QString error = result->Error;
+  QString error = loadError;
   const QString source = result->Path.isEmpty() ? tr("phantom") : result->Path;
   if (error.isEmpty() && !this->ShowVolume(result->Image, source, error))
   {

@@ -1,6 +1,8 @@
 #ifndef lumenMainWindow_h
 #define lumenMainWindow_h
 
+#include "lumenBackgroundTask.h"
+
 #include <QMainWindow>
 #include <vtkSmartPointer.h>
 
@@ -12,7 +14,6 @@ class QAction;
 class QDockWidget;
 class QLabel;
 class QProgressDialog;
-class QThread;
 class lumenPresetComboBox;
 class lumenRenderSettingsPanel;
 class lumenSegmentPanel;
@@ -36,15 +37,15 @@ struct RenderSettings;
  * each edit re-renders the 3D view, Save preset… writes it), and File > Open volume, Open
  * DICOM, Save screenshot and Quit.
  *
- * Volumes load on a worker thread behind a progress dialog; a new volume replaces the previous
- * one in all four views, and a failed or cancelled load leaves what was shown. Open DICOM asks
- * for a folder, scans it on the worker thread (progress bar, Cancel), shows the series browser
- * (lumenDICOMSeriesBrowser) and loads the chosen series the same way, with a percentage and
- * Cancel, which stops the loader (lumen::Cancelled). A folder given as PATH loads through the
- * same DICOM loader without the browser (one series, or an error naming them). A DICOM series'
- * WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings
- * that the 3D view cannot apply are reported in the status bar and the panel, which returns to
- * the last settings that worked; the view keeps showing them.
+ * Volumes load on a worker thread (lumenBackgroundTask) behind a progress dialog; a new volume
+ * replaces the previous one in all four views, and a failed or cancelled load leaves what was
+ * shown. Open DICOM asks for a folder, scans it on the worker thread (progress bar, Cancel), shows
+ * the series browser (lumenDICOMSeriesBrowser) and loads the chosen series the same way, with a
+ * percentage and Cancel, which stops the loader (lumen::Cancelled). A folder given as PATH loads
+ * through the same DICOM loader without the browser (one series, or an error naming them). A DICOM
+ * series' WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings that the 3D
+ * view cannot apply are reported in the status bar and the panel, which returns to the last
+ * settings that worked; the view keeps showing them.
  *
  * Label maps (docs/segmentation.md, "In the main window"): a lumen::LabelEditModel holds the
  * label map being edited and its segment table; the "Segments" dock (lumenSegmentPanel) and the
@@ -104,7 +105,10 @@ signals:
 
 private:
   struct LoadResult;
-  using Work = std::function<void(LoadResult&)>;
+  /** Work on the worker thread: fills the result, reporting through the task's progress. */
+  using Work = std::function<void(LoadResult&, const lumenBackgroundTask::Progress& progress)>;
+  /** What ends a run on this thread: FinishScan or FinishLoad. */
+  using Finish = void (lumenMainWindow::*)(bool cancelled, const QString& error);
 
   void CreateSettingsPanel();
   /** The "Transfer function" dock: edits of the 3D view's preset go to the 3D view. */
@@ -117,16 +121,17 @@ private:
   void SaveScreenshot();
   void ChoosePreset(const QString& name);
   void SetCursor(double x, double y, double z);
-  void FinishLoad();
+  void FinishLoad(bool cancelled, const QString& error);
   /**
    * Runs `work` on the worker thread behind a progress dialog (with Cancel when `cancellable`:
-   * the work's lumen::DICOMProgress callbacks then ask it to stop), then `finish` on this one.
+   * the work's progress callbacks then ask it to stop), then `finish` on this one with whether
+   * it was cancelled and its one-line error.
    */
   void StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label, bool cancellable,
-    Work work, void (lumenMainWindow::*finish)());
-  /** Joins the worker thread, closes the progress dialog; the work's result. */
+    Work work, Finish finish);
+  /** Closes the progress dialog after a run; the work's result. */
   std::shared_ptr<LoadResult> EndWork();
-  void FinishScan();
+  void FinishScan(bool cancelled, const QString& error);
   bool ShowVolume(vtkImageData* image, const QString& source, QString& error);
   void ReportError(const QString& message, bool inDialog);
   /** Applies the panel's settings to the 3D view; on failure puts the panel back. */
@@ -149,7 +154,8 @@ private:
   QAction* OpenAction = nullptr;
   QAction* OpenDICOMAction = nullptr;
   QProgressDialog* Progress = nullptr;
-  QThread* Loader = nullptr;
+  lumenBackgroundTask* Task = nullptr;
+  Finish Finisher = nullptr;
   std::shared_ptr<LoadResult> Pending;
   QString CurrentPreset;
   bool ShowingPhantom = false;

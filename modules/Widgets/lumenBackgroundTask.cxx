@@ -43,7 +43,7 @@ lumenBackgroundTask::~lumenBackgroundTask()
   }
 }
 
-bool lumenBackgroundTask::start(Work work)
+bool lumenBackgroundTask::start(Work work, const QString& subject)
 {
   if (this->Thread)
   {
@@ -53,7 +53,7 @@ bool lumenBackgroundTask::start(Work work)
   this->Current = state;
   this->LastPermille = -1;
   this->Thread = QThread::create(
-    [state, work]
+    [state, work, subject]
     {
       const Progress progress = [state](double fraction)
       {
@@ -70,7 +70,7 @@ bool lumenBackgroundTask::start(Work work)
       }
       catch (const std::bad_alloc&)
       {
-        state->Error = "out of memory";
+        state->Error = subject.isEmpty() ? QString("out of memory") : subject + ": out of memory";
       }
       catch (const std::exception& e)
       {

@@ -12,15 +12,18 @@ class QThread;
 class QTimer;
 
 /**
- * One piece of work on a worker thread with progress and Cancel: the main window's pattern for
- * DICOM loading (QThread::create, the fraction kept in an atomic and polled by a timer on the
- * GUI thread, a cancel flag the work's progress callback returns, lumen::Cancelled caught), as
- * a reusable object for the segmentation tools.
+ * One piece of work on a worker thread with progress and Cancel (QThread::create, the fraction
+ * kept in an atomic and polled by a timer on the GUI thread, a cancel flag the work's progress
+ * callback returns, lumen::Cancelled caught): the main window's volume and DICOM loading and the
+ * segmentation tools run through it.
  *
  * The work gets a progress callback (the signature of lumen::ImagingProgress and
  * lumen::DICOMProgress): it records the fraction and returns false once cancel() was called,
- * after which Lumen's operations throw lumen::Cancelled. `finished` comes on the GUI thread
- * after the thread has ended; the destructor cancels and waits.
+ * after which Lumen's operations throw lumen::Cancelled. Any other exception ends the run with
+ * its message as the error; std::bad_alloc with "out of memory" (prefixed by the run's subject,
+ * when it has one). `finished` comes on the GUI thread after the thread has ended (isRunning()
+ * is already false then, and start() may begin the next run from the slot); the destructor
+ * cancels and waits.
  */
 class lumenBackgroundTask : public QObject
 {
@@ -33,8 +36,12 @@ public:
   explicit lumenBackgroundTask(QObject* parent = nullptr);
   ~lumenBackgroundTask() override;
 
-  /** Starts `work` on a new thread; false (nothing started) while another run is going. */
-  bool start(Work work);
+  /**
+   * Starts `work` on a new thread; false (nothing started) while another run is going. A
+   * non-empty `subject` (what the work is about: a file, "phantom") names it in the
+   * out-of-memory error: "SUBJECT: out of memory".
+   */
+  bool start(Work work, const QString& subject = QString());
   bool isRunning() const;
   /** Asks the work to stop: its progress callback returns false from now on. */
   void cancel();

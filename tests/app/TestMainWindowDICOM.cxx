@@ -1,6 +1,6 @@
-// File > Open DICOM in the main window, driven headless (offscreen Qt, as ctest sets it): the
-// series' WindowCenter/Width becomes the MPR views' window, and a failed load or a cancelled
-// series browser keeps the volume shown before.
+// File > Open DICOM and LoadVolume in the main window, driven headless (offscreen Qt, as ctest
+// sets it): the series' WindowCenter/Width becomes the MPR views' window, and a failed load, a
+// cancelled series browser, a cancelled load or a cancelled scan keeps the volume shown before.
 #include "lumenDICOMSeriesBrowser.h"
 #include "lumenDICOMTestSupport.h"
 #include "lumenMainWindow.h"
@@ -12,12 +12,16 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 
@@ -178,4 +182,121 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
   EXPECT_TRUE(lastOk) << lastError.toStdString();
   EXPECT_NE(window.GetLabelModel().GetImage(), first);
   EXPECT_NE(terminal.find("lumen: warning: sheared stack"), std::string::npos) << terminal;
+}
+
+TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
+{
+  Application();
+  // A DICOM folder given as PATH (lumen PATH): its one series loads with its window, scanned
+  // and loaded on the worker thread.
+  SyntheticSeries a;
+  a.Directory = FreshDirectory("mainwindow-path");
+  a.WindowCenter = 60;
+  a.WindowWidth = 500;
+  WriteSyntheticSeries(a);
+  // Enough files that Cancel, pressed as soon as the work has started, comes long before the
+  // scan or the load could have ended.
+  SyntheticSeries big;
+  big.Directory = FreshDirectory("mainwindow-big");
+  big.Columns = 64;
+  big.Rows = 64;
+  big.Positions.clear();
+  for (int k = 0; k < 300; ++k)
+    big.Positions.push_back({ { 0, 0, 1.5 * k } });
+  WriteSyntheticSeries(big);
+  const std::string broken = FreshDirectory("mainwindow-broken") + "/broken.mha";
+  {
+    std::FILE* file = std::fopen(broken.c_str(), "wb");
+    ASSERT_NE(file, nullptr);
+    std::fputs("ObjectType = Image\nNDims = 3\nDimSize = 4 4\nElementDataFile = LOCAL\n", file);
+    std::fclose(file);
+  }
+
+  lumenMainWindow window;
+  window.show();
+  int finished = 0;
+  bool lastOk = false;
+  QString lastError;
+  QObject::connect(&window, &lumenMainWindow::loadFinished,
+    [&](bool ok, const QString& error)
+    {
+      ++finished;
+      lastOk = ok;
+      lastError = error;
+    });
+  DialogAnswers answers;
+
+  window.LoadVolume(QString::fromStdString(a.Directory), false);
+  ASSERT_TRUE(RunUntil([&] { return finished == 1; }, answers)) << "the folder did not load";
+  ASSERT_TRUE(lastOk) << lastError.toStdString();
+  EXPECT_EQ(answers.Browsers, 0);
+  vtkImageData* first = window.GetLabelModel().GetImage();
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->GetDimensions()[2], 3);
+  const auto views = window.findChildren<lumenSliceViewWidget*>();
+  ASSERT_EQ(views.size(), 3);
+  const auto windowKept = [&views]
+  {
+    for (const lumenSliceViewWidget* view : views)
+    {
+      EXPECT_DOUBLE_EQ(view->GetScene().GetWindow(), 500);
+      EXPECT_DOUBLE_EQ(view->GetScene().GetLevel(), 60);
+    }
+  };
+  windowKept();
+  const QString title = window.windowTitle();
+
+  // A volume file whose reader throws: the one-line error names the file, in the status bar and
+  // a message box; the volume stays.
+  window.LoadVolume(QString::fromStdString(broken), true);
+  ASSERT_TRUE(RunUntil([&] { return finished == 2; }, answers)) << "the failed load never ended";
+  EXPECT_FALSE(lastOk);
+  EXPECT_NE(lastError.indexOf(QString::fromStdString(broken)), -1) << lastError.toStdString();
+  EXPECT_EQ(lastError.count('\n'), 0) << lastError.toStdString();
+  ASSERT_EQ(answers.Messages.size(), 1);
+  EXPECT_EQ(answers.Messages[0], lastError);
+  EXPECT_EQ(window.statusBar()->currentMessage(), lastError);
+  EXPECT_EQ(window.GetLabelModel().GetImage(), first);
+  EXPECT_EQ(window.windowTitle(), title);
+
+  // The progress dialog's Cancel button, as a user presses it.
+  const auto pressCancel = []
+  {
+    auto* progress = qobject_cast<QProgressDialog*>(QApplication::activeModalWidget());
+    ASSERT_NE(progress, nullptr) << "no progress dialog";
+    auto* button = progress->findChild<QPushButton*>();
+    ASSERT_NE(button, nullptr) << "no Cancel button";
+    button->click();
+  };
+  // Cancel while a folder loads: reported as cancelled, no message box, the volume stays.
+  const QString bigFolder = QString::fromStdString(big.Directory);
+  window.LoadVolume(bigFolder, true);
+  pressCancel();
+  ASSERT_TRUE(RunUntil([&] { return finished == 3; }, answers)) << "the cancel never ended";
+  EXPECT_FALSE(lastOk);
+  EXPECT_EQ(lastError, "Loading " + bigFolder + " cancelled; the previous volume stays");
+  EXPECT_EQ(answers.Messages.size(), 1);
+  EXPECT_EQ(window.GetLabelModel().GetImage(), first);
+  EXPECT_EQ(window.windowTitle(), title);
+  windowKept();
+
+  // Cancel while File > Open DICOM scans: no series browser, no load, the status bar says so.
+  window.OpenDICOM(bigFolder);
+  pressCancel();
+  const QString scanCancelled = "Scan of " + bigFolder + " cancelled";
+  ASSERT_TRUE(
+    RunUntil([&] { return window.statusBar()->currentMessage() == scanCancelled; }, answers))
+    << window.statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(answers.Browsers, 0);
+  EXPECT_EQ(answers.Messages.size(), 1);
+  EXPECT_EQ(finished, 3);
+  EXPECT_EQ(window.GetLabelModel().GetImage(), first);
+
+  // And the window loads again afterwards: the whole folder this time, through the browser.
+  window.OpenDICOM(bigFolder);
+  ASSERT_TRUE(RunUntil([&] { return finished == 4; }, answers)) << "the series did not load";
+  EXPECT_TRUE(lastOk) << lastError.toStdString();
+  EXPECT_EQ(answers.Browsers, 1);
+  ASSERT_NE(window.GetLabelModel().GetImage(), first);
+  EXPECT_EQ(window.GetLabelModel().GetImage()->GetDimensions()[2], 300);
 }
