@@ -25,8 +25,6 @@ public:
   /** The preset of that name or file; throws lumen::Error listing the known names otherwise. */
   Preset Load(const std::string& nameOrFile) const;
 
-  const std::vector<std::string>& Directories() const { return this->Dirs; }
-
 private:
   std::vector<std::string> Dirs;
 };

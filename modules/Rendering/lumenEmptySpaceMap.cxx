@@ -283,12 +283,6 @@ void lumen::EmptySpaceMap::ClassifyContaining(float value)
   this->UpdateSummaries();
 }
 
-void lumen::EmptySpaceMap::MarkAllVisible()
-{
-  std::fill(this->Visible.begin(), this->Visible.end(), 1);
-  this->UpdateSummaries();
-}
-
 bool lumen::EmptySpaceMap::VisibleBounds(double lo[3], double hi[3]) const
 {
   if (this->LastVisible[0] < 0)

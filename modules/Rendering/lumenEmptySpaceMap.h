@@ -47,8 +47,6 @@ public:
   void ClassifyLabelled(const LabelField& field);
   /** Marks the blocks whose range holds `value` (isosurface search). */
   void ClassifyContaining(float value);
-  /** Marks every block visible (no skipping). */
-  void MarkAllVisible();
 
   /**
    * For a sample at index position p: whether its block is empty. The blocks [lo, hi) (block

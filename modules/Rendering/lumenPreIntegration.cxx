@@ -349,10 +349,8 @@ void lumen::PreIntegrationTable::Build(
       }
     });
 
-  this->SubCellCount = cells;
   this->Data = std::move(data);
   this->Resolution = n;
-  this->SlabLength = slabLength;
   this->Range = range;
   this->Minimum = static_cast<float>(range[0]);
   this->Scale = span > 0.0 ? static_cast<float>((n - 1) / span) : 0.f;

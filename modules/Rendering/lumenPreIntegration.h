@@ -103,13 +103,10 @@ public:
 
   /** Quadrature intervals per table cell: P = max(64, ceil(65536 / (N − 1))). */
   static int QuadraturePerCell(int resolution);
-  /** Sub-cells the last Build cut the value axis into (for tests and benchmarks). */
-  int GetSubCellCount() const { return this->SubCellCount; }
 
   bool IsBuilt() const { return this->Resolution > 0; }
   /** N, 0 before the first Build. */
   int GetResolution() const { return this->Resolution; }
-  double GetSlabLength() const { return this->SlabLength; }
   /** The classifier's range the table spans. */
   const std::array<double, 2>& GetRange() const { return this->Range; }
   /** N·N RGBA floats, texel (x = front, y = back) at 4·(back·N + front); see the class doc. */
@@ -147,8 +144,6 @@ public:
 private:
   std::vector<float> Data;
   int Resolution = 0;
-  int SubCellCount = 0;
-  double SlabLength = 0.0;
   std::array<double, 2> Range{ { 0.0, 0.0 } };
   float Minimum = 0.f;
   float Scale = 0.f;

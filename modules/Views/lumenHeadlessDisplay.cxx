@@ -18,7 +18,6 @@ extern char** environ;
 
 struct lumen::HeadlessDisplay::Internals
 {
-  std::string Name;
   pid_t Server = -1;
 };
 
@@ -43,11 +42,10 @@ lumen::HeadlessDisplay::HeadlessDisplay()
   {
     if (*display)
     {
-      this->Impl->Name = display;
-      if (!CanOpen(this->Impl->Name))
+      if (!CanOpen(display))
       {
-        throw lumen::Error(
-          "cannot open X display '" + this->Impl->Name + "' (unset DISPLAY to use a private Xvfb)");
+        throw lumen::Error("cannot open X display '" + std::string(display) +
+          "' (unset DISPLAY to use a private Xvfb)");
       }
       return;
     }
@@ -115,8 +113,7 @@ lumen::HeadlessDisplay::HeadlessDisplay()
     }
     throw lumen::Error("no X display: DISPLAY is unset and the private Xvfb did not start");
   }
-  this->Impl->Name = ":" + number;
-  setenv("DISPLAY", this->Impl->Name.c_str(), 1);
+  setenv("DISPLAY", (":" + number).c_str(), 1);
 }
 
 lumen::HeadlessDisplay::~HeadlessDisplay()
@@ -128,14 +125,4 @@ lumen::HeadlessDisplay::~HeadlessDisplay()
     waitpid(this->Impl->Server, &status, 0);
     unsetenv("DISPLAY");
   }
-}
-
-const std::string& lumen::HeadlessDisplay::GetDisplayName() const
-{
-  return this->Impl->Name;
-}
-
-bool lumen::HeadlessDisplay::OwnsServer() const
-{
-  return this->Impl->Server > 0;
 }

@@ -23,11 +23,6 @@ public:
   HeadlessDisplay(const HeadlessDisplay&) = delete;
   HeadlessDisplay& operator=(const HeadlessDisplay&) = delete;
 
-  /** The display in use, e.g. ":99". */
-  const std::string& GetDisplayName() const;
-  /** True when this object started the X server. */
-  bool OwnsServer() const;
-
 private:
   struct Internals;
   std::unique_ptr<Internals> Impl;

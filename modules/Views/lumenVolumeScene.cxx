@@ -152,11 +152,6 @@ vtkRenderer* lumen::VolumeScene::GetRenderer() const
   return this->Impl->Renderer;
 }
 
-vtkVolume* lumen::VolumeScene::GetVolume() const
-{
-  return this->Impl->Volume;
-}
-
 vtkVolumeMapper* lumen::VolumeScene::GetMapper() const
 {
   return this->Impl->Mapper;

@@ -54,7 +54,6 @@ public:
   void Apply(const Preset& preset, const RenderSettings& settings);
 
   vtkRenderer* GetRenderer() const;
-  vtkVolume* GetVolume() const;
   vtkVolumeMapper* GetMapper() const;
   vtkVolumeProperty* GetProperty() const;
   const std::string& GetMethodName() const;

@@ -15,11 +15,6 @@ lumenPresetComboBox::lumenPresetComboBox(QWidget* parent)
   connect(this, &QComboBox::textActivated, this, &lumenPresetComboBox::presetChosen);
 }
 
-QString lumenPresetComboBox::currentPreset() const
-{
-  return this->currentText();
-}
-
 bool lumenPresetComboBox::setCurrentPreset(const QString& name)
 {
   const int index = this->findText(name);

@@ -14,7 +14,6 @@ class lumenPresetComboBox : public QComboBox
 public:
   explicit lumenPresetComboBox(QWidget* parent = nullptr);
 
-  QString currentPreset() const;
   /** Selects a preset by name (presetChosen is not emitted); false when it is not listed. */
   bool setCurrentPreset(const QString& name);
 

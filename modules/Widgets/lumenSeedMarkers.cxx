@@ -38,7 +38,7 @@ void lumenSeedMarkers::SetSeeds(
   }
 }
 
-int lumenSeedMarkers::Update(const std::array<double, 3>& cursor,
+void lumenSeedMarkers::Update(const std::array<double, 3>& cursor,
   const std::array<double, 3>& normal, double halfThickness, vtkCamera* camera)
 {
   double projection[3];
@@ -71,7 +71,6 @@ int lumenSeedMarkers::Update(const std::array<double, 3>& cursor,
   this->Points->SetVerts(vertices);
   this->Points->GetPointData()->SetScalars(colors);
   this->Points->Modified();
-  return static_cast<int>(points->GetNumberOfPoints());
 }
 
 vtkActor* lumenSeedMarkers::GetActor() const

@@ -30,9 +30,8 @@ public:
 
   /**
    * Keeps the seeds within `halfThickness` mm of the plane through `cursor` with `normal`.
-   * Returns how many are shown.
    */
-  int Update(const std::array<double, 3>& cursor, const std::array<double, 3>& normal,
+  void Update(const std::array<double, 3>& cursor, const std::array<double, 3>& normal,
     double halfThickness, vtkCamera* camera);
 
   vtkActor* GetActor() const;

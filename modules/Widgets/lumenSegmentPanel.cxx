@@ -283,11 +283,6 @@ void lumenSegmentPanel::selectSegment(std::uint16_t id)
   }
 }
 
-double lumenSegmentPanel::overlayOpacity() const
-{
-  return this->Overlay->value() / 100.0;
-}
-
 void lumenSegmentPanel::Refresh(unsigned changes)
 {
   using Model = lumen::LabelEditModel;

@@ -72,7 +72,6 @@ public:
 
   QAction* undoAction() const { return this->UndoAction; }
   QAction* redoAction() const { return this->RedoAction; }
-  double overlayOpacity() const;
 
 signals:
   void overlayOpacityChanged(double opacity);

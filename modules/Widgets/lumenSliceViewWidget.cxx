@@ -143,22 +143,16 @@ void lumenSliceViewWidget::SetSeeds(
   this->Render();
 }
 
-int lumenSliceViewWidget::GetShownSeedCount() const
-{
-  return this->ShownSeeds;
-}
-
 void lumenSliceViewWidget::UpdateSeeds()
 {
   if (!this->Image)
   {
-    this->ShownSeeds = 0;
     return;
   }
   const auto n = this->Scene.GetNormal();
   const double* s = this->Image->GetSpacing();
   const double half = 0.5 * (std::abs(n[0]) * s[0] + std::abs(n[1]) * s[1] + std::abs(n[2]) * s[2]);
-  this->ShownSeeds = this->Seeds->Update(
+  this->Seeds->Update(
     this->Scene.GetCursor(), n, half, this->Scene.GetRenderer()->GetActiveCamera());
 }
 

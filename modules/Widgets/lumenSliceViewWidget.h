@@ -51,8 +51,6 @@ public:
   void SetLabelOpacity(double opacity);
   /** Marks these seeds where they lie within half a slice of the plane, and renders. */
   void SetSeeds(const std::vector<lumen::EditSeed>& seeds, const lumen::SegmentTable& table);
-  /** How many seed markers the current slice shows. */
-  int GetShownSeedCount() const;
   const lumen::SliceScene& GetScene() const { return this->Scene; }
 
   /** Renders now and returns the pixels of the view. */
@@ -74,7 +72,6 @@ private:
   lumen::SliceScene Scene;
   std::unique_ptr<lumenSliceCursor> Cursor;
   std::unique_ptr<lumenSeedMarkers> Seeds;
-  int ShownSeeds = 0;
   vtkNew<lumenSliceInteractorStyle> Style;
   vtkNew<vtkCornerAnnotation> Annotation;
   vtkSmartPointer<vtkImageData> Image;

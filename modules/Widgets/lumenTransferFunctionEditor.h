@@ -52,7 +52,6 @@ public:
   const lumen::ScalarHistogram& histogram() const { return this->Histogram; }
   /** The gradient magnitudes' histogram behind the gradient-opacity row (and its axis). */
   void setGradientHistogram(const lumen::ScalarHistogram& histogram);
-  const lumen::ScalarHistogram& gradientHistogram() const { return this->GradientHistogram; }
 
   /** The selected point: its curve and index, -1 when none. */
   lumen::TransferFunctionCurve selectedCurve() const { return this->SelectedCurve; }
