@@ -52,9 +52,10 @@ struct RenderSettings;
  * "Segmentation tools" dock (lumenSegmentationToolPanel) drive it, Edit > Undo/Redo walk its
  * history, ctrl + click in an MPR view adds a seed. Every change of the model is shown at once:
  * as a coloured overlay in the MPR views and, once the table has segments, in the 3D view
- * (lumen-raycast, or vtk-gpu for what its adapter supports). A method that cannot render the
- * labels is reported in the status bar and the settings panel, and the 3D view keeps what it
- * showed. A new volume starts a new label map (all 0) with the same table.
+ * (lumen-raycast, lumen-slice3d, lumen-slice2d, or vtk-gpu for what its adapter supports). A
+ * method that cannot render the labels is reported in the status bar and the settings panel, and
+ * the 3D view keeps what it showed. A new volume starts a new label map (all 0) with the same
+ * table.
  */
 class lumenMainWindow : public QMainWindow
 {

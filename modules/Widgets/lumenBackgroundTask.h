@@ -49,7 +49,10 @@ public:
   void wait();
 
 signals:
-  /** The work's progress in thousandths, at most every 50 ms while it changes. */
+  /**
+   * The work's progress in thousandths, at most every 50 ms while it changes, and 1000 once a
+   * run has succeeded (just before `finished`).
+   */
   void progressed(int permille);
   /** The run ended: ok, or cancelled, or failed with the one-line error. */
   void finished(bool ok, bool cancelled, const QString& error);
