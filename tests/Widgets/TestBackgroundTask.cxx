@@ -23,29 +23,6 @@
 
 namespace
 {
-struct Outcome
-{
-  int Runs = 0;
-  bool Ok = false;
-  bool Cancelled = false;
-  QString Error;
-  std::vector<int> Progress;
-};
-
-void Record(lumenBackgroundTask& task, Outcome& outcome)
-{
-  QObject::connect(&task, &lumenBackgroundTask::progressed,
-    [&outcome](int permille) { outcome.Progress.push_back(permille); });
-  QObject::connect(&task, &lumenBackgroundTask::finished,
-    [&outcome](bool ok, bool cancelled, const QString& error)
-    {
-      ++outcome.Runs;
-      outcome.Ok = ok;
-      outcome.Cancelled = cancelled;
-      outcome.Error = error;
-    });
-}
-
 // Runs the event loop until `done` (at most 30 s).
 bool RunUntil(const std::function<bool()>& done)
 {
@@ -57,46 +34,79 @@ bool RunUntil(const std::function<bool()>& done)
   }
   return done();
 }
+
+// On the worker thread: waits until the test sets `flag`.
+void Await(const std::atomic<bool>& flag)
+{
+  while (!flag.load())
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
-TEST(BackgroundTask, ReportsProgressAndSucceeds)
+// A task and what its signals said: the runs that ended, the last one's outcome, every progress.
+class BackgroundTask : public ::testing::Test
 {
-  lumen::test::QtApplication();
-  lumenBackgroundTask task;
-  Outcome outcome;
-  Record(task, outcome);
+protected:
+  BackgroundTask()
+  {
+    QObject::connect(&this->Task, &lumenBackgroundTask::progressed,
+      [this](int permille) { this->Progress.push_back(permille); });
+    QObject::connect(&this->Task, &lumenBackgroundTask::finished,
+      [this](bool ok, bool cancelled, const QString& error)
+      {
+        ++this->Runs;
+        this->Ok = ok;
+        this->Cancelled = cancelled;
+        this->Error = error;
+      });
+  }
+
+  /** Starts `work`, expecting the task to take it, and runs the event loop until it ended. */
+  void RunToEnd(const lumenBackgroundTask::Work& work, const QString& subject = QString())
+  {
+    const int runs = this->Runs;
+    ASSERT_TRUE(this->Task.start(work, subject));
+    ASSERT_TRUE(RunUntil([&] { return this->Runs == runs + 1; }));
+  }
+
+  QApplication& App = lumen::test::QtApplication(); // before the task's timer
+  lumenBackgroundTask Task;
+  int Runs = 0;
+  bool Ok = false;
+  bool Cancelled = false;
+  QString Error;
+  std::vector<int> Progress;
+};
+}
+
+TEST_F(BackgroundTask, ReportsProgressAndSucceeds)
+{
   std::atomic<bool> seen{ false };
-  ASSERT_TRUE(task.start(
+  ASSERT_TRUE(this->Task.start(
     [&seen](const lumenBackgroundTask::Progress& progress)
     {
       EXPECT_TRUE(progress(0.25));
-      while (!seen.load())
-      {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
+      Await(seen);
     }));
-  EXPECT_TRUE(task.isRunning());
+  EXPECT_TRUE(this->Task.isRunning());
   // One run at a time.
-  EXPECT_FALSE(task.start([](const lumenBackgroundTask::Progress&) {}));
-  ASSERT_TRUE(RunUntil([&] { return !outcome.Progress.empty(); }));
-  EXPECT_EQ(outcome.Progress.front(), 250);
+  EXPECT_FALSE(this->Task.start([](const lumenBackgroundTask::Progress&) {}));
+  ASSERT_TRUE(RunUntil([&] { return !this->Progress.empty(); }));
+  EXPECT_EQ(this->Progress.front(), 250);
   seen = true;
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 1; }));
-  EXPECT_TRUE(outcome.Ok);
-  EXPECT_FALSE(outcome.Cancelled);
-  EXPECT_TRUE(outcome.Error.isEmpty());
-  EXPECT_EQ(outcome.Progress.back(), 1000);
-  EXPECT_FALSE(task.isRunning());
+  ASSERT_TRUE(RunUntil([&] { return this->Runs == 1; }));
+  EXPECT_TRUE(this->Ok);
+  EXPECT_FALSE(this->Cancelled);
+  EXPECT_TRUE(this->Error.isEmpty());
+  EXPECT_EQ(this->Progress.back(), 1000);
+  EXPECT_FALSE(this->Task.isRunning());
 }
 
-TEST(BackgroundTask, CancelStopsTheWorkThroughItsProgress)
+TEST_F(BackgroundTask, CancelStopsTheWorkThroughItsProgress)
 {
-  lumen::test::QtApplication();
-  lumenBackgroundTask task;
-  Outcome outcome;
-  Record(task, outcome);
   std::atomic<bool> started{ false };
-  ASSERT_TRUE(task.start(
+  ASSERT_TRUE(this->Task.start(
     [&started](const lumenBackgroundTask::Progress& progress)
     {
       // As Lumen's operations do: a stage that reports until it is asked to stop.
@@ -109,77 +119,64 @@ TEST(BackgroundTask, CancelStopsTheWorkThroughItsProgress)
       }
     }));
   ASSERT_TRUE(RunUntil([&] { return started.load(); }));
-  task.cancel();
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 1; }));
-  EXPECT_FALSE(outcome.Ok);
-  EXPECT_TRUE(outcome.Cancelled);
-  EXPECT_TRUE(outcome.Error.isEmpty());
+  this->Task.cancel();
+  ASSERT_TRUE(RunUntil([&] { return this->Runs == 1; }));
+  EXPECT_FALSE(this->Ok);
+  EXPECT_TRUE(this->Cancelled);
+  EXPECT_TRUE(this->Error.isEmpty());
   // No closing 1000 for a run that did not succeed.
-  EXPECT_TRUE(outcome.Progress.empty() || outcome.Progress.back() != 1000);
-  EXPECT_FALSE(task.isRunning());
+  EXPECT_TRUE(this->Progress.empty() || this->Progress.back() != 1000);
+  EXPECT_FALSE(this->Task.isRunning());
 }
 
-TEST(BackgroundTask, ReportsErrorsAndOutOfMemoryWithItsSubject)
+TEST_F(BackgroundTask, ReportsErrorsAndOutOfMemoryWithItsSubject)
 {
-  lumen::test::QtApplication();
-  lumenBackgroundTask task;
-  Outcome outcome;
-  Record(task, outcome);
+  RunToEnd([](const lumenBackgroundTask::Progress&)
+    { throw lumen::Error("volume.mha: not a MetaImage file"); });
+  EXPECT_FALSE(this->Ok);
+  EXPECT_FALSE(this->Cancelled);
+  EXPECT_EQ(this->Error.toStdString(), "volume.mha: not a MetaImage file");
 
-  ASSERT_TRUE(task.start([](const lumenBackgroundTask::Progress&)
-    { throw lumen::Error("volume.mha: not a MetaImage file"); }));
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 1; }));
-  EXPECT_FALSE(outcome.Ok);
-  EXPECT_FALSE(outcome.Cancelled);
-  EXPECT_EQ(outcome.Error, "volume.mha: not a MetaImage file");
+  const auto outOfMemory = [](const lumenBackgroundTask::Progress&) { throw std::bad_alloc(); };
+  RunToEnd(outOfMemory);
+  EXPECT_FALSE(this->Ok);
+  EXPECT_EQ(this->Error.toStdString(), "out of memory");
+  RunToEnd(outOfMemory, "/data/ct.nrrd");
+  EXPECT_FALSE(this->Ok);
+  EXPECT_FALSE(this->Cancelled);
+  EXPECT_EQ(this->Error.toStdString(), "/data/ct.nrrd: out of memory");
 
-  ASSERT_TRUE(task.start([](const lumenBackgroundTask::Progress&) { throw std::bad_alloc(); }));
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 2; }));
-  EXPECT_FALSE(outcome.Ok);
-  EXPECT_EQ(outcome.Error, "out of memory");
-
-  ASSERT_TRUE(task.start(
-    [](const lumenBackgroundTask::Progress&) { throw std::bad_alloc(); }, "/data/ct.nrrd"));
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 3; }));
-  EXPECT_FALSE(outcome.Ok);
-  EXPECT_FALSE(outcome.Cancelled);
-  EXPECT_EQ(outcome.Error, "/data/ct.nrrd: out of memory");
   // The subject names only the out-of-memory error.
-  ASSERT_TRUE(task.start([](const lumenBackgroundTask::Progress&)
+  RunToEnd([](const lumenBackgroundTask::Progress&)
     { throw std::runtime_error("a reader's message"); },
-    "/data/ct.nrrd"));
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 4; }));
-  EXPECT_EQ(outcome.Error, "a reader's message");
+    "/data/ct.nrrd");
+  EXPECT_EQ(this->Error.toStdString(), "a reader's message");
 }
 
-TEST(BackgroundTask, StartsTheNextRunFromItsFinishedSlot)
+TEST_F(BackgroundTask, StartsTheNextRunFromItsFinishedSlot)
 {
-  lumen::test::QtApplication();
-  lumenBackgroundTask task;
-  Outcome outcome;
-  Record(task, outcome);
   std::atomic<int> secondRuns{ 0 };
   bool restarted = false;
-  QObject::connect(&task, &lumenBackgroundTask::finished,
+  QObject::connect(&this->Task, &lumenBackgroundTask::finished,
     [&](bool ok, bool, const QString&)
     {
       if (ok && !restarted)
       {
         restarted = true;
-        EXPECT_FALSE(task.isRunning());
+        EXPECT_FALSE(this->Task.isRunning());
         EXPECT_TRUE(
-          task.start([&secondRuns](const lumenBackgroundTask::Progress&) { ++secondRuns; }));
+          this->Task.start([&secondRuns](const lumenBackgroundTask::Progress&) { ++secondRuns; }));
       }
     });
-  ASSERT_TRUE(task.start([](const lumenBackgroundTask::Progress&) {}));
-  ASSERT_TRUE(RunUntil([&] { return outcome.Runs == 2; }));
+  ASSERT_TRUE(this->Task.start([](const lumenBackgroundTask::Progress&) {}));
+  ASSERT_TRUE(RunUntil([&] { return this->Runs == 2; }));
   EXPECT_TRUE(restarted);
   EXPECT_EQ(secondRuns.load(), 1);
-  EXPECT_TRUE(outcome.Ok);
-  EXPECT_FALSE(task.isRunning());
+  EXPECT_TRUE(this->Ok);
+  EXPECT_FALSE(this->Task.isRunning());
 }
 
-TEST(BackgroundTask, DestructorCancelsAndWaits)
+TEST(BackgroundTaskLifetime, DestructorCancelsAndWaits)
 {
   lumen::test::QtApplication();
   std::atomic<bool> started{ false };

@@ -79,42 +79,91 @@ bool RunUntil(const std::function<bool()>& done, DialogAnswers& answers)
     QApplication::processEvents(QEventLoop::AllEvents, 20);
   return done();
 }
+
+// What the window's loadFinished said: how many loads ended, and the last one's outcome.
+struct Loads
+{
+  int Finished = 0;
+  bool Ok = false;
+  QString Error;
+
+  explicit Loads(lumenMainWindow& window)
+  {
+    QObject::connect(&window, &lumenMainWindow::loadFinished,
+      [this](bool ok, const QString& error)
+      {
+        ++this->Finished;
+        this->Ok = ok;
+        this->Error = error;
+      });
+  }
+};
+
+// A three-slice series with this WindowCenter/Width, in a fresh folder.
+SyntheticSeries WindowedSeries(const std::string& name, double center, double width)
+{
+  SyntheticSeries series;
+  series.Directory = FreshDirectory(name);
+  series.WindowCenter = center;
+  series.WindowWidth = width;
+  WriteSyntheticSeries(series);
+  return series;
+}
+
+// `slices` slices of 64 x 64 pixels, 1.5 mm apart, in a fresh folder (not written yet).
+SyntheticSeries SquareSeries(const std::string& name, int slices)
+{
+  SyntheticSeries series;
+  series.Directory = FreshDirectory(name);
+  series.Columns = 64;
+  series.Rows = 64;
+  series.Positions.clear();
+  for (int k = 0; k < slices; ++k)
+    series.Positions.push_back({ { 0, 0, 1.5 * k } });
+  return series;
+}
+
+// The three MPR views show this window and level.
+void ExpectWindowLevel(const lumenMainWindow& window, double width, double level)
+{
+  const auto views = window.findChildren<lumenSliceViewWidget*>();
+  ASSERT_EQ(views.size(), 3);
+  for (const lumenSliceViewWidget* view : views)
+  {
+    EXPECT_DOUBLE_EQ(view->GetScene().GetWindow(), width);
+    EXPECT_DOUBLE_EQ(view->GetScene().GetLevel(), level);
+  }
+}
+
+// The last load failed with one line naming `file`, also the text of the `messages`th message box.
+void ExpectReportedError(
+  const Loads& loads, const DialogAnswers& answers, int messages, const std::string& file)
+{
+  EXPECT_FALSE(loads.Ok);
+  EXPECT_NE(loads.Error.indexOf(QString::fromStdString(file)), -1) << loads.Error.toStdString();
+  EXPECT_EQ(loads.Error.count('\n'), 0) << loads.Error.toStdString();
+  ASSERT_EQ(answers.Messages.size(), messages);
+  EXPECT_EQ(answers.Messages.back(), loads.Error);
+}
 }
 
 TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
 {
   Application();
-  SyntheticSeries a;
-  a.Directory = FreshDirectory("mainwindow-series");
-  a.WindowCenter = 40;
-  a.WindowWidth = 350;
-  WriteSyntheticSeries(a);
+  const SyntheticSeries a = WindowedSeries("mainwindow-series", 40, 350);
   // A folder whose only file is cut inside its pixel data: the scan lists it, the load fails.
-  SyntheticSeries b;
-  b.Directory = FreshDirectory("mainwindow-truncated");
-  b.Columns = 64;
-  b.Rows = 64;
-  b.Positions = { { { 0, 0, 0 } } };
+  const SyntheticSeries b = SquareSeries("mainwindow-truncated", 1);
   const std::string truncated = WriteSyntheticSeries(b).front();
   std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) - 3000);
 
   lumenMainWindow window;
   window.show();
-  int finished = 0;
-  bool lastOk = false;
-  QString lastError;
-  QObject::connect(&window, &lumenMainWindow::loadFinished,
-    [&](bool ok, const QString& error)
-    {
-      ++finished;
-      lastOk = ok;
-      lastError = error;
-    });
+  Loads loads(window);
   DialogAnswers answers;
 
   window.OpenDICOM(QString::fromStdString(a.Directory));
-  ASSERT_TRUE(RunUntil([&] { return finished == 1; }, answers)) << "the series did not load";
-  ASSERT_TRUE(lastOk) << lastError.toStdString();
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 1; }, answers)) << "the series did not load";
+  ASSERT_TRUE(loads.Ok) << loads.Error.toStdString();
   EXPECT_EQ(answers.Browsers, 1);
   vtkImageData* first = window.GetLabelModel().GetImage();
   ASSERT_NE(first, nullptr);
@@ -124,32 +173,19 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
   // The series' window is not what the views would choose themselves.
   const auto own = lumen::SliceScene::DefaultWindowLevel(first);
   EXPECT_FALSE(own[0] == 350 && own[1] == 40);
-  const auto views = window.findChildren<lumenSliceViewWidget*>();
-  ASSERT_EQ(views.size(), 3);
-  for (const lumenSliceViewWidget* view : views)
-  {
-    EXPECT_DOUBLE_EQ(view->GetScene().GetWindow(), 350);
-    EXPECT_DOUBLE_EQ(view->GetScene().GetLevel(), 40);
-  }
+  ExpectWindowLevel(window, 350, 40);
   const QString title = window.windowTitle();
 
   // The truncated file: the error is reported (status bar and message box) and names the file;
   // the first volume and its window stay.
   window.OpenDICOM(QString::fromStdString(b.Directory));
-  ASSERT_TRUE(RunUntil([&] { return finished == 2; }, answers)) << "the failed load never ended";
-  EXPECT_FALSE(lastOk);
-  EXPECT_NE(lastError.indexOf(QString::fromStdString(truncated)), -1) << lastError.toStdString();
-  EXPECT_EQ(lastError.count('\n'), 0) << lastError.toStdString();
-  ASSERT_EQ(answers.Messages.size(), 1);
-  EXPECT_EQ(answers.Messages[0], lastError);
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 2; }, answers))
+    << "the failed load never ended";
+  ExpectReportedError(loads, answers, 1, truncated);
   EXPECT_EQ(answers.Browsers, 2);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.windowTitle(), title);
-  for (const lumenSliceViewWidget* view : views)
-  {
-    EXPECT_DOUBLE_EQ(view->GetScene().GetWindow(), 350);
-    EXPECT_DOUBLE_EQ(view->GetScene().GetLevel(), 40);
-  }
+  ExpectWindowLevel(window, 350, 40);
 
   // Cancel in the series browser: nothing loads, nothing changes.
   answers.Choice = -1;
@@ -159,7 +195,7 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
   settle.start();
   while (settle.elapsed() < 300)
     QApplication::processEvents(QEventLoop::AllEvents, 20);
-  EXPECT_EQ(finished, 2);
+  EXPECT_EQ(loads.Finished, 2);
   EXPECT_EQ(answers.Messages.size(), 1);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.windowTitle(), title);
@@ -175,11 +211,11 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
     lumen::StderrCapture capture;
     ASSERT_TRUE(capture.Active());
     window.OpenDICOM(QString::fromStdString(tilted.Directory));
-    const bool ended = RunUntil([&] { return finished == 3; }, answers);
+    const bool ended = RunUntil([&] { return loads.Finished == 3; }, answers);
     terminal = capture.Finish();
     ASSERT_TRUE(ended) << terminal;
   }
-  EXPECT_TRUE(lastOk) << lastError.toStdString();
+  EXPECT_TRUE(loads.Ok) << loads.Error.toStdString();
   EXPECT_NE(window.GetLabelModel().GetImage(), first);
   EXPECT_NE(terminal.find("lumen: warning: sheared stack"), std::string::npos) << terminal;
 }
@@ -189,20 +225,10 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
   Application();
   // A DICOM folder given as PATH (lumen PATH): its one series loads with its window, scanned
   // and loaded on the worker thread.
-  SyntheticSeries a;
-  a.Directory = FreshDirectory("mainwindow-path");
-  a.WindowCenter = 60;
-  a.WindowWidth = 500;
-  WriteSyntheticSeries(a);
+  const SyntheticSeries a = WindowedSeries("mainwindow-path", 60, 500);
   // Enough files that Cancel, pressed as soon as the work has started, comes long before the
   // scan or the load could have ended.
-  SyntheticSeries big;
-  big.Directory = FreshDirectory("mainwindow-big");
-  big.Columns = 64;
-  big.Rows = 64;
-  big.Positions.clear();
-  for (int k = 0; k < 300; ++k)
-    big.Positions.push_back({ { 0, 0, 1.5 * k } });
+  const SyntheticSeries big = SquareSeries("mainwindow-big", 300);
   WriteSyntheticSeries(big);
   const std::string broken = FreshDirectory("mainwindow-broken") + "/broken.mha";
   {
@@ -214,48 +240,26 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
 
   lumenMainWindow window;
   window.show();
-  int finished = 0;
-  bool lastOk = false;
-  QString lastError;
-  QObject::connect(&window, &lumenMainWindow::loadFinished,
-    [&](bool ok, const QString& error)
-    {
-      ++finished;
-      lastOk = ok;
-      lastError = error;
-    });
+  Loads loads(window);
   DialogAnswers answers;
 
   window.LoadVolume(QString::fromStdString(a.Directory), false);
-  ASSERT_TRUE(RunUntil([&] { return finished == 1; }, answers)) << "the folder did not load";
-  ASSERT_TRUE(lastOk) << lastError.toStdString();
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 1; }, answers)) << "the folder did not load";
+  ASSERT_TRUE(loads.Ok) << loads.Error.toStdString();
   EXPECT_EQ(answers.Browsers, 0);
   vtkImageData* first = window.GetLabelModel().GetImage();
   ASSERT_NE(first, nullptr);
   EXPECT_EQ(first->GetDimensions()[2], 3);
-  const auto views = window.findChildren<lumenSliceViewWidget*>();
-  ASSERT_EQ(views.size(), 3);
-  const auto windowKept = [&views]
-  {
-    for (const lumenSliceViewWidget* view : views)
-    {
-      EXPECT_DOUBLE_EQ(view->GetScene().GetWindow(), 500);
-      EXPECT_DOUBLE_EQ(view->GetScene().GetLevel(), 60);
-    }
-  };
-  windowKept();
+  ExpectWindowLevel(window, 500, 60);
   const QString title = window.windowTitle();
 
   // A volume file whose reader throws: the one-line error names the file, in the status bar and
   // a message box; the volume stays.
   window.LoadVolume(QString::fromStdString(broken), true);
-  ASSERT_TRUE(RunUntil([&] { return finished == 2; }, answers)) << "the failed load never ended";
-  EXPECT_FALSE(lastOk);
-  EXPECT_NE(lastError.indexOf(QString::fromStdString(broken)), -1) << lastError.toStdString();
-  EXPECT_EQ(lastError.count('\n'), 0) << lastError.toStdString();
-  ASSERT_EQ(answers.Messages.size(), 1);
-  EXPECT_EQ(answers.Messages[0], lastError);
-  EXPECT_EQ(window.statusBar()->currentMessage(), lastError);
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 2; }, answers))
+    << "the failed load never ended";
+  ExpectReportedError(loads, answers, 1, broken);
+  EXPECT_EQ(window.statusBar()->currentMessage(), loads.Error);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.windowTitle(), title);
 
@@ -272,13 +276,14 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
   const QString bigFolder = QString::fromStdString(big.Directory);
   window.LoadVolume(bigFolder, true);
   pressCancel();
-  ASSERT_TRUE(RunUntil([&] { return finished == 3; }, answers)) << "the cancel never ended";
-  EXPECT_FALSE(lastOk);
-  EXPECT_EQ(lastError, "Loading " + bigFolder + " cancelled; the previous volume stays");
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 3; }, answers)) << "the cancel never ended";
+  EXPECT_FALSE(loads.Ok);
+  EXPECT_EQ(loads.Error.toStdString(),
+    ("Loading " + bigFolder + " cancelled; the previous volume stays").toStdString());
   EXPECT_EQ(answers.Messages.size(), 1);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.windowTitle(), title);
-  windowKept();
+  ExpectWindowLevel(window, 500, 60);
 
   // Cancel while File > Open DICOM scans: no series browser, no load, the status bar says so.
   window.OpenDICOM(bigFolder);
@@ -289,13 +294,13 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
     << window.statusBar()->currentMessage().toStdString();
   EXPECT_EQ(answers.Browsers, 0);
   EXPECT_EQ(answers.Messages.size(), 1);
-  EXPECT_EQ(finished, 3);
+  EXPECT_EQ(loads.Finished, 3);
   EXPECT_EQ(window.GetLabelModel().GetImage(), first);
 
   // And the window loads again afterwards: the whole folder this time, through the browser.
   window.OpenDICOM(bigFolder);
-  ASSERT_TRUE(RunUntil([&] { return finished == 4; }, answers)) << "the series did not load";
-  EXPECT_TRUE(lastOk) << lastError.toStdString();
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 4; }, answers)) << "the series did not load";
+  EXPECT_TRUE(loads.Ok) << loads.Error.toStdString();
   EXPECT_EQ(answers.Browsers, 1);
   ASSERT_NE(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.GetLabelModel().GetImage()->GetDimensions()[2], 300);
