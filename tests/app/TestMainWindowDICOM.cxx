@@ -145,25 +145,43 @@ void ExpectReportedError(
   ASSERT_EQ(answers.Messages.size(), messages);
   EXPECT_EQ(answers.Messages.back(), loads.Error);
 }
+
+// The real window, shown, with its loads recorded and its modal dialogs answered.
+class MainWindowDICOM : public ::testing::Test
+{
+protected:
+  /** Runs the event loop until the `n`th load has ended; whether it ended, and well. */
+  ::testing::AssertionResult LoadsWell(int n)
+  {
+    if (!RunUntil([&] { return this->Loaded.Finished == n; }, this->Answers))
+      return ::testing::AssertionFailure() << "load " << n << " did not end";
+    if (!this->Loaded.Ok)
+      return ::testing::AssertionFailure() << this->Loaded.Error.toStdString();
+    return ::testing::AssertionSuccess();
+  }
+
+  QApplication& App = Application(); // before the window
+  lumenMainWindow Window;
+  Loads Loaded{ Window };
+  DialogAnswers Answers;
+};
 }
 
-TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
+TEST_F(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
 {
-  Application();
   const SyntheticSeries a = WindowedSeries("mainwindow-series", 40, 350);
   // A folder whose only file is cut inside its pixel data: the scan lists it, the load fails.
   const SyntheticSeries b = SquareSeries("mainwindow-truncated", 1);
   const std::string truncated = WriteSyntheticSeries(b).front();
   std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) - 3000);
 
-  lumenMainWindow window;
+  lumenMainWindow& window = this->Window;
   window.show();
-  Loads loads(window);
-  DialogAnswers answers;
+  const Loads& loads = this->Loaded;
+  DialogAnswers& answers = this->Answers;
 
   window.OpenDICOM(QString::fromStdString(a.Directory));
-  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 1; }, answers)) << "the series did not load";
-  ASSERT_TRUE(loads.Ok) << loads.Error.toStdString();
+  ASSERT_TRUE(this->LoadsWell(1));
   EXPECT_EQ(answers.Browsers, 1);
   vtkImageData* first = window.GetLabelModel().GetImage();
   ASSERT_NE(first, nullptr);
@@ -220,9 +238,8 @@ TEST(MainWindowDICOM, OpenDICOMSetsTheWindowAndKeepsTheVolumeOnFailureOrCancel)
   EXPECT_NE(terminal.find("lumen: warning: sheared stack"), std::string::npos) << terminal;
 }
 
-TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
+TEST_F(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
 {
-  Application();
   // A DICOM folder given as PATH (lumen PATH): its one series loads with its window, scanned
   // and loaded on the worker thread.
   const SyntheticSeries a = WindowedSeries("mainwindow-path", 60, 500);
@@ -238,14 +255,13 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
     std::fclose(file);
   }
 
-  lumenMainWindow window;
+  lumenMainWindow& window = this->Window;
   window.show();
-  Loads loads(window);
-  DialogAnswers answers;
+  const Loads& loads = this->Loaded;
+  DialogAnswers& answers = this->Answers;
 
   window.LoadVolume(QString::fromStdString(a.Directory), false);
-  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 1; }, answers)) << "the folder did not load";
-  ASSERT_TRUE(loads.Ok) << loads.Error.toStdString();
+  ASSERT_TRUE(this->LoadsWell(1));
   EXPECT_EQ(answers.Browsers, 0);
   vtkImageData* first = window.GetLabelModel().GetImage();
   ASSERT_NE(first, nullptr);
@@ -299,8 +315,7 @@ TEST(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
 
   // And the window loads again afterwards: the whole folder this time, through the browser.
   window.OpenDICOM(bigFolder);
-  ASSERT_TRUE(RunUntil([&] { return loads.Finished == 4; }, answers)) << "the series did not load";
-  EXPECT_TRUE(loads.Ok) << loads.Error.toStdString();
+  ASSERT_TRUE(this->LoadsWell(4));
   EXPECT_EQ(answers.Browsers, 1);
   ASSERT_NE(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.GetLabelModel().GetImage()->GetDimensions()[2], 300);
