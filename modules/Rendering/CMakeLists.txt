@@ -12,6 +12,7 @@ lumen_add_module(Rendering
     lumenSceneDepth.cxx
     lumenSceneLights.cxx
     lumenSegmentClasses.cxx
+    lumenSliceDraw.cxx
     lumenSliceGeometry.cxx
     lumenSliceLabels.cxx
     lumenSliceMapper.cxx

@@ -28,10 +28,11 @@ struct RayCastFrame;
  * isosurface). Gradients are computed only for samples that are not transparent, and only when
  * shading, gradient opacity or Levoy's opacity use them.
  *
- * Acceleration that leaves the image unchanged: empty-space skipping over 8³-voxel min-max blocks
+ * Acceleration that leaves the image unchanged: empty-space skipping over 4³-voxel min-max blocks
  * classified against the current transfer function (rebuilt when the data or the transfer
- * function change), early ray termination at EarlyRayTerminationOpacity, and rows rendered in
- * parallel with vtkSMPTools.
+ * function change), rays cast only where visible blocks project, early ray termination at
+ * EarlyRayTerminationOpacity, and 16-pixel tiles rendered in parallel with vtkSMPTools (their
+ * rays eight at a time in SIMD lanes where the build has AVX2; docs/ray-caster.md).
  *
  * Defaults: SampleDistance 1 mm, ImageSampleDistance 1, InteractiveImageSampleDistance 2,
  * AutoAdjustSampleDistances on, EarlyRayTerminationOpacity 1 − 1/512, no jitter, interpolation
