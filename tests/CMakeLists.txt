@@ -135,6 +135,7 @@ lumen_add_test_executable(lumenSegmentationTests SOURCES
   Imaging/TestSegmentationMetrics.cxx
   Imaging/TestLumenSegmentCommand.cxx
   LINK lumen::Imaging lumen::IO lumenSyntheticDICOM)
+lumen_use_private_headers(lumenSegmentationTests Imaging) # TestGaussianDerivatives
 add_dependencies(lumenSegmentationTests lumen-segment)
 
 # DICOM loading: synthetic series the tests write with GDCM (lumenSyntheticDICOM, also the
@@ -152,6 +153,8 @@ lumen_add_test_executable(lumenIOTests SOURCES
   IO/TestDICOMStructureCheck.cxx
   LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
+# The stack geometry and the structure check are white-boxed.
+lumen_use_private_headers(lumenIOTests IO)
 
 # The Qt tests exist with the GUI only (LUMEN_BUILD_GUI).
 if(LUMEN_BUILD_GUI)

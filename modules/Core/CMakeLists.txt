@@ -1,12 +1,16 @@
+find_package(Threads REQUIRED) # lumenParallelFor
+
 lumen_add_module(Core
   SOURCES
     lumenCamera.cxx
     lumenError.cxx
+    lumenParallelFor.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
+    lumenStderrCapture.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
   PUBLIC_LINK
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   PRIVATE_LINK
-    VTK::CommonSystem VTK::jsoncpp)
+    VTK::CommonSystem VTK::jsoncpp Threads::Threads)

@@ -1,23 +1,22 @@
 # GDCM is private: nothing outside this module includes a GDCM header.
 find_package(GDCM REQUIRED)
-find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 
+# private/: the decoder, tag access, frame conversion, stack geometry and resampling, and the
+# structure check, used only by this module's sources (and white-boxed by tests/IO).
 lumen_add_module(IO
   SOURCES
-    lumenDICOMGeometry.cxx
-    lumenDICOMPixelDecoder.cxx
     lumenDICOMScanner.cxx
     lumenDICOMSeriesLoader.cxx
-    lumenDICOMStructureCheck.cxx
-    lumenDICOMTags.cxx
-    lumenParallelFor.cxx
-    lumenStderrCapture.cxx
+    private/lumenDICOMGeometry.cxx
+    private/lumenDICOMPixelDecoder.cxx
+    private/lumenDICOMStructureCheck.cxx
+    private/lumenDICOMTags.cxx
     lumenVolumeFileReader.cxx
     lumenVolumeFileWriter.cxx
     lumenVolumeLoader.cxx
   PUBLIC_LINK
     lumen::Core
   PRIVATE_LINK
-    gdcmMSFF gdcmDSED gdcmCommon Threads::Threads ZLIB::ZLIB
+    gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB
     VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::CommonMath VTK::CommonSystem)

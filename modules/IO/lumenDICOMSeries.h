@@ -1,10 +1,9 @@
 #ifndef lumenDICOMSeries_h
 #define lumenDICOMSeries_h
 
-#include "lumenError.h"
+#include "lumenCancelled.h"
 
 #include <array>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -111,19 +110,9 @@ struct DICOMLoadOptions
 
 /**
  * Called with the fraction done, in [0, 1], from the thread that called the scan or the load.
- * Return false to cancel: the operation then throws lumen::Cancelled.
+ * Return false to cancel: the operation then throws lumen::Cancelled (lumenCancelled.h).
  */
-using DICOMProgress = std::function<bool(double fraction)>;
-
-/** Thrown when a DICOMProgress callback asked to stop; nothing partial is returned. */
-class Cancelled : public Error
-{
-public:
-  explicit Cancelled(const std::string& what)
-    : Error(what + ": cancelled")
-  {
-  }
-};
+using DICOMProgress = ProgressCallback;
 }
 
 #endif

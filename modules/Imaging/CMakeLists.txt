@@ -1,10 +1,10 @@
 # OpenCV is linked privately: no OpenCV type appears in the headers, users see vtkImageData.
-# lumen::IO for lumen::Cancelled and ParallelFor, shared with the loaders (progress and cancel).
+# lumen::Cancelled and ParallelFor come from Core, shared with IO's loaders (progress and cancel).
+# private/: the distance transform, the flood loop and the Gaussian derivatives, used only by
+# this module's sources (the derivatives are white-boxed by tests/Imaging).
 lumen_add_module(Imaging
   SOURCES
     lumenConnectedComponents.cxx
-    lumenDistanceTransform.cxx
-    lumenGaussianDerivatives.cxx
     lumenImageMetrics.cxx
     lumenImagingProgress.cxx
     lumenMorphology.cxx
@@ -15,7 +15,9 @@ lumen_add_module(Imaging
     lumenThreshold.cxx
     lumenVesselness.cxx
     lumenVoxelGrid.cxx
+    private/lumenDistanceTransform.cxx
+    private/lumenGaussianDerivatives.cxx
   PUBLIC_LINK
-    lumen::Core lumen::IO VTK::CommonDataModel
+    lumen::Core VTK::CommonDataModel
   PRIVATE_LINK
     ${OpenCV_LIBS})

@@ -1,19 +1,19 @@
 #ifndef lumenImagingProgress_h
 #define lumenImagingProgress_h
 
-#include "lumenDICOMSeries.h" // lumen::Cancelled, shared with IO so that one catch serves both
+#include "lumenCancelled.h"
 
-#include <functional>
 #include <string>
 
 namespace lumen
 {
 /**
  * Progress of an Imaging operation: called with the fraction done in [0, 1] from the calling
- * thread; returning false cancels, and the operation then throws lumen::Cancelled (the type IO's
- * loaders throw) and returns nothing partial. The same signature as DICOMProgress.
+ * thread; returning false cancels, and the operation then throws lumen::Cancelled (Core's, the
+ * type IO's loaders throw too) and returns nothing partial. Core's ProgressCallback, like
+ * DICOMProgress.
  */
-using ImagingProgress = std::function<bool(double fraction)>;
+using ImagingProgress = ProgressCallback;
 
 /**
  * A stage of an operation: maps the stage's own fractions in [0, 1] onto [start, start + span]

@@ -1,18 +1,19 @@
+# private/: the MPR view's cursor and seed markers, used only by lumenSliceViewWidget.
 lumen_add_module(Widgets
   SOURCES
     lumenBackgroundTask.cxx
     lumenDICOMSeriesBrowser.cxx
     lumenPresetComboBox.cxx
     lumenRenderSettingsPanel.cxx
-    lumenSeedMarkers.cxx
     lumenSegmentPanel.cxx
     lumenSegmentationToolPanel.cxx
-    lumenSliceCursor.cxx
     lumenSliceInteractorStyle.cxx
     lumenSliceViewWidget.cxx
     lumenTransferFunctionEditor.cxx
     lumenTransferFunctionPanel.cxx
     lumenVolumeViewWidget.cxx
+    private/lumenSeedMarkers.cxx
+    private/lumenSliceCursor.cxx
   PUBLIC_LINK
     lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
   PRIVATE_LINK

@@ -1,7 +1,7 @@
 #include "lumenBackgroundTask.h"
 
+#include "lumenCancelled.h"
 #include "lumenError.h"
-#include "lumenImagingProgress.h"
 
 #include <QThread>
 #include <QTimer>

@@ -10,7 +10,7 @@
 #include <vector>
 
 void lumen::ParallelFor(std::size_t count, int threads,
-  const std::function<void(std::size_t)>& body, const DICOMProgress& progress,
+  const std::function<void(std::size_t)>& body, const ProgressCallback& progress,
   const std::string& what)
 {
   if (count == 0)

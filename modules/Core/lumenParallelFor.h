@@ -1,7 +1,7 @@
 #ifndef lumenParallelFor_h
 #define lumenParallelFor_h
 
-#include "lumenDICOMSeries.h"
+#include "lumenCancelled.h"
 
 #include <cstddef>
 #include <functional>
@@ -18,7 +18,7 @@ namespace lumen
  * scheduling.
  */
 void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& body,
-  const DICOMProgress& progress, const std::string& what);
+  const ProgressCallback& progress, const std::string& what);
 }
 
 #endif
