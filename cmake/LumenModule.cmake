@@ -1,3 +1,5 @@
+include(LumenVTKAutoInit)
+
 # lumen_add_module(<Name> SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])
 #
 # Declares the library target lumen<Name> (alias lumen::<Name>) from an explicit source list.
@@ -42,12 +44,12 @@ function(lumen_use_private_headers target)
 endfunction()
 
 # lumen_add_executable(<name> SOURCES ... LINK ...)
-# An executable in build/bin with VTK's module auto-initialisation. It links every VTK module the
-# project found (the explicit list in the top-level CMakeLists.txt), so that each module whose
-# factory overrides autoinit registers is linked.
+# An executable in build/bin. It links what LINK names (Lumen modules, which bring their PUBLIC
+# and PRIVATE VTK modules, and the VTK modules its own sources include), nothing more, and
+# registers VTK's factory overrides for the VTK modules it links (lumen_vtk_autoinit).
 function(lumen_add_executable name)
   cmake_parse_arguments(arg "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LINK} ${VTK_LIBRARIES} lumen::warnings)
-  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} lumen::warnings)
+  lumen_vtk_autoinit(${name})
 endfunction()

@@ -15,12 +15,15 @@ target_compile_definitions(lumenTestSupport PUBLIC
   LUMEN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
 # lumen_add_test_executable(<name> SOURCES ... [LINK ...] [PROPERTIES ...])
+# Links lumenTestSupport (lumen::Views and what it brings), LINK (the Lumen modules and the VTK
+# modules the test's own sources include) and registers the factory overrides of the VTK modules
+# it links (lumen_vtk_autoinit).
 function(lumen_add_test_executable name)
   cmake_parse_arguments(arg "" "" "SOURCES;LINK;PROPERTIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE lumenTestSupport GTest::gtest_main ${arg_LINK}
-    ${VTK_LIBRARIES} lumen::warnings)
-  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+    lumen::warnings)
+  lumen_vtk_autoinit(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${arg_PROPERTIES})
 endfunction()
 
@@ -28,7 +31,8 @@ lumen_add_test_executable(lumenCoreTests SOURCES
   Core/TestCamera.cxx
   Core/TestPhantom.cxx
   Core/TestPreset.cxx
-  Core/TestVolumeFileReader.cxx)
+  Core/TestVolumeFileReader.cxx
+  LINK VTK::FiltersSources VTK::IOXML)
 lumen_add_test_executable(lumenLogicTests SOURCES
   Logic/TestRenderArguments.cxx
   Logic/TestRenderingMethodRegistry.cxx
@@ -72,7 +76,7 @@ lumen_add_test_executable(lumenRayCastTests SOURCES
   Rendering/TestRayCastFootprint.cxx
   Rendering/TestCompactVoxels.cxx
   Rendering/TestRayBundles.cxx
-  LINK lumen::Rendering
+  LINK lumen::Rendering VTK::FiltersSources
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
 # The texture-slicing mapper: its proxy geometry (no display), its physics and limits on
@@ -86,7 +90,7 @@ lumen_add_test_executable(lumenSliceTests SOURCES
   Rendering/TestSliceMapper.cxx
   Rendering/TestSliceAgreement.cxx
   Rendering/TestSliceLabels.cxx
-  LINK lumen::Rendering lumen::LabelMap
+  LINK lumen::Rendering lumen::LabelMap VTK::FiltersSources
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
 
 # Label maps: the segment table and label files (no display), and rendering with segments
@@ -112,6 +116,7 @@ add_executable(lumenLabelEditTests
   Logic/TestSegmentationTool.cxx)
 target_include_directories(lumenLabelEditTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Imaging)
 target_link_libraries(lumenLabelEditTests PRIVATE lumen::Logic GTest::gtest_main lumen::warnings)
+lumen_vtk_autoinit(lumenLabelEditTests)
 gtest_discover_tests(lumenLabelEditTests DISCOVERY_TIMEOUT 60)
 
 # Image metrics and the benchmark's plot writer (OpenCV inside lumen::Imaging); no display needed.
@@ -151,7 +156,7 @@ lumen_add_test_executable(lumenIOTests SOURCES
   IO/TestDICOMRealData.cxx
   IO/TestDICOMCommands.cxx
   IO/TestDICOMStructureCheck.cxx
-  LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
+  LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB VTK::jsoncpp)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 # The stack geometry and the structure check are white-boxed.
 lumen_use_private_headers(lumenIOTests IO)
@@ -205,9 +210,46 @@ else()
   set(fuzz_command lumenDICOMFuzzer --mutations 300 --seed 1 ${fuzz_corpus})
   set(fuzz_environment "")
 endif()
-target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO ${VTK_LIBRARIES} lumen::warnings)
+target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO lumen::warnings)
+lumen_vtk_autoinit(lumenDICOMFuzzer)
 add_test(NAME DICOMFuzz.Seeds COMMAND lumenDICOMFuzzSeeds ${fuzz_corpus})
 set_tests_properties(DICOMFuzz.Seeds PROPERTIES FIXTURES_SETUP dicom_fuzz_corpus)
 add_test(NAME DICOMFuzz.Run COMMAND ${fuzz_command})
 set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120
   ENVIRONMENT "${fuzz_environment}")
+
+# Qt stays in the GUI: the command-line tools and benchmarks link no Qt library, checked on the
+# command that linked each and on its ELF NEEDED entries (CheckNoQt.cmake, which says why both);
+# the main window must link Qt, which shows that the check finds it where it is.
+set(no_qt_targets lumen-render lumen-info lumen-convert lumen-segment)
+if(LUMEN_BUILD_BENCHMARKS)
+  list(APPEND no_qt_targets lumen-bench lumen-segment-bench lumen-dicom-bench)
+endif()
+set(qt_targets "")
+if(LUMEN_BUILD_GUI)
+  set(qt_targets lumen)
+endif()
+if(CMAKE_GENERATOR MATCHES "Makefiles" OR CMAKE_GENERATOR STREQUAL "Ninja")
+  foreach(target IN LISTS no_qt_targets qt_targets)
+    if(NOT TARGET ${target})
+      continue()
+    endif()
+    if(CMAKE_GENERATOR STREQUAL "Ninja")
+      file(RELATIVE_PATH output ${CMAKE_BINARY_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${target})
+      set(link_args -DLINK_COMMAND=${CMAKE_BINARY_DIR}/build.ninja -DNINJA_OUTPUT=${output})
+    else()
+      get_target_property(dir ${target} BINARY_DIR)
+      set(link_args -DLINK_COMMAND=${dir}/CMakeFiles/${target}.dir/link.txt)
+    endif()
+    if(target IN_LIST qt_targets)
+      set(name Link.Qt.${target})
+      list(APPEND link_args -DEXPECT_QT=ON)
+    else()
+      set(name Link.NoQt.${target})
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${target}> ${link_args}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckNoQt.cmake)
+  endforeach()
+else()
+  message(STATUS "Lumen: no Link.NoQt tests with the ${CMAKE_GENERATOR} generator")
+endif()

@@ -13,4 +13,4 @@ lumen_add_module(Core
   PUBLIC_LINK
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   PRIVATE_LINK
-    VTK::CommonSystem VTK::jsoncpp Threads::Threads)
+    VTK::jsoncpp Threads::Threads)

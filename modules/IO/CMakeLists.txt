@@ -16,7 +16,7 @@ lumen_add_module(IO
     lumenVolumeFileWriter.cxx
     lumenVolumeLoader.cxx
   PUBLIC_LINK
-    lumen::Core
+    lumen::Core VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LINK
     gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB
-    VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::CommonMath VTK::CommonSystem)
+    VTK::CommonMath VTK::IOImage VTK::IOXML VTK::ImagingCore)

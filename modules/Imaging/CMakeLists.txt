@@ -18,6 +18,6 @@ lumen_add_module(Imaging
     private/lumenDistanceTransform.cxx
     private/lumenGaussianDerivatives.cxx
   PUBLIC_LINK
-    lumen::Core VTK::CommonDataModel
+    lumen::Core VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LINK
-    ${OpenCV_LIBS})
+    VTK::CommonMath ${OpenCV_LIBS})

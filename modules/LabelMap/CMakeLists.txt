@@ -6,4 +6,4 @@ lumen_add_module(LabelMap
   PUBLIC_LINK
     lumen::Core lumen::IO VTK::CommonDataModel VTK::RenderingVolume
   PRIVATE_LINK
-    VTK::CommonCore VTK::CommonMath VTK::CommonSystem VTK::IOImage VTK::jsoncpp)
+    VTK::CommonCore VTK::CommonMath VTK::IOImage VTK::RenderingCore VTK::jsoncpp)

@@ -11,7 +11,7 @@ lumen_add_module(Logic
     lumenSegmentationTool.cxx
     lumenTransferFunctionEditing.cxx
   PUBLIC_LINK
-    lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
+    lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LINK
     VTK::vtksys)
 target_compile_definitions(lumenLogic PRIVATE LUMEN_PRESET_DIR="${LUMEN_PRESET_DIR}"

@@ -19,8 +19,7 @@ lumen_add_module(Rendering
   PUBLIC_LINK
     lumen::Core lumen::LabelMap VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK
-    VTK::CommonMath VTK::CommonSystem VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
-    VTK::glew OpenGL::GL)
+    VTK::CommonMath VTK::CommonMisc VTK::RenderingOpenGL2 VTK::glew OpenGL::GL)
 include(LumenShaders)
 lumen_embed_shaders(lumenRendering shaders/lumenSliceVS.glsl shaders/lumenSliceFS.glsl
   shaders/lumenSliceResolveFS.glsl shaders/lumenSliceClassify.glsl shaders/lumenSliceLabelClassify.glsl

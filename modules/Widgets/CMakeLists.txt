@@ -15,7 +15,9 @@ lumen_add_module(Widgets
     private/lumenSeedMarkers.cxx
     private/lumenSliceCursor.cxx
   PUBLIC_LINK
-    lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
+    lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt
   PRIVATE_LINK
-    VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersSources)
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+    VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType
+    VTK::RenderingOpenGL2)
 set_target_properties(lumenWidgets PROPERTIES AUTOMOC ON)
