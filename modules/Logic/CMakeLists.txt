@@ -12,7 +12,7 @@ lumen_add_module(Logic
     lumenSegmentationTool.cxx
     lumenTransferFunctionEditing.cxx
   PUBLIC_LINK
-    lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::RenderingVolume
+    lumen::Core lumen::IO lumen::Imaging lumen::LabelMap VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LINK
     VTK::vtksys)
 # Shipped presets and segment tables are found relative to the executable

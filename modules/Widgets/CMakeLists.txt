@@ -1,20 +1,23 @@
+# private/: the MPR view's cursor and seed markers, used only by lumenSliceViewWidget.
 lumen_add_module(Widgets
   SOURCES
     lumenBackgroundTask.cxx
     lumenDICOMSeriesBrowser.cxx
     lumenPresetComboBox.cxx
     lumenRenderSettingsPanel.cxx
-    lumenSeedMarkers.cxx
     lumenSegmentPanel.cxx
     lumenSegmentationToolPanel.cxx
-    lumenSliceCursor.cxx
     lumenSliceInteractorStyle.cxx
     lumenSliceViewWidget.cxx
     lumenTransferFunctionEditor.cxx
     lumenTransferFunctionPanel.cxx
     lumenVolumeViewWidget.cxx
+    private/lumenSeedMarkers.cxx
+    private/lumenSliceCursor.cxx
   PUBLIC_LINK
-    lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt VTK::RenderingQt
+    lumen::Views lumen::IO Qt5::Widgets VTK::GUISupportQt
   PRIVATE_LINK
-    VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersSources)
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+    VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType
+    VTK::RenderingOpenGL2)
 set_target_properties(lumenWidgets PROPERTIES AUTOMOC ON)
