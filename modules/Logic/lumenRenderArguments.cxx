@@ -74,223 +74,273 @@ Exit status: 0 on success, 2 for a bad command line, 1 for any other failure.
 )";
 }
 
-lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string>& args)
+namespace
 {
-  RenderArguments parsed;
-  RenderSettings& s = parsed.Settings;
-  bool phantom = false;
-  bool input = false;
-  for (size_t i = 0; i < args.size(); ++i)
+// The values of the options, read in turn; also what the checks of combinations need to know.
+struct ArgumentCursor
+{
+  const std::vector<std::string>& Args;
+  size_t Index = 0;
+  bool Phantom = false;
+  bool Input = false;
+
+  // The value after `option`, which must not look like an option itself.
+  const std::string& Value(const std::string& option)
   {
-    const std::string& option = args[i];
-    auto value = [&]() -> const std::string&
+    if (this->Index + 1 >= this->Args.size() || this->Args[this->Index + 1].rfind("--", 0) == 0)
     {
-      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
-      {
-        throw lumen::Error(option + ": missing value");
-      }
-      return args[++i];
-    };
-    if (option == "--help" || option == "-h")
-    {
-      parsed.Help = true;
+      throw lumen::Error(option + ": missing value");
     }
-    else if (option == "--list-mappers")
+    return this->Args[++this->Index];
+  }
+};
+
+// A mode of one of lumen::FromString's enumerations; `expected` lists the names in the error.
+template <class Mode>
+Mode ParseMode(const std::string& option, const std::string& text, const char* expected)
+{
+  Mode mode;
+  if (!lumen::FromString(text, mode))
+  {
+    throw lumen::Error(option + ": unknown mode '" + text + "' (expected " + expected + ")");
+  }
+  return mode;
+}
+
+// A path that must not be empty.
+std::string ParsePath(const std::string& option, const std::string& text)
+{
+  if (text.empty())
+  {
+    throw lumen::Error(option + ": empty path");
+  }
+  return text;
+}
+
+// --background R,G,B, each in [0,1].
+void ParseBackground(const std::string& text, std::array<double, 3>& background)
+{
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ','))
+  {
+    parts.push_back(part);
+  }
+  if (parts.size() != 3)
+  {
+    throw lumen::Error("--background: '" + text + "' is not R,G,B");
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    background[c] = lumen::ParseNumber("--background", parts[c], 0.0, 1.0);
+  }
+}
+
+// The options of the Information section; false when `option` is not one of them.
+bool ParseInformationOption(const std::string& option, lumen::RenderArguments& parsed)
+{
+  if (option == "--help" || option == "-h")
+  {
+    parsed.Help = true;
+  }
+  else if (option == "--list-mappers")
+  {
+    parsed.ListMappers = true;
+  }
+  else if (option == "--list-presets")
+  {
+    parsed.ListPresets = true;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+// The options of the Scene section; false when `option` is not one of them.
+bool ParseSceneOption(const std::string& option, ArgumentCursor& cursor, lumen::RenderSettings& s)
+{
+  if (option == "--input")
+  {
+    s.Input = ParsePath("--input", cursor.Value(option));
+    cursor.Input = true;
+  }
+  else if (option == "--series")
+  {
+    s.Series = cursor.Value(option);
+  }
+  else if (option == "--phantom")
+  {
+    cursor.Phantom = true;
+  }
+  else if (option == "--labels")
+  {
+    s.Labels = ParsePath("--labels", cursor.Value(option));
+  }
+  else if (option == "--segments")
+  {
+    s.Segments = ParsePath("--segments", cursor.Value(option));
+  }
+  else if (option == "--resample-labels")
+  {
+    s.ResampleLabels = true;
+  }
+  else if (option == "--out")
+  {
+    s.Output = cursor.Value(option);
+    if (!EndsWith(s.Output, ".png") && !EndsWith(s.Output, ".PNG"))
     {
-      parsed.ListMappers = true;
-    }
-    else if (option == "--list-presets")
-    {
-      parsed.ListPresets = true;
-    }
-    else if (option == "--input")
-    {
-      s.Input = value();
-      if (s.Input.empty())
-      {
-        throw lumen::Error("--input: empty path");
-      }
-      input = true;
-    }
-    else if (option == "--series")
-    {
-      s.Series = value();
-    }
-    else if (option == "--phantom")
-    {
-      phantom = true;
-    }
-    else if (option == "--labels")
-    {
-      s.Labels = value();
-      if (s.Labels.empty())
-      {
-        throw lumen::Error("--labels: empty path");
-      }
-    }
-    else if (option == "--segments")
-    {
-      s.Segments = value();
-      if (s.Segments.empty())
-      {
-        throw lumen::Error("--segments: empty path");
-      }
-    }
-    else if (option == "--resample-labels")
-    {
-      s.ResampleLabels = true;
-    }
-    else if (option == "--out")
-    {
-      s.Output = value();
-      if (!EndsWith(s.Output, ".png") && !EndsWith(s.Output, ".PNG"))
-      {
-        throw lumen::Error("--out: '" + s.Output + "' must end in .png");
-      }
-    }
-    else if (option == "--size")
-    {
-      s.Size = ParseSize("--size", value(), 16, 8192);
-    }
-    else if (option == "--mapper")
-    {
-      s.Mapper = value();
-    }
-    else if (option == "--preset")
-    {
-      s.PresetName = value();
-    }
-    else if (option == "--blend")
-    {
-      const std::string& text = value();
-      BlendMode mode;
-      if (!FromString(text, mode))
-      {
-        throw lumen::Error("--blend: unknown mode '" + text +
-          "' (expected composite, mip, minip, average, additive or isosurface)");
-      }
-      s.Blend = mode;
-    }
-    else if (option == "--iso")
-    {
-      s.IsoValue = ParseNumber("--iso", value());
-    }
-    else if (option == "--sample-distance")
-    {
-      s.SampleDistance = ParseNumber("--sample-distance", value(), 0.0, 1e6, true);
-    }
-    else if (option == "--interpolation")
-    {
-      const std::string& text = value();
-      Interpolation mode;
-      if (!FromString(text, mode))
-      {
-        throw lumen::Error(
-          "--interpolation: unknown mode '" + text + "' (expected nearest, linear or cubic)");
-      }
-      s.InterpolationMode = mode;
-    }
-    else if (option == "--classification")
-    {
-      const std::string& text = value();
-      Classification mode;
-      if (!FromString(text, mode))
-      {
-        throw lumen::Error("--classification: unknown mode '" + text + "' (expected pre or post)");
-      }
-      s.ClassificationMode = mode;
-    }
-    else if (option == "--shade")
-    {
-      s.Shade = true;
-    }
-    else if (option == "--no-shade")
-    {
-      s.Shade = false;
-    }
-    else if (option == "--gradient")
-    {
-      const std::string& text = value();
-      GradientMode mode;
-      if (!FromString(text, mode))
-      {
-        throw lumen::Error("--gradient: unknown mode '" + text + "' (expected central or forward)");
-      }
-      s.Gradient = mode;
-    }
-    else if (option == "--azimuth")
-    {
-      s.Camera.Azimuth = ParseNumber("--azimuth", value(), -36000.0, 36000.0);
-    }
-    else if (option == "--elevation")
-    {
-      s.Camera.Elevation = ParseNumber("--elevation", value(), -36000.0, 36000.0);
-    }
-    else if (option == "--zoom")
-    {
-      s.Camera.Zoom = ParseNumber("--zoom", value(), 0.0, 1e4, true);
-    }
-    else if (option == "--parallel")
-    {
-      s.Camera.Parallel = true;
-    }
-    else if (option == "--background")
-    {
-      const std::string& text = value();
-      std::vector<std::string> parts;
-      std::stringstream ss(text);
-      std::string part;
-      while (std::getline(ss, part, ','))
-      {
-        parts.push_back(part);
-      }
-      if (parts.size() != 3)
-      {
-        throw lumen::Error("--background: '" + text + "' is not R,G,B");
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        s.Background[c] = ParseNumber("--background", parts[c], 0.0, 1.0);
-      }
-    }
-    else if (option == "--image-sample-distance")
-    {
-      s.ImageSampleDistance = ParseInteger("--image-sample-distance", value(), 1, 16);
-    }
-    else if (option == "--jitter")
-    {
-      s.Jitter = true;
-    }
-    else if (option == "--early-termination")
-    {
-      s.EarlyTermination = ParseNumber("--early-termination", value(), 0.5, 1.0);
-    }
-    else if (option == "--back-to-front")
-    {
-      s.BackToFront = true;
-    }
-    else if (option == "--slices")
-    {
-      s.Slices = ParseInteger("--slices", value(), 1, 16384);
-    }
-    else if (option == "--pre-integration")
-    {
-      s.PreIntegration = true;
-    }
-    else if (option == "--no-opacity-correction")
-    {
-      s.OpacityCorrection = false;
-    }
-    else if (option == "--frames")
-    {
-      s.Frames = ParseInteger("--frames", value(), 1, 100000);
-    }
-    else
-    {
-      throw lumen::Error("unknown option '" + option + "' (see --help)");
+      throw lumen::Error("--out: '" + s.Output + "' must end in .png");
     }
   }
-  if (phantom && input)
+  else if (option == "--size")
+  {
+    s.Size = lumen::ParseSize("--size", cursor.Value(option), 16, 8192);
+  }
+  else if (option == "--mapper")
+  {
+    s.Mapper = cursor.Value(option);
+  }
+  else if (option == "--preset")
+  {
+    s.PresetName = cursor.Value(option);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+// The options of the section "Overrides of the preset"; false when `option` is not one of them.
+bool ParseOverrideOption(
+  const std::string& option, ArgumentCursor& cursor, lumen::RenderSettings& s)
+{
+  if (option == "--blend")
+  {
+    s.Blend = ParseMode<lumen::BlendMode>(
+      option, cursor.Value(option), "composite, mip, minip, average, additive or isosurface");
+  }
+  else if (option == "--iso")
+  {
+    s.IsoValue = lumen::ParseNumber("--iso", cursor.Value(option));
+  }
+  else if (option == "--sample-distance")
+  {
+    s.SampleDistance =
+      lumen::ParseNumber("--sample-distance", cursor.Value(option), 0.0, 1e6, true);
+  }
+  else if (option == "--interpolation")
+  {
+    s.InterpolationMode =
+      ParseMode<lumen::Interpolation>(option, cursor.Value(option), "nearest, linear or cubic");
+  }
+  else if (option == "--classification")
+  {
+    s.ClassificationMode =
+      ParseMode<lumen::Classification>(option, cursor.Value(option), "pre or post");
+  }
+  else if (option == "--shade")
+  {
+    s.Shade = true;
+  }
+  else if (option == "--no-shade")
+  {
+    s.Shade = false;
+  }
+  else if (option == "--gradient")
+  {
+    s.Gradient = ParseMode<lumen::GradientMode>(option, cursor.Value(option), "central or forward");
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+// The options of the Camera section; false when `option` is not one of them.
+bool ParseCameraOption(const std::string& option, ArgumentCursor& cursor, lumen::RenderSettings& s)
+{
+  if (option == "--azimuth")
+  {
+    s.Camera.Azimuth = lumen::ParseNumber("--azimuth", cursor.Value(option), -36000.0, 36000.0);
+  }
+  else if (option == "--elevation")
+  {
+    s.Camera.Elevation = lumen::ParseNumber("--elevation", cursor.Value(option), -36000.0, 36000.0);
+  }
+  else if (option == "--zoom")
+  {
+    s.Camera.Zoom = lumen::ParseNumber("--zoom", cursor.Value(option), 0.0, 1e4, true);
+  }
+  else if (option == "--parallel")
+  {
+    s.Camera.Parallel = true;
+  }
+  else if (option == "--background")
+  {
+    ParseBackground(cursor.Value(option), s.Background);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+// The options of the sections "Lumen extensions" and Timing; false when `option` is not one of
+// them.
+bool ParseExtensionOption(
+  const std::string& option, ArgumentCursor& cursor, lumen::RenderSettings& s)
+{
+  if (option == "--image-sample-distance")
+  {
+    s.ImageSampleDistance =
+      lumen::ParseInteger("--image-sample-distance", cursor.Value(option), 1, 16);
+  }
+  else if (option == "--jitter")
+  {
+    s.Jitter = true;
+  }
+  else if (option == "--early-termination")
+  {
+    s.EarlyTermination = lumen::ParseNumber("--early-termination", cursor.Value(option), 0.5, 1.0);
+  }
+  else if (option == "--back-to-front")
+  {
+    s.BackToFront = true;
+  }
+  else if (option == "--slices")
+  {
+    s.Slices = lumen::ParseInteger("--slices", cursor.Value(option), 1, 16384);
+  }
+  else if (option == "--pre-integration")
+  {
+    s.PreIntegration = true;
+  }
+  else if (option == "--no-opacity-correction")
+  {
+    s.OpacityCorrection = false;
+  }
+  else if (option == "--frames")
+  {
+    s.Frames = lumen::ParseInteger("--frames", cursor.Value(option), 1, 100000);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+// The options that need or exclude others, once all are read.
+void CheckCombinations(const lumen::RenderArguments& parsed, const ArgumentCursor& cursor)
+{
+  const lumen::RenderSettings& s = parsed.Settings;
+  if (cursor.Phantom && cursor.Input)
   {
     throw lumen::Error("--phantom and --input exclude each other");
   }
@@ -298,7 +348,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   {
     throw lumen::Error("--labels: needs --segments FILE.json (the segments' transfer functions)");
   }
-  if (!s.Segments.empty() && s.Labels.empty() && input)
+  if (!s.Segments.empty() && s.Labels.empty() && cursor.Input)
   {
     throw lumen::Error("--segments: needs --labels PATH for --input (only the phantom comes with "
                        "its own labels)");
@@ -307,7 +357,7 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   {
     throw lumen::Error("--resample-labels: needs --labels PATH");
   }
-  if (!s.Series.empty() && !input)
+  if (!s.Series.empty() && !cursor.Input)
   {
     throw lumen::Error("--series: needs --input (a DICOM folder or file)");
   }
@@ -316,5 +366,24 @@ lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string
   {
     throw lumen::Error("--out FILE.png is required (or --frames N to time without an image)");
   }
+}
+}
+
+lumen::RenderArguments lumen::ParseRenderArguments(const std::vector<std::string>& args)
+{
+  RenderArguments parsed;
+  RenderSettings& s = parsed.Settings;
+  ArgumentCursor cursor{ args };
+  for (; cursor.Index < args.size(); ++cursor.Index)
+  {
+    const std::string& option = args[cursor.Index];
+    if (!ParseInformationOption(option, parsed) && !ParseSceneOption(option, cursor, s) &&
+      !ParseOverrideOption(option, cursor, s) && !ParseCameraOption(option, cursor, s) &&
+      !ParseExtensionOption(option, cursor, s))
+    {
+      throw lumen::Error("unknown option '" + option + "' (see --help)");
+    }
+  }
+  CheckCombinations(parsed, cursor);
   return parsed;
 }
