@@ -51,13 +51,11 @@ std::string FrameName(const lumen::DICOMFrame& f)
 }
 }
 
-lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
+namespace
 {
-  DICOMStackGeometry g;
-  const auto& frames = series.Frames;
-  if (frames.empty())
-    throw Error("series " + series.SeriesUID + ": no frames");
-  const DICOMFrame& first = frames.front();
+// The pixel spacing and the row, column and normal directions of the first frame.
+void ReadInPlaneGeometry(const lumen::DICOMFrame& first, lumen::DICOMStackGeometry& g)
+{
   g.RowSpacing = first.PixelSpacing[0];
   g.ColumnSpacing = first.PixelSpacing[1];
   if (!first.HasPixelSpacing)
@@ -67,69 +65,72 @@ lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
     g.Row = { { first.Orientation[0], first.Orientation[1], first.Orientation[2] } };
     g.Column = { { first.Orientation[3], first.Orientation[4], first.Orientation[5] } };
     if (!Normalize(g.Row) || !Normalize(g.Column))
-      throw Error(first.File + ": degenerate ImageOrientationPatient (a zero vector)");
+      throw lumen::Error(first.File + ": degenerate ImageOrientationPatient (a zero vector)");
     g.Normal = Cross(g.Row, g.Column);
     if (!Normalize(g.Normal))
-      throw Error(first.File + ": degenerate ImageOrientationPatient (parallel row and column)");
+      throw lumen::Error(
+        first.File + ": degenerate ImageOrientationPatient (parallel row and column)");
     // Re-orthogonalise the column against the row: IOP text carries a few digits only.
     g.Column = Cross(g.Normal, g.Row);
   }
-  g.HasPositions =
-    std::all_of(frames.begin(), frames.end(), [](const DICOMFrame& f) { return f.HasPosition; });
+}
 
+// A stack without positions: slices in InstanceNumber (or frame) order, evenly spaced.
+void StackWithoutPositions(const lumen::DICOMSeries& series, lumen::DICOMStackGeometry& g)
+{
+  const auto& frames = series.Frames;
+  const lumen::DICOMFrame& first = frames.front();
   std::vector<size_t> order(frames.size());
   std::iota(order.begin(), order.end(), 0);
-  if (!g.HasPositions)
+  g.DefaultSliceSpacing = series.SpacingBetweenSlices > 0 ? series.SpacingBetweenSlices
+    : series.SliceThickness > 0                           ? series.SliceThickness
+                                                          : 1.0;
+  if (frames.size() > 1)
   {
-    g.DefaultSliceSpacing = series.SpacingBetweenSlices > 0 ? series.SpacingBetweenSlices
-      : series.SliceThickness > 0                           ? series.SliceThickness
-                                                            : 1.0;
-    if (frames.size() > 1)
-    {
-      std::stable_sort(order.begin(), order.end(),
-        [&](size_t a, size_t b)
-        {
-          if (frames[a].File != frames[b].File)
-            return frames[a].InstanceNumber < frames[b].InstanceNumber;
-          return frames[a].Frame < frames[b].Frame;
-        });
-      for (size_t i = 1; i < order.size(); ++i)
+    std::stable_sort(order.begin(), order.end(),
+      [&](size_t a, size_t b)
       {
-        const auto& a = frames[order[i - 1]];
-        const auto& b = frames[order[i]];
-        if (a.File != b.File && a.InstanceNumber == b.InstanceNumber)
-        {
-          throw Error(b.File + ": no ImagePositionPatient and the same InstanceNumber " +
-            std::to_string(b.InstanceNumber) + " as " + a.File + ": the slice order is unknown");
-        }
-      }
-      g.Warnings.push_back("no ImagePositionPatient: slices kept in " +
-        std::string(series.NumberOfFiles > 1 ? "InstanceNumber" : "frame") + " order, " +
-        Number(g.DefaultSliceSpacing) + " mm apart (from " +
-        (series.SpacingBetweenSlices > 0 ? "SpacingBetweenSlices"
-            : series.SliceThickness > 0  ? "SliceThickness"
-                                         : "no attribute: assumed") +
-        "), origin " + (first.HasPosition ? "from the first frame" : "0"));
-    }
-    if (first.HasPosition)
-      g.FirstPosition = first.Position;
-    g.Order = order;
-    for (size_t i = 0; i < order.size(); ++i)
+        if (frames[a].File != frames[b].File)
+          return frames[a].InstanceNumber < frames[b].InstanceNumber;
+        return frames[a].Frame < frames[b].Frame;
+      });
+    for (size_t i = 1; i < order.size(); ++i)
     {
-      g.NormalPositions.push_back(static_cast<double>(i) * g.DefaultSliceSpacing);
-      g.InPlaneOffsets.push_back({ { 0.0, 0.0 } });
-      if (i > 0)
-        g.Distances.push_back(g.DefaultSliceSpacing);
+      const auto& a = frames[order[i - 1]];
+      const auto& b = frames[order[i]];
+      if (a.File != b.File && a.InstanceNumber == b.InstanceNumber)
+      {
+        throw lumen::Error(b.File + ": no ImagePositionPatient and the same InstanceNumber " +
+          std::to_string(b.InstanceNumber) + " as " + a.File + ": the slice order is unknown");
+      }
     }
-    return g;
+    g.Warnings.push_back("no ImagePositionPatient: slices kept in " +
+      std::string(series.NumberOfFiles > 1 ? "InstanceNumber" : "frame") + " order, " +
+      Number(g.DefaultSliceSpacing) + " mm apart (from " +
+      (series.SpacingBetweenSlices > 0 ? "SpacingBetweenSlices"
+          : series.SliceThickness > 0  ? "SliceThickness"
+                                       : "no attribute: assumed") +
+      "), origin " + (first.HasPosition ? "from the first frame" : "0"));
   }
-
-  std::vector<double> w(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i)
+  if (first.HasPosition)
+    g.FirstPosition = first.Position;
+  g.Order = order;
+  for (size_t i = 0; i < order.size(); ++i)
   {
-    const auto& p = frames[i].Position;
-    w[i] = Dot({ { p[0], p[1], p[2] } }, g.Normal);
+    g.NormalPositions.push_back(static_cast<double>(i) * g.DefaultSliceSpacing);
+    g.InPlaneOffsets.push_back({ { 0.0, 0.0 } });
+    if (i > 0)
+      g.Distances.push_back(g.DefaultSliceSpacing);
   }
+}
+
+// The frames in order along the normal (`w`: each frame's position on it), the first at each
+// position kept and the others counted as duplicates.
+void OrderAlongNormal(const std::vector<lumen::DICOMFrame>& frames, const std::vector<double>& w,
+  lumen::DICOMStackGeometry& g)
+{
+  std::vector<size_t> order(frames.size());
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
     [&](size_t a, size_t b)
     {
@@ -160,6 +161,13 @@ lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
       " duplicate slice position(s) dropped, the first file at each position kept: " + list +
       (g.Duplicates > 3 ? ", ..." : ""));
   }
+}
+
+// Each kept slice's position along the normal and offset within the plane from the first, and
+// the distances between neighbours. Returns the largest in-plane offset.
+double PlaceSlices(const std::vector<lumen::DICOMFrame>& frames, const std::vector<double>& w,
+  lumen::DICOMStackGeometry& g)
+{
   const Vec p0 = frames[g.Order.front()].Position;
   g.FirstPosition = p0;
   double maxOffset = 0.0;
@@ -174,9 +182,12 @@ lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
   }
   for (size_t i = 1; i < g.NormalPositions.size(); ++i)
     g.Distances.push_back(g.NormalPositions[i] - g.NormalPositions[i - 1]);
-  if (g.Distances.empty())
-    return g;
+  return maxOffset;
+}
 
+// Gaps of whole multiples of the median distance (missing slices) and uneven spacing.
+void CheckSpacing(const std::vector<lumen::DICOMFrame>& frames, lumen::DICOMStackGeometry& g)
+{
   std::vector<double> sorted = g.Distances;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted[sorted.size() / 2];
@@ -206,6 +217,12 @@ lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
     g.Warnings.push_back("uneven slice spacing: neighbour distances from " +
       Number(sorted.front()) + " to " + Number(sorted.back()) + " mm along the slice normal");
   }
+}
+
+// A shear (gantry tilt): slice positions that move within the slice plane by more than 1% of a
+// pixel.
+void CheckTilt(const lumen::DICOMSeries& series, double maxOffset, lumen::DICOMStackGeometry& g)
+{
   const double pixel = std::min(g.ColumnSpacing, g.RowSpacing);
   if (maxOffset > std::max(1e-3, 0.01 * pixel))
   {
@@ -218,6 +235,35 @@ lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
       (series.GantryTilt != 0.0 ? ", GantryDetectorTilt " + Number(series.GantryTilt) : "") +
       "): slice positions move " + Number(maxOffset) + " mm within the slice plane");
   }
+}
+}
+
+lumen::DICOMStackGeometry lumen::AnalyzeDICOMStack(const DICOMSeries& series)
+{
+  DICOMStackGeometry g;
+  const auto& frames = series.Frames;
+  if (frames.empty())
+    throw Error("series " + series.SeriesUID + ": no frames");
+  ReadInPlaneGeometry(frames.front(), g);
+  g.HasPositions =
+    std::all_of(frames.begin(), frames.end(), [](const DICOMFrame& f) { return f.HasPosition; });
+  if (!g.HasPositions)
+  {
+    StackWithoutPositions(series, g);
+    return g;
+  }
+  std::vector<double> w(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+  {
+    const auto& p = frames[i].Position;
+    w[i] = Dot({ { p[0], p[1], p[2] } }, g.Normal);
+  }
+  OrderAlongNormal(frames, w, g);
+  const double maxOffset = PlaceSlices(frames, w, g);
+  if (g.Distances.empty())
+    return g;
+  CheckSpacing(frames, g);
+  CheckTilt(series, maxOffset, g);
   return g;
 }
 
