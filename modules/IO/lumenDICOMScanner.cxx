@@ -151,6 +151,230 @@ std::string Trimmed(std::string s)
   return s;
 }
 
+// Why a parsed file is no image to scan ("" when it is one); sets its SOP class's name and its
+// modality.
+std::string NotAnImage(const lumen::DICOMTagReader& tags, const gdcm::File& file,
+  std::string& sopName, std::string& modality)
+{
+  const gdcm::DataSet& ds = file.GetDataSet();
+  std::string sopClass = tags.String(ds, gdcm::Tag(0x0008, 0x0016));
+  if (sopClass.empty())
+    sopClass = Trimmed(tags.String(file.GetHeader(), gdcm::Tag(0x0002, 0x0002)));
+  const bool hasRows = ds.FindDataElement(gdcm::Tag(0x0028, 0x0010));
+  if (sopClass.empty() && !hasRows)
+    return "not a DICOM file (no SOP class and no image attributes)";
+  gdcm::UIDs uid;
+  sopName = uid.SetFromUID(sopClass.c_str()) && uid.GetName() ? uid.GetName() : sopClass;
+  const gdcm::MediaStorage::MSType ms = gdcm::MediaStorage::GetMSType(sopClass.c_str());
+  if (ms == gdcm::MediaStorage::MediaStorageDirectoryStorage)
+    return "DICOMDIR (a media directory, not an image; its images are scanned as files)";
+  modality = tags.String(ds, gdcm::Tag(0x0008, 0x0060));
+  if ((ms != gdcm::MediaStorage::MS_END && !gdcm::MediaStorage::IsImage(ms)) || !hasRows)
+    return "not an image: " + sopName + (modality.empty() ? "" : " (" + modality + ")");
+  return "";
+}
+
+// The series attributes of a file, its image size and its pixel format.
+void ReadSeriesAttributes(const lumen::DICOMTagReader& tags, const gdcm::File& file, DICOMSeries& s)
+{
+  const gdcm::DataSet& ds = file.GetDataSet();
+  s.SeriesUID = tags.String(ds, gdcm::Tag(0x0020, 0x000e));
+  s.StudyUID = tags.String(ds, gdcm::Tag(0x0020, 0x000d));
+  s.PatientName = tags.String(ds, gdcm::Tag(0x0010, 0x0010));
+  s.PatientID = tags.String(ds, gdcm::Tag(0x0010, 0x0020));
+  s.StudyDate = tags.String(ds, gdcm::Tag(0x0008, 0x0020));
+  s.StudyDescription = tags.String(ds, gdcm::Tag(0x0008, 0x1030));
+  s.SeriesNumber = tags.String(ds, gdcm::Tag(0x0020, 0x0011));
+  s.SeriesDescription = tags.String(ds, gdcm::Tag(0x0008, 0x103e));
+  s.TransferSyntax = Trimmed(tags.String(file.GetHeader(), gdcm::Tag(0x0002, 0x0010)));
+  s.FrameOfReference = tags.String(ds, gdcm::Tag(0x0020, 0x0052));
+  s.Columns = tags.Int(ds, gdcm::Tag(0x0028, 0x0011));
+  s.Rows = tags.Int(ds, gdcm::Tag(0x0028, 0x0010));
+  s.GantryTilt = tags.Double(ds, gdcm::Tag(0x0018, 0x1120));
+  s.SpacingBetweenSlices = tags.Double(ds, gdcm::Tag(0x0018, 0x0088));
+  s.SliceThickness = tags.Double(ds, gdcm::Tag(0x0018, 0x0050));
+  lumen::DICOMPixelFormat& f = s.Format;
+  f.SamplesPerPixel =
+    ds.FindDataElement(gdcm::Tag(0x0028, 0x0002)) ? tags.Int(ds, gdcm::Tag(0x0028, 0x0002)) : 1;
+  f.BitsAllocated = tags.Int(ds, gdcm::Tag(0x0028, 0x0100));
+  f.BitsStored = ds.FindDataElement(gdcm::Tag(0x0028, 0x0101))
+    ? tags.Int(ds, gdcm::Tag(0x0028, 0x0101))
+    : f.BitsAllocated;
+  f.HighBit = ds.FindDataElement(gdcm::Tag(0x0028, 0x0102))
+    ? tags.Int(ds, gdcm::Tag(0x0028, 0x0102))
+    : f.BitsStored - 1;
+  f.Signed = tags.Int(ds, gdcm::Tag(0x0028, 0x0103)) == 1;
+  f.Photometric = tags.String(ds, gdcm::Tag(0x0028, 0x0004));
+  if (f.Photometric.empty())
+    f.Photometric = "MONOCHROME2";
+}
+
+// Marks a series whose pixel format Lumen does not load as not loadable, with the reason.
+void CheckPixelFormat(DICOMSeries& s)
+{
+  const lumen::DICOMPixelFormat& f = s.Format;
+  if (f.SamplesPerPixel != 1 || (f.Photometric != "MONOCHROME1" && f.Photometric != "MONOCHROME2"))
+  {
+    s.Loadable = false;
+    s.NotLoadableReason = "colour image (" + f.Photometric + ", " +
+      std::to_string(f.SamplesPerPixel) + " samples per pixel), not a scalar volume";
+  }
+  else if (f.BitsAllocated != 8 && f.BitsAllocated != 12 && f.BitsAllocated != 16 &&
+    f.BitsAllocated != 32)
+  {
+    s.Loadable = false;
+    s.NotLoadableReason = std::to_string(f.BitsAllocated) + " bits allocated per pixel";
+  }
+  else if (f.BitsStored < 1 || f.BitsStored > f.BitsAllocated || f.HighBit != f.BitsStored - 1)
+  {
+    // DICOM allows a HighBit above BitsStored - 1, but GDCM asserts on it: refuse it here.
+    s.Loadable = false;
+    s.NotLoadableReason = "inconsistent BitsStored " + std::to_string(f.BitsStored) +
+      " / HighBit " + std::to_string(f.HighBit) + " for " + std::to_string(f.BitsAllocated) +
+      " bits allocated";
+  }
+}
+
+// The top-level values of a frame, which enhanced objects leave out in favour of functional
+// groups; `reader` stands at the pixel data.
+DICOMFrame ReadTopLevelFrame(const std::string& path, const gdcm::Reader& reader,
+  const lumen::DICOMTagReader& tags, int instance)
+{
+  const gdcm::File& file = reader.GetFile();
+  const gdcm::DataSet& ds = file.GetDataSet();
+  DICOMFrame top;
+  top.File = path;
+  const gdcm::TransferSyntax& syntax = file.GetHeader().GetDataSetTransferSyntax();
+  std::error_code sizeError;
+  const auto fileSize = fs::file_size(path, sizeError);
+  const size_t at = reader.GetStreamCurrentPosition();
+  if (!syntax.IsEncapsulated() && !sizeError && at > 0)
+    top.PixelBytesInFile = static_cast<long long>(fileSize) - static_cast<long long>(at);
+  top.InstanceNumber = instance;
+  SetPosition(top, tags.String(ds, PositionTag));
+  SetOrientation(top, tags.String(ds, OrientationTag));
+  SetSpacing(top, tags.String(ds, PixelSpacingTag));
+  if (!top.HasPixelSpacing)
+    SetSpacing(top, tags.String(ds, gdcm::Tag(0x0018, 0x1164))); // ImagerPixelSpacing
+  SetRescale(top, tags.String(ds, SlopeTag), tags.String(ds, InterceptTag));
+  SetWindow(top, tags.String(ds, CenterTag), tags.String(ds, WidthTag));
+  return top;
+}
+
+// The per-frame values of one frame that split a series, beside its geometry.
+struct FrameSplitValues
+{
+  std::string Stack;
+  std::string Temporal;
+  std::string Echo;
+};
+
+// Overrides a frame's values with those of its functional groups; the series' slice thickness
+// too, when it has none.
+void ApplyFunctionalGroups(const FunctionalGroups& groups, const lumen::DICOMTagReader& tags,
+  DICOMFrame& frame, FrameSplitValues& split, DICOMSeries& s)
+{
+  const gdcm::Tag plane(0x0020, 0x9113), orient(0x0020, 0x9116), measures(0x0028, 0x9110),
+    values(0x0028, 0x9145), voi(0x0028, 0x9132), content(0x0020, 0x9111), mrEcho(0x0018, 0x9114);
+  const std::string p = groups.Get(tags, plane, PositionTag);
+  if (!p.empty())
+    SetPosition(frame, p);
+  const std::string o = groups.Get(tags, orient, OrientationTag);
+  if (!o.empty())
+    SetOrientation(frame, o);
+  const std::string px = groups.Get(tags, measures, PixelSpacingTag);
+  if (!px.empty())
+    SetSpacing(frame, px);
+  const std::string slope = groups.Get(tags, values, SlopeTag);
+  const std::string intercept = groups.Get(tags, values, InterceptTag);
+  if (!slope.empty() || !intercept.empty())
+    SetRescale(frame, slope, intercept);
+  const std::string c = groups.Get(tags, voi, CenterTag);
+  if (!c.empty())
+    SetWindow(frame, c, groups.Get(tags, voi, WidthTag));
+  split.Stack = groups.Get(tags, content, gdcm::Tag(0x0020, 0x9056));
+  const std::string t = groups.Get(tags, content, gdcm::Tag(0x0020, 0x9128));
+  if (!t.empty())
+    split.Temporal = t;
+  const std::string e = groups.Get(tags, mrEcho, gdcm::Tag(0x0018, 0x9082));
+  if (!e.empty())
+    split.Echo = e;
+  const auto thickness = lumen::DICOMNumbers(groups.Get(tags, measures, gdcm::Tag(0x0018, 0x0050)));
+  if (s.SliceThickness == 0.0 && !thickness.empty())
+    s.SliceThickness = thickness.front();
+}
+
+// The values of a frame that split its UID group into volumes, in SplitNames order.
+SplitKey MakeSplitKey(const DICOMFrame& frame, const DICOMSeries& s, bool localizer,
+  const FrameSplitValues& split, int frames, const std::string& path)
+{
+  const lumen::DICOMPixelFormat& f = s.Format;
+  SplitKey key;
+  key.Values.push_back(frame.HasOrientation ? Rounded(frame.Orientation.data(), 6, 1e-4) : "none");
+  key.Values.push_back(std::to_string(s.Columns) + "x" + std::to_string(s.Rows));
+  key.Values.push_back(Rounded(frame.PixelSpacing.data(), 2, 1e-4));
+  key.Values.push_back(s.FrameOfReference);
+  key.Values.push_back(localizer ? "localizer" : "");
+  key.Values.push_back(split.Stack);
+  key.Values.push_back(split.Echo);
+  key.Values.push_back(split.Temporal);
+  key.Values.push_back(std::to_string(f.BitsAllocated) + "/" + std::to_string(f.BitsStored) + "/" +
+    std::to_string(f.HighBit) + (f.Signed ? "s" : "u") + f.Photometric +
+    std::to_string(f.SamplesPerPixel));
+  key.Values.push_back(frame.HasPosition ? "" : (frames > 1 ? path : "none"));
+  return key;
+}
+
+// Every frame of a file with its split key: the top-level values, overridden per frame by the
+// functional groups of an enhanced object.
+void ReadFrames(const std::string& path, const gdcm::Reader& reader,
+  const lumen::DICOMTagReader& tags, FileHeader& h)
+{
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  DICOMSeries& s = h.Series;
+  const std::string imageType = tags.String(ds, gdcm::Tag(0x0008, 0x0008));
+  const bool localizer = imageType.find("LOCALIZER") != std::string::npos;
+  const int frames = std::max(1, tags.Int(ds, gdcm::Tag(0x0028, 0x0008)));
+  const std::string echo = tags.String(ds, gdcm::Tag(0x0018, 0x0086));
+  const std::string temporal = tags.String(ds, gdcm::Tag(0x0020, 0x0100));
+  const int instance = tags.Int(ds, gdcm::Tag(0x0020, 0x0013));
+  const DICOMFrame top = ReadTopLevelFrame(path, reader, tags, instance);
+
+  const gdcm::Tag perFrameTag(0x5200, 0x9230);
+  gdcm::SmartPointer<gdcm::SequenceOfItems> perFrame;
+  if (ds.FindDataElement(perFrameTag))
+    perFrame = ds.GetDataElement(perFrameTag).GetValueAsSQ();
+  gdcm::DataSet sharedItem;
+  const gdcm::DataSet* shared =
+    lumen::DICOMTagReader::FirstItem(ds, gdcm::Tag(0x5200, 0x9229), sharedItem) ? &sharedItem
+                                                                                : nullptr;
+
+  for (int i = 0; i < frames; ++i)
+  {
+    DICOMFrame frame = top;
+    frame.Frame = i;
+    FunctionalGroups groups;
+    groups.Shared = shared;
+    if (perFrame &&
+      perFrame->GetNumberOfItems() >= static_cast<gdcm::SequenceOfItems::SizeType>(i + 1))
+      groups.PerFrame = &perFrame->GetItem(i + 1).GetNestedDataSet();
+    FrameSplitValues split;
+    split.Temporal = temporal;
+    split.Echo = echo;
+    if (groups.PerFrame || groups.Shared)
+    {
+      ApplyFunctionalGroups(groups, tags, frame, split, s);
+    }
+    else if (frames > 1)
+    {
+      // A classic multi-frame object: one position for all frames, so no per-frame geometry.
+      frame.HasPosition = false;
+    }
+    h.Frames.push_back(frame);
+    h.Keys.push_back(MakeSplitKey(frame, s, localizer, split, frames, path));
+  }
+}
+
 FileHeader ReadHeader(const std::string& path)
 {
   FileHeader h;
@@ -173,190 +397,23 @@ FileHeader ReadHeader(const std::string& path)
     return h;
   }
   const gdcm::File& file = reader.GetFile();
-  const gdcm::DataSet& ds = file.GetDataSet();
   lumen::DICOMTagReader tags(file);
-  std::string sopClass = tags.String(ds, gdcm::Tag(0x0008, 0x0016));
-  if (sopClass.empty())
-    sopClass = Trimmed(tags.String(file.GetHeader(), gdcm::Tag(0x0002, 0x0002)));
-  const bool hasRows = ds.FindDataElement(gdcm::Tag(0x0028, 0x0010));
-  if (sopClass.empty() && !hasRows)
-  {
-    h.SkipReason = "not a DICOM file (no SOP class and no image attributes)";
+  std::string sopName, modality;
+  h.SkipReason = NotAnImage(tags, file, sopName, modality);
+  if (!h.SkipReason.empty())
     return h;
-  }
-  gdcm::UIDs uid;
-  const std::string sopName =
-    uid.SetFromUID(sopClass.c_str()) && uid.GetName() ? uid.GetName() : sopClass;
-  const gdcm::MediaStorage::MSType ms = gdcm::MediaStorage::GetMSType(sopClass.c_str());
-  if (ms == gdcm::MediaStorage::MediaStorageDirectoryStorage)
-  {
-    h.SkipReason = "DICOMDIR (a media directory, not an image; its images are scanned as files)";
-    return h;
-  }
-  const std::string modality = tags.String(ds, gdcm::Tag(0x0008, 0x0060));
-  if ((ms != gdcm::MediaStorage::MS_END && !gdcm::MediaStorage::IsImage(ms)) || !hasRows)
-  {
-    h.SkipReason = "not an image: " + sopName + (modality.empty() ? "" : " (" + modality + ")");
-    return h;
-  }
 
   DICOMSeries& s = h.Series;
-  s.SeriesUID = tags.String(ds, gdcm::Tag(0x0020, 0x000e));
-  s.StudyUID = tags.String(ds, gdcm::Tag(0x0020, 0x000d));
-  s.PatientName = tags.String(ds, gdcm::Tag(0x0010, 0x0010));
-  s.PatientID = tags.String(ds, gdcm::Tag(0x0010, 0x0020));
-  s.StudyDate = tags.String(ds, gdcm::Tag(0x0008, 0x0020));
-  s.StudyDescription = tags.String(ds, gdcm::Tag(0x0008, 0x1030));
-  s.SeriesNumber = tags.String(ds, gdcm::Tag(0x0020, 0x0011));
-  s.SeriesDescription = tags.String(ds, gdcm::Tag(0x0008, 0x103e));
+  ReadSeriesAttributes(tags, file, s);
   s.Modality = modality;
   s.SOPClass = sopName;
-  s.TransferSyntax = Trimmed(tags.String(file.GetHeader(), gdcm::Tag(0x0002, 0x0010)));
-  s.FrameOfReference = tags.String(ds, gdcm::Tag(0x0020, 0x0052));
-  s.Columns = tags.Int(ds, gdcm::Tag(0x0028, 0x0011));
-  s.Rows = tags.Int(ds, gdcm::Tag(0x0028, 0x0010));
-  s.GantryTilt = tags.Double(ds, gdcm::Tag(0x0018, 0x1120));
-  s.SpacingBetweenSlices = tags.Double(ds, gdcm::Tag(0x0018, 0x0088));
-  s.SliceThickness = tags.Double(ds, gdcm::Tag(0x0018, 0x0050));
-  lumen::DICOMPixelFormat& f = s.Format;
-  f.SamplesPerPixel =
-    ds.FindDataElement(gdcm::Tag(0x0028, 0x0002)) ? tags.Int(ds, gdcm::Tag(0x0028, 0x0002)) : 1;
-  f.BitsAllocated = tags.Int(ds, gdcm::Tag(0x0028, 0x0100));
-  f.BitsStored = ds.FindDataElement(gdcm::Tag(0x0028, 0x0101))
-    ? tags.Int(ds, gdcm::Tag(0x0028, 0x0101))
-    : f.BitsAllocated;
-  f.HighBit = ds.FindDataElement(gdcm::Tag(0x0028, 0x0102))
-    ? tags.Int(ds, gdcm::Tag(0x0028, 0x0102))
-    : f.BitsStored - 1;
-  f.Signed = tags.Int(ds, gdcm::Tag(0x0028, 0x0103)) == 1;
-  f.Photometric = tags.String(ds, gdcm::Tag(0x0028, 0x0004));
-  if (f.Photometric.empty())
-    f.Photometric = "MONOCHROME2";
   if (s.Columns <= 0 || s.Rows <= 0)
   {
     h.SkipReason = "not an image: Rows or Columns is zero or missing";
     return h;
   }
-  if (f.SamplesPerPixel != 1 || (f.Photometric != "MONOCHROME1" && f.Photometric != "MONOCHROME2"))
-  {
-    s.Loadable = false;
-    s.NotLoadableReason = "colour image (" + f.Photometric + ", " +
-      std::to_string(f.SamplesPerPixel) + " samples per pixel), not a scalar volume";
-  }
-  else if (f.BitsAllocated != 8 && f.BitsAllocated != 12 && f.BitsAllocated != 16 &&
-    f.BitsAllocated != 32)
-  {
-    s.Loadable = false;
-    s.NotLoadableReason = std::to_string(f.BitsAllocated) + " bits allocated per pixel";
-  }
-  else if (f.BitsStored < 1 || f.BitsStored > f.BitsAllocated || f.HighBit != f.BitsStored - 1)
-  {
-    // DICOM allows a HighBit above BitsStored - 1, but GDCM asserts on it: refuse it here.
-    s.Loadable = false;
-    s.NotLoadableReason = "inconsistent BitsStored " + std::to_string(f.BitsStored) +
-      " / HighBit " + std::to_string(f.HighBit) + " for " + std::to_string(f.BitsAllocated) +
-      " bits allocated";
-  }
-
-  const std::string imageType = tags.String(ds, gdcm::Tag(0x0008, 0x0008));
-  const bool localizer = imageType.find("LOCALIZER") != std::string::npos;
-  const int frames = std::max(1, tags.Int(ds, gdcm::Tag(0x0028, 0x0008)));
-  const std::string echo = tags.String(ds, gdcm::Tag(0x0018, 0x0086));
-  const std::string temporal = tags.String(ds, gdcm::Tag(0x0020, 0x0100));
-  const int instance = tags.Int(ds, gdcm::Tag(0x0020, 0x0013));
-
-  // The top-level values, which enhanced objects leave out in favour of functional groups.
-  DICOMFrame top;
-  top.File = path;
-  const gdcm::TransferSyntax& syntax = file.GetHeader().GetDataSetTransferSyntax();
-  std::error_code sizeError;
-  const auto fileSize = fs::file_size(path, sizeError);
-  const size_t at = reader.GetStreamCurrentPosition();
-  if (!syntax.IsEncapsulated() && !sizeError && at > 0)
-    top.PixelBytesInFile = static_cast<long long>(fileSize) - static_cast<long long>(at);
-  top.InstanceNumber = instance;
-  SetPosition(top, tags.String(ds, PositionTag));
-  SetOrientation(top, tags.String(ds, OrientationTag));
-  SetSpacing(top, tags.String(ds, PixelSpacingTag));
-  if (!top.HasPixelSpacing)
-    SetSpacing(top, tags.String(ds, gdcm::Tag(0x0018, 0x1164))); // ImagerPixelSpacing
-  SetRescale(top, tags.String(ds, SlopeTag), tags.String(ds, InterceptTag));
-  SetWindow(top, tags.String(ds, CenterTag), tags.String(ds, WidthTag));
-
-  const gdcm::Tag perFrameTag(0x5200, 0x9230);
-  gdcm::SmartPointer<gdcm::SequenceOfItems> perFrame;
-  if (ds.FindDataElement(perFrameTag))
-    perFrame = ds.GetDataElement(perFrameTag).GetValueAsSQ();
-  gdcm::DataSet sharedItem;
-  const gdcm::DataSet* shared =
-    lumen::DICOMTagReader::FirstItem(ds, gdcm::Tag(0x5200, 0x9229), sharedItem) ? &sharedItem
-                                                                                : nullptr;
-
-  for (int i = 0; i < frames; ++i)
-  {
-    DICOMFrame frame = top;
-    frame.Frame = i;
-    FunctionalGroups groups;
-    groups.Shared = shared;
-    if (perFrame &&
-      perFrame->GetNumberOfItems() >= static_cast<gdcm::SequenceOfItems::SizeType>(i + 1))
-      groups.PerFrame = &perFrame->GetItem(i + 1).GetNestedDataSet();
-    std::string stack, frameTemporal = temporal, frameEcho = echo;
-    if (groups.PerFrame || groups.Shared)
-    {
-      const gdcm::Tag plane(0x0020, 0x9113), orient(0x0020, 0x9116), measures(0x0028, 0x9110),
-        values(0x0028, 0x9145), voi(0x0028, 0x9132), content(0x0020, 0x9111),
-        mrEcho(0x0018, 0x9114);
-      const std::string p = groups.Get(tags, plane, PositionTag);
-      if (!p.empty())
-        SetPosition(frame, p);
-      const std::string o = groups.Get(tags, orient, OrientationTag);
-      if (!o.empty())
-        SetOrientation(frame, o);
-      const std::string px = groups.Get(tags, measures, PixelSpacingTag);
-      if (!px.empty())
-        SetSpacing(frame, px);
-      const std::string slope = groups.Get(tags, values, SlopeTag);
-      const std::string intercept = groups.Get(tags, values, InterceptTag);
-      if (!slope.empty() || !intercept.empty())
-        SetRescale(frame, slope, intercept);
-      const std::string c = groups.Get(tags, voi, CenterTag);
-      if (!c.empty())
-        SetWindow(frame, c, groups.Get(tags, voi, WidthTag));
-      stack = groups.Get(tags, content, gdcm::Tag(0x0020, 0x9056));
-      const std::string t = groups.Get(tags, content, gdcm::Tag(0x0020, 0x9128));
-      if (!t.empty())
-        frameTemporal = t;
-      const std::string e = groups.Get(tags, mrEcho, gdcm::Tag(0x0018, 0x9082));
-      if (!e.empty())
-        frameEcho = e;
-      const auto thickness =
-        lumen::DICOMNumbers(groups.Get(tags, measures, gdcm::Tag(0x0018, 0x0050)));
-      if (s.SliceThickness == 0.0 && !thickness.empty())
-        s.SliceThickness = thickness.front();
-    }
-    else if (frames > 1)
-    {
-      // A classic multi-frame object: one position for all frames, so no per-frame geometry.
-      frame.HasPosition = false;
-    }
-    SplitKey key;
-    key.Values.push_back(
-      frame.HasOrientation ? Rounded(frame.Orientation.data(), 6, 1e-4) : "none");
-    key.Values.push_back(std::to_string(s.Columns) + "x" + std::to_string(s.Rows));
-    key.Values.push_back(Rounded(frame.PixelSpacing.data(), 2, 1e-4));
-    key.Values.push_back(s.FrameOfReference);
-    key.Values.push_back(localizer ? "localizer" : "");
-    key.Values.push_back(stack);
-    key.Values.push_back(frameEcho);
-    key.Values.push_back(frameTemporal);
-    key.Values.push_back(std::to_string(f.BitsAllocated) + "/" + std::to_string(f.BitsStored) +
-      "/" + std::to_string(f.HighBit) + (f.Signed ? "s" : "u") + f.Photometric +
-      std::to_string(f.SamplesPerPixel));
-    key.Values.push_back(frame.HasPosition ? "" : (frames > 1 ? path : "none"));
-    h.Frames.push_back(frame);
-    h.Keys.push_back(key);
-  }
+  CheckPixelFormat(s);
+  ReadFrames(path, reader, tags, h);
   h.GroupKey = !s.SeriesUID.empty() ? "uid:" + s.SeriesUID
                                     : "attributes:" + s.StudyUID + "|" + s.PatientID + "|" +
       s.StudyDate + "|" + s.SeriesNumber + "|" + s.SeriesDescription + "|" + s.Modality;
