@@ -5,6 +5,7 @@ find_package(ZLIB REQUIRED)
 
 lumen_add_module(IO
   SOURCES
+    lumenDICOMCodestreamCheck.cxx
     lumenDICOMGeometry.cxx
     lumenDICOMPixelDecoder.cxx
     lumenDICOMScanner.cxx
