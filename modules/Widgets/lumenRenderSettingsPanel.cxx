@@ -43,6 +43,16 @@ int Data(Enum value)
   return static_cast<int>(value);
 }
 
+// Adds an entry for each mode, with the enum value as its data.
+template <class Enum, std::size_t N>
+void AddModes(QComboBox* combo, const Enum (&modes)[N])
+{
+  for (Enum mode : modes)
+  {
+    combo->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
+  }
+}
+
 void Select(QComboBox* combo, int data)
 {
   combo->setCurrentIndex(combo->findData(data));
@@ -80,6 +90,12 @@ QStringList MarkEntries(QComboBox* combo, const std::function<bool(int)>& suppor
   return lacking;
 }
 
+// The tooltip of a control whose feature the mapper lacks.
+QString Lacks(const QString& mapper, const QString& what)
+{
+  return lumenRenderSettingsPanel::tr("Mapper %1 does not support %2.").arg(mapper, what);
+}
+
 QLabel* NewLabel(const QString& text, QWidget* parent)
 {
   auto* label = new QLabel(text, parent);
@@ -100,8 +116,38 @@ lumenRenderSettingsPanel::~lumenRenderSettingsPanel() = default;
 void lumenRenderSettingsPanel::CreateControls()
 {
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(this->CreateMethodBox());
+  layout->addWidget(this->CreateBlendingBox());
+  layout->addWidget(this->CreateSamplingBox());
+  layout->addWidget(this->CreateShadingBox());
+  layout->addWidget(this->CreateSlicingBox());
 
-  // Rendering method
+  this->Error = NewLabel(QString(), this);
+  this->Error->setObjectName("error");
+  this->Error->setStyleSheet("color: #d04040;");
+  this->Error->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  this->Error->hide();
+  layout->addWidget(this->Error);
+  layout->addStretch(1);
+
+  for (QLabel* label : { this->BlendLabel, this->IsoLabel, this->EarlyTerminationLabel,
+         this->SampleDistanceLabel, this->ImageSampleDistanceLabel, this->InterpolationLabel,
+         this->ClassificationLabel, this->ShadeLabel, this->GradientLabel, this->SlicesLabel })
+  {
+    this->ToolTips[label] = QString();
+  }
+
+  // User changes only: combo boxes report `activated` and check boxes `clicked`; a spin box's
+  // valueChanged also follows UpdateControls, which the Updating flag filters out.
+  this->ConnectBlending();
+  this->ConnectSampling();
+  this->ConnectShading();
+  this->ConnectSlicing();
+}
+
+// The mapper list and the chosen mapper's description.
+QGroupBox* lumenRenderSettingsPanel::CreateMethodBox()
+{
   auto* methodBox = new QGroupBox(tr("Rendering method"), this);
   auto* methodForm = new QFormLayout(methodBox);
   this->Mapper = new QComboBox(methodBox);
@@ -118,19 +164,19 @@ void lumenRenderSettingsPanel::CreateControls()
   this->MapperDescription = NewLabel(QString(), methodBox);
   this->MapperDescription->setObjectName("mapperDescription");
   methodForm->addRow(this->MapperDescription);
-  layout->addWidget(methodBox);
+  return methodBox;
+}
 
-  // Blending
+// Blend, iso-value, early termination and back-to-front compositing.
+QGroupBox* lumenRenderSettingsPanel::CreateBlendingBox()
+{
   auto* blendBox = new QGroupBox(tr("Blending"), this);
   auto* blendForm = new QFormLayout(blendBox);
   this->BlendLabel = NewLabel(tr("Blend:"), blendBox);
   this->Blend = new QComboBox(blendBox);
   this->Blend->setObjectName("blend");
   this->Blend->addItem(QString(), PresetDefault);
-  for (lumen::BlendMode mode : Blends)
-  {
-    this->Blend->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
-  }
+  AddModes(this->Blend, Blends);
   this->ToolTips[this->Blend] = tr("How the samples along a ray are combined (--blend)");
   blendForm->addRow(this->BlendLabel, this->Blend);
 
@@ -169,9 +215,12 @@ void lumenRenderSettingsPanel::CreateControls()
   this->ToolTips[this->BackToFront] =
     tr("Composite back to front instead of front to back, to verify (--back-to-front)");
   blendForm->addRow(this->BackToFront);
-  layout->addWidget(blendBox);
+  return blendBox;
+}
 
-  // Sampling
+// Sample distance, image sample distance, interpolation and jitter.
+QGroupBox* lumenRenderSettingsPanel::CreateSamplingBox()
+{
   auto* samplingBox = new QGroupBox(tr("Sampling"), this);
   auto* samplingForm = new QFormLayout(samplingBox);
   this->SampleDistanceLabel = NewLabel(tr("Sample distance:"), samplingBox);
@@ -209,10 +258,7 @@ void lumenRenderSettingsPanel::CreateControls()
   this->InterpolationMode = new QComboBox(samplingBox);
   this->InterpolationMode->setObjectName("interpolation");
   this->InterpolationMode->addItem(QString(), PresetDefault);
-  for (lumen::Interpolation mode : Interpolations)
-  {
-    this->InterpolationMode->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
-  }
+  AddModes(this->InterpolationMode, Interpolations);
   this->ToolTips[this->InterpolationMode] =
     tr("How the volume is sampled between voxel centres (--interpolation)");
   samplingForm->addRow(this->InterpolationLabel, this->InterpolationMode);
@@ -222,18 +268,18 @@ void lumenRenderSettingsPanel::CreateControls()
   this->ToolTips[this->Jitter] =
     tr("Deterministic per-pixel offset of the ray start, against wood-grain artefacts (--jitter)");
   samplingForm->addRow(this->Jitter);
-  layout->addWidget(samplingBox);
+  return samplingBox;
+}
 
-  // Classification and shading
+// Classification, pre-integration, shading and gradient.
+QGroupBox* lumenRenderSettingsPanel::CreateShadingBox()
+{
   auto* shadingBox = new QGroupBox(tr("Classification and shading"), this);
   auto* shadingForm = new QFormLayout(shadingBox);
   this->ClassificationLabel = NewLabel(tr("Classification:"), shadingBox);
   this->ClassificationMode = new QComboBox(shadingBox);
   this->ClassificationMode->setObjectName("classification");
-  for (lumen::Classification mode : Classifications)
-  {
-    this->ClassificationMode->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
-  }
+  AddModes(this->ClassificationMode, Classifications);
   this->ToolTips[this->ClassificationMode] =
     tr("pre: classify the voxels, then interpolate; post: interpolate, then classify "
        "(--classification)");
@@ -258,16 +304,16 @@ void lumenRenderSettingsPanel::CreateControls()
   this->GradientLabel = NewLabel(tr("Gradient:"), shadingBox);
   this->Gradient = new QComboBox(shadingBox);
   this->Gradient->setObjectName("gradient");
-  for (lumen::GradientMode mode : Gradients)
-  {
-    this->Gradient->addItem(QString::fromUtf8(lumen::ToString(mode)), Data(mode));
-  }
+  AddModes(this->Gradient, Gradients);
   this->ToolTips[this->Gradient] =
     tr("Finite differences of the gradient for shading and gradient opacity (--gradient)");
   shadingForm->addRow(this->GradientLabel, this->Gradient);
-  layout->addWidget(shadingBox);
+  return shadingBox;
+}
 
-  // Texture slicing
+// Texture slicing: the slice count and opacity correction.
+QGroupBox* lumenRenderSettingsPanel::CreateSlicingBox()
+{
   auto* slicingBox = new QGroupBox(tr("Texture slicing"), this);
   auto* slicingForm = new QFormLayout(slicingBox);
   this->SlicesLabel = NewLabel(tr("Slices:"), slicingBox);
@@ -293,30 +339,12 @@ void lumenRenderSettingsPanel::CreateControls()
     tr("Correct the opacity for the slab length along each ray; off shows the brightness "
        "changes of uncorrected slices (--no-opacity-correction)");
   slicingForm->addRow(this->OpacityCorrection);
-  layout->addWidget(slicingBox);
+  return slicingBox;
+}
 
-  this->Error = NewLabel(QString(), this);
-  this->Error->setObjectName("error");
-  this->Error->setStyleSheet("color: #d04040;");
-  this->Error->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  this->Error->hide();
-  layout->addWidget(this->Error);
-  layout->addStretch(1);
-
-  for (QWidget* label : { static_cast<QWidget*>(this->BlendLabel),
-         static_cast<QWidget*>(this->IsoLabel), static_cast<QWidget*>(this->EarlyTerminationLabel),
-         static_cast<QWidget*>(this->SampleDistanceLabel),
-         static_cast<QWidget*>(this->ImageSampleDistanceLabel),
-         static_cast<QWidget*>(this->InterpolationLabel),
-         static_cast<QWidget*>(this->ClassificationLabel), static_cast<QWidget*>(this->ShadeLabel),
-         static_cast<QWidget*>(this->GradientLabel), static_cast<QWidget*>(this->SlicesLabel) })
-  {
-    this->ToolTips[label] = QString();
-  }
-
-  // User changes only: combo boxes report `activated` and check boxes `clicked`; a spin box's
-  // valueChanged also follows UpdateControls, which the Updating flag filters out.
-
+// The mapper and the controls of the Blending box.
+void lumenRenderSettingsPanel::ConnectBlending()
+{
   connect(this->Mapper, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
@@ -367,44 +395,17 @@ void lumenRenderSettingsPanel::CreateControls()
         this->Commit();
       }
     });
-  connect(this->SlicesDefault, &QCheckBox::clicked, this,
-    [this](bool useDefault)
-    {
-      this->Settings.Slices.reset();
-      if (!useDefault)
-      {
-        this->Settings.Slices = this->Slices->value();
-        this->Settings.SampleDistance.reset(); // the two exclude each other
-      }
-      this->Commit();
-    });
-  connect(this->Slices, QOverload<int>::of(&QSpinBox::valueChanged), this,
-    [this](int value)
-    {
-      if (!this->Updating && this->Settings.Slices)
-      {
-        this->Settings.Slices = value;
-        this->Commit();
-      }
-    });
-  connect(this->PreIntegration, &QCheckBox::clicked, this,
-    [this](bool on)
-    {
-      this->Settings.PreIntegration = on;
-      this->Commit();
-    });
-  connect(this->OpacityCorrection, &QCheckBox::clicked, this,
-    [this](bool on)
-    {
-      this->Settings.OpacityCorrection = on;
-      this->Commit();
-    });
   connect(this->BackToFront, &QCheckBox::clicked, this,
     [this](bool on)
     {
       this->Settings.BackToFront = on;
       this->Commit();
     });
+}
+
+// The controls of the Sampling box.
+void lumenRenderSettingsPanel::ConnectSampling()
+{
   connect(this->SampleDistanceDefault, &QCheckBox::clicked, this,
     [this](bool useDefault)
     {
@@ -457,11 +458,22 @@ void lumenRenderSettingsPanel::CreateControls()
       this->Settings.Jitter = on;
       this->Commit();
     });
+}
+
+// The controls of the Classification and shading box.
+void lumenRenderSettingsPanel::ConnectShading()
+{
   connect(this->ClassificationMode, QOverload<int>::of(&QComboBox::activated), this,
     [this](int index)
     {
       this->Settings.ClassificationMode =
         static_cast<lumen::Classification>(this->ClassificationMode->itemData(index).toInt());
+      this->Commit();
+    });
+  connect(this->PreIntegration, &QCheckBox::clicked, this,
+    [this](bool on)
+    {
+      this->Settings.PreIntegration = on;
       this->Commit();
     });
   connect(this->Shade, QOverload<int>::of(&QComboBox::activated), this,
@@ -480,6 +492,37 @@ void lumenRenderSettingsPanel::CreateControls()
     {
       this->Settings.Gradient =
         static_cast<lumen::GradientMode>(this->Gradient->itemData(index).toInt());
+      this->Commit();
+    });
+}
+
+// The controls of the Texture slicing box.
+void lumenRenderSettingsPanel::ConnectSlicing()
+{
+  connect(this->SlicesDefault, &QCheckBox::clicked, this,
+    [this](bool useDefault)
+    {
+      this->Settings.Slices.reset();
+      if (!useDefault)
+      {
+        this->Settings.Slices = this->Slices->value();
+        this->Settings.SampleDistance.reset(); // the two exclude each other
+      }
+      this->Commit();
+    });
+  connect(this->Slices, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    [this](int value)
+    {
+      if (!this->Updating && this->Settings.Slices)
+      {
+        this->Settings.Slices = value;
+        this->Commit();
+      }
+    });
+  connect(this->OpacityCorrection, &QCheckBox::clicked, this,
+    [this](bool on)
+    {
+      this->Settings.OpacityCorrection = on;
       this->Commit();
     });
 }
@@ -565,52 +608,55 @@ void lumenRenderSettingsPanel::UpdateControls()
 {
   const lumen::RenderingMethod& method =
     lumen::BuiltinRenderingMethods().Get(this->Settings.Mapper);
+  this->Updating = true;
+  this->Mapper->setCurrentIndex(this->Mapper->findData(QString::fromStdString(method.Name)));
+  this->Mapper->setToolTip(QString::fromStdString(method.Description));
+  this->MapperDescription->setText(QString::fromStdString(method.Description));
+  this->UpdateBlending(method);
+  this->UpdateSampling(method);
+  this->UpdateShading(method);
+  this->UpdateSlicing(method);
+  this->Updating = false;
+}
+
+void lumenRenderSettingsPanel::UpdateList(QLabel* label, QComboBox* combo,
+  const std::function<bool(int)>& supported, const QString& option, const QString& mapper)
+{
+  int enabled = 0;
+  const QStringList lacking = MarkEntries(combo, supported, mapper, enabled);
+  if (enabled <= 1)
+  {
+    this->SetSupported({ label, combo }, false,
+      tr("Mapper %1 supports %2 %3 only.").arg(mapper, combo->currentText(), option));
+    return;
+  }
+  this->SetSupported({ label, combo }, true, QString());
+  if (!lacking.isEmpty())
+  {
+    combo->setToolTip(this->ToolTips.value(combo) + "\n" +
+      tr("Mapper %1 does not support %2.").arg(mapper, lacking.join(", ")));
+  }
+}
+
+// Blend and iso-value, early termination and back-to-front.
+void lumenRenderSettingsPanel::UpdateBlending(const lumen::RenderingMethod& method)
+{
   const lumen::RenderingCapabilities& c = method.Capabilities;
   const QString mapper = QString::fromStdString(method.Name);
   const lumen::RenderSettings& s = this->Settings;
   const lumen::Preset& preset = this->Preset;
-  const auto lacks = [&mapper](const QString& what)
-  { return tr("Mapper %1 does not support %2.").arg(mapper, what); };
-  this->Updating = true;
-
-  this->Mapper->setCurrentIndex(this->Mapper->findData(mapper));
-  this->Mapper->setToolTip(QString::fromStdString(method.Description));
-  this->MapperDescription->setText(QString::fromStdString(method.Description));
-
-  // A list whose entries the mapper partly lacks names them in its tooltip; one that leaves a
-  // single choice is disabled as a whole.
-  const auto updateList = [&](QLabel* label, QComboBox* combo,
-                            const std::function<bool(int)>& supported, const QString& option)
-  {
-    int enabled = 0;
-    const QStringList lacking = MarkEntries(combo, supported, mapper, enabled);
-    if (enabled <= 1)
-    {
-      this->SetSupported({ label, combo }, false,
-        tr("Mapper %1 supports %2 %3 only.").arg(mapper, combo->currentText(), option));
-      return;
-    }
-    this->SetSupported({ label, combo }, true, QString());
-    if (!lacking.isEmpty())
-    {
-      combo->setToolTip(this->ToolTips.value(combo) + "\n" +
-        tr("Mapper %1 does not support %2.").arg(mapper, lacking.join(", ")));
-    }
-  };
-
-  // Blend and iso-value
   const lumen::BlendMode presetBlend = preset.Blend.value_or(lumen::BlendMode::Composite);
   this->Blend->setItemText(
     0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetBlend))));
   Select(this->Blend, s.Blend ? Data(*s.Blend) : PresetDefault);
-  updateList(
+  this->UpdateList(
     this->BlendLabel, this->Blend,
     [&](int data)
     {
       return c.Blends.count(
                data == PresetDefault ? presetBlend : static_cast<lumen::BlendMode>(data)) > 0;
     },
-    tr("the blend"));
+    tr("the blend"), mapper);
   const lumen::BlendMode blend = this->EffectiveBlend();
   if (this->HaveScalarRange)
   {
@@ -639,7 +685,7 @@ void lumenRenderSettingsPanel::UpdateControls()
   }
   this->SetSupported(
     { this->EarlyTerminationLabel, this->EarlyTerminationDefault, this->EarlyTermination },
-    c.EarlyTermination, lacks("--early-termination"));
+    c.EarlyTermination, Lacks(mapper, "--early-termination"));
   if (c.EarlyTermination)
   {
     this->EarlyTermination->setEnabled(s.EarlyTermination.has_value());
@@ -647,7 +693,7 @@ void lumenRenderSettingsPanel::UpdateControls()
   this->BackToFront->setChecked(s.BackToFront);
   if (!c.BackToFront)
   {
-    this->SetSupported({ this->BackToFront }, false, lacks("--back-to-front"));
+    this->SetSupported({ this->BackToFront }, false, Lacks(mapper, "--back-to-front"));
   }
   else
   {
@@ -655,26 +701,33 @@ void lumenRenderSettingsPanel::UpdateControls()
     this->SetSupported({ this->BackToFront }, blend == lumen::BlendMode::Composite || s.BackToFront,
       tr("Back-to-front compositing applies to the composite blend only."));
   }
+}
 
-  // Sampling
+// Sample distance, image sample distance, interpolation and jitter.
+void lumenRenderSettingsPanel::UpdateSampling(const lumen::RenderingMethod& method)
+{
+  const lumen::RenderingCapabilities& c = method.Capabilities;
+  const QString mapper = QString::fromStdString(method.Name);
+  const lumen::RenderSettings& s = this->Settings;
+  const lumen::Preset& preset = this->Preset;
   this->SampleDistanceDefault->setChecked(!s.SampleDistance);
   this->SampleDistance->setValue(s.SampleDistance.value_or(this->DefaultSampleDistance));
   this->SetSupported(
     { this->SampleDistanceLabel, this->SampleDistanceDefault, this->SampleDistance },
-    c.SampleDistance, lacks("--sample-distance"));
+    c.SampleDistance, Lacks(mapper, "--sample-distance"));
   if (c.SampleDistance)
   {
     this->SampleDistance->setEnabled(s.SampleDistance.has_value());
   }
   this->ImageSampleDistance->setValue(s.ImageSampleDistance.value_or(1));
   this->SetSupported({ this->ImageSampleDistanceLabel, this->ImageSampleDistance },
-    c.ImageSampleDistance, lacks("--image-sample-distance"));
+    c.ImageSampleDistance, Lacks(mapper, "--image-sample-distance"));
   const lumen::Interpolation presetInterpolation =
     preset.InterpolationMode.value_or(lumen::Interpolation::Nearest);
   this->InterpolationMode->setItemText(
     0, tr("preset default (%1)").arg(QString::fromUtf8(lumen::ToString(presetInterpolation))));
   Select(this->InterpolationMode, s.InterpolationMode ? Data(*s.InterpolationMode) : PresetDefault);
-  updateList(
+  this->UpdateList(
     this->InterpolationLabel, this->InterpolationMode,
     [&](int data)
     {
@@ -682,53 +735,64 @@ void lumenRenderSettingsPanel::UpdateControls()
                  ? presetInterpolation
                  : static_cast<lumen::Interpolation>(data)) > 0;
     },
-    tr("interpolation"));
+    tr("interpolation"), mapper);
   this->Jitter->setChecked(s.Jitter);
-  this->SetSupported({ this->Jitter }, c.Jitter, lacks("--jitter"));
+  this->SetSupported({ this->Jitter }, c.Jitter, Lacks(mapper, "--jitter"));
+}
 
-  // Classification and shading; without a choice, the mappers classify after interpolation and
-  // take central differences.
+// Classification and shading; without a choice, the mappers classify after interpolation and
+// take central differences.
+void lumenRenderSettingsPanel::UpdateShading(const lumen::RenderingMethod& method)
+{
+  const lumen::RenderingCapabilities& c = method.Capabilities;
+  const QString mapper = QString::fromStdString(method.Name);
+  const lumen::RenderSettings& s = this->Settings;
+  const lumen::Preset& preset = this->Preset;
   Select(
     this->ClassificationMode, Data(s.ClassificationMode.value_or(lumen::Classification::Post)));
-  updateList(
+  this->UpdateList(
     this->ClassificationLabel, this->ClassificationMode,
     [&](int data) { return c.Classifications.count(static_cast<lumen::Classification>(data)) > 0; },
-    tr("classification"));
+    tr("classification"), mapper);
   this->Shade->setItemText(0, tr("preset default (%1)").arg(preset.Shade ? tr("on") : tr("off")));
   Select(this->Shade, s.Shade ? (*s.Shade ? 1 : 0) : PresetDefault);
-  updateList(
+  this->UpdateList(
     this->ShadeLabel, this->Shade,
     [&](int data)
     {
       const bool on = data == PresetDefault ? preset.Shade : data == 1;
       return !on || c.Shading;
     },
-    tr("shading"));
+    tr("shading"), mapper);
   Select(this->Gradient, Data(s.Gradient.value_or(lumen::GradientMode::Central)));
-  updateList(
+  this->UpdateList(
     this->GradientLabel, this->Gradient,
     [&](int data) { return c.Gradients.count(static_cast<lumen::GradientMode>(data)) > 0; },
-    tr("gradient"));
+    tr("gradient"), mapper);
+}
 
-  // Texture slicing. Left enabled while set, so that a request the method refuses can be taken
-  // back.
+// Texture slicing and pre-integration. Left enabled while set, so that a request the method
+// refuses can be taken back.
+void lumenRenderSettingsPanel::UpdateSlicing(const lumen::RenderingMethod& method)
+{
+  const lumen::RenderingCapabilities& c = method.Capabilities;
+  const QString mapper = QString::fromStdString(method.Name);
+  const lumen::RenderSettings& s = this->Settings;
   this->SlicesDefault->setChecked(!s.Slices);
   if (s.Slices)
   {
     this->Slices->setValue(*s.Slices);
   }
   this->SetSupported({ this->SlicesLabel, this->SlicesDefault, this->Slices },
-    c.Slices || s.Slices.has_value(), lacks("--slices"));
+    c.Slices || s.Slices.has_value(), Lacks(mapper, "--slices"));
   if (c.Slices || s.Slices)
   {
     this->Slices->setEnabled(s.Slices.has_value());
   }
   this->PreIntegration->setChecked(s.PreIntegration);
-  this->SetSupported(
-    { this->PreIntegration }, c.PreIntegration || s.PreIntegration, lacks("--pre-integration"));
+  this->SetSupported({ this->PreIntegration }, c.PreIntegration || s.PreIntegration,
+    Lacks(mapper, "--pre-integration"));
   this->OpacityCorrection->setChecked(s.OpacityCorrection);
   this->SetSupported({ this->OpacityCorrection }, c.OpacityCorrectionSwitch || !s.OpacityCorrection,
-    lacks("--no-opacity-correction"));
-
-  this->Updating = false;
+    Lacks(mapper, "--no-opacity-correction"));
 }

@@ -8,14 +8,21 @@
 #include <QString>
 #include <QWidget>
 
+#include <functional>
 #include <initializer_list>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QSpinBox;
 class vtkImageData;
+
+namespace lumen
+{
+struct RenderingMethod;
+}
 
 /**
  * Edits the 3D view's lumen::RenderSettings: the rendering method (a name of
@@ -60,9 +67,31 @@ signals:
   void settingsChanged(const lumen::RenderSettings& settings);
 
 private:
+  /** Creates the group boxes and the error line, and connects the controls. */
   void CreateControls();
+  QGroupBox* CreateMethodBox();
+  QGroupBox* CreateBlendingBox();
+  QGroupBox* CreateSamplingBox();
+  QGroupBox* CreateShadingBox();
+  QGroupBox* CreateSlicingBox();
+  /** The user's changes of each box's controls, written to Settings. */
+  void ConnectBlending();
+  void ConnectSampling();
+  void ConnectShading();
+  void ConnectSlicing();
   /** Shows Settings in every control, with what the mapper supports enabled. */
   void UpdateControls();
+  /** Shows Settings in one box's controls; `method` is Settings.Mapper's. */
+  void UpdateBlending(const lumen::RenderingMethod& method);
+  void UpdateSampling(const lumen::RenderingMethod& method);
+  void UpdateShading(const lumen::RenderingMethod& method);
+  void UpdateSlicing(const lumen::RenderingMethod& method);
+  /**
+   * Enables the entries of a list that `supported` accepts; a list that leaves a single choice
+   * is disabled as a whole, and one that lacks some entries names them in its tooltip.
+   */
+  void UpdateList(QLabel* label, QComboBox* combo, const std::function<bool(int)>& supported,
+    const QString& option, const QString& mapper);
   /** After a user change to Settings: shows it and emits settingsChanged. */
   void Commit();
   void SetSupported(std::initializer_list<QWidget*> widgets, bool supported, const QString& why);
