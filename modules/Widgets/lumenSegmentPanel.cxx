@@ -132,34 +132,7 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   buttons->addWidget(redo);
   layout->addLayout(buttons);
 
-  auto* tf = new QGroupBox(tr("Transfer function of the selected segment"), this);
-  auto* form = new QFormLayout(tf);
-  this->Peak = ValueBox(tf, 0.0, 1.0, 3, 0.05);
-  this->Peak->setObjectName("PeakOpacity");
-  this->Peak->setToolTip(tr("Scales the segment's opacity points so that the largest is this"));
-  this->Lower = ValueBox(tf, -1e7, 1e7, 1, 10.0);
-  this->Lower->setObjectName("RampLower");
-  this->Upper = ValueBox(tf, -1e7, 1e7, 1, 10.0);
-  this->Upper->setObjectName("RampUpper");
-  const QString rampTip =
-    tr("Opacity 0 up to Lower, rising to the peak at Upper; editing replaces the opacity points");
-  this->Lower->setToolTip(rampTip);
-  this->Upper->setToolTip(rampTip);
-  this->Shade = new QCheckBox(tr("Shading"), tf);
-  this->Shade->setObjectName("Shade");
-  form->addRow(tr("Opacity"), this->Peak);
-  form->addRow(tr("Ramp lower"), this->Lower);
-  form->addRow(tr("Ramp upper"), this->Upper);
-  form->addRow(QString(), this->Shade);
-  this->Editor = new lumenTransferFunctionEditor(tf);
-  this->Editor->setObjectName("SegmentTransferFunctionEditor");
-  this->Editor->setMinimumHeight(230);
-  form->addRow(this->Editor);
-  this->HistogramNote = new QLabel(tf);
-  this->HistogramNote->setObjectName("SegmentHistogramNote");
-  this->HistogramNote->setWordWrap(true);
-  form->addRow(this->HistogramNote);
-  layout->addWidget(tf);
+  layout->addWidget(this->CreateTransferFunctionBox());
 
   auto* overlayRow = new QHBoxLayout;
   overlayRow->addWidget(new QLabel(tr("Slice overlay opacity"), this));
@@ -188,6 +161,51 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   layout->addWidget(this->Status);
   layout->addStretch(1);
 
+  this->CreateUndoActions(undo, redo);
+  this->ConnectSegmentControls();
+  connect(loadTable, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
+  connect(loadLabels, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(false); });
+  connect(saveTable, &QPushButton::clicked, this, [this] { this->ChooseAndSave(true); });
+  connect(saveLabels, &QPushButton::clicked, this, [this] { this->ChooseAndSave(false); });
+
+  this->Observer = this->Model.AddObserver([this](unsigned changes) { this->Refresh(changes); });
+  this->Refresh(~0u);
+}
+
+QGroupBox* lumenSegmentPanel::CreateTransferFunctionBox()
+{
+  auto* tf = new QGroupBox(tr("Transfer function of the selected segment"), this);
+  auto* form = new QFormLayout(tf);
+  this->Peak = ValueBox(tf, 0.0, 1.0, 3, 0.05);
+  this->Peak->setObjectName("PeakOpacity");
+  this->Peak->setToolTip(tr("Scales the segment's opacity points so that the largest is this"));
+  this->Lower = ValueBox(tf, -1e7, 1e7, 1, 10.0);
+  this->Lower->setObjectName("RampLower");
+  this->Upper = ValueBox(tf, -1e7, 1e7, 1, 10.0);
+  this->Upper->setObjectName("RampUpper");
+  const QString rampTip =
+    tr("Opacity 0 up to Lower, rising to the peak at Upper; editing replaces the opacity points");
+  this->Lower->setToolTip(rampTip);
+  this->Upper->setToolTip(rampTip);
+  this->Shade = new QCheckBox(tr("Shading"), tf);
+  this->Shade->setObjectName("Shade");
+  form->addRow(tr("Opacity"), this->Peak);
+  form->addRow(tr("Ramp lower"), this->Lower);
+  form->addRow(tr("Ramp upper"), this->Upper);
+  form->addRow(QString(), this->Shade);
+  this->Editor = new lumenTransferFunctionEditor(tf);
+  this->Editor->setObjectName("SegmentTransferFunctionEditor");
+  this->Editor->setMinimumHeight(230);
+  form->addRow(this->Editor);
+  this->HistogramNote = new QLabel(tf);
+  this->HistogramNote->setObjectName("SegmentHistogramNote");
+  this->HistogramNote->setWordWrap(true);
+  form->addRow(this->HistogramNote);
+  return tf;
+}
+
+void lumenSegmentPanel::CreateUndoActions(QPushButton* undo, QPushButton* redo)
+{
   this->UndoAction = new QAction(tr("&Undo"), this);
   this->UndoAction->setShortcut(QKeySequence::Undo);
   this->RedoAction = new QAction(tr("&Redo"), this);
@@ -200,7 +218,10 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
     [this, undo] { undo->setEnabled(this->UndoAction->isEnabled()); });
   connect(this->RedoAction, &QAction::changed, redo,
     [this, redo] { redo->setEnabled(this->RedoAction->isEnabled()); });
+}
 
+void lumenSegmentPanel::ConnectSegmentControls()
+{
   connect(this->Table, &QTableWidget::cellChanged, this, &lumenSegmentPanel::CellChanged);
   connect(this->Table, &QTableWidget::cellClicked, this, &lumenSegmentPanel::CellClicked);
   connect(
@@ -246,13 +267,6 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
     this->Editor, &lumenTransferFunctionEditor::editFinished, this, &lumenSegmentPanel::EditPoints);
   connect(this->Overlay, &QSlider::valueChanged, this,
     [this](int value) { emit this->overlayOpacityChanged(value / 100.0); });
-  connect(loadTable, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
-  connect(loadLabels, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(false); });
-  connect(saveTable, &QPushButton::clicked, this, [this] { this->ChooseAndSave(true); });
-  connect(saveLabels, &QPushButton::clicked, this, [this] { this->ChooseAndSave(false); });
-
-  this->Observer = this->Model.AddObserver([this](unsigned changes) { this->Refresh(changes); });
-  this->Refresh(~0u);
 }
 
 lumenSegmentPanel::~lumenSegmentPanel()

@@ -10,6 +10,7 @@
 class QAction;
 class QCheckBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -80,6 +81,12 @@ signals:
   void errorOccurred(const QString& message);
 
 private:
+  /** The selected segment's opacity, ramp, shading and point editor, with the histogram note. */
+  QGroupBox* CreateTransferFunctionBox();
+  /** The undo and redo actions, with their shortcuts, and the buttons that trigger them. */
+  void CreateUndoActions(QPushButton* undo, QPushButton* redo);
+  /** The table, Add and Remove, the transfer function controls and the overlay slider. */
+  void ConnectSegmentControls();
   void Refresh(unsigned changes);
   void RefreshEditor();
   void CellChanged(int row, int column);
