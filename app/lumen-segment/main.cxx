@@ -177,149 +177,181 @@ std::size_t Count(vtkImageData* labels)
   return n;
 }
 
-int Run(const lumen::SegmentArguments& a)
+// The label map of one operation, with what the summary line adds to the voxel count.
+struct Outcome
+{
+  vtkSmartPointer<vtkImageData> Result;
+  std::ostringstream Summary;
+};
+
+// threshold: the voxels within --lower..--upper.
+void RunThreshold(const lumen::SegmentArguments& a, int label, Outcome& o)
+{
+  const double lower = Number(a, "--lower"), upper = Number(a, "--upper");
+  if (lower > upper)
+    throw UsageError("--lower: " + a.Required("--lower") + " is above --upper");
+  o.Result = lumen::Threshold(Image(a), lower, upper, label);
+}
+
+// window: the voxels within a window of --center and --width.
+void RunWindow(const lumen::SegmentArguments& a, int label, Outcome& o)
+{
+  const double centre = Number(a, "--center"), width = Number(a, "--width");
+  if (width < 0.0)
+    throw UsageError("--width: " + a.Required("--width") + " is negative");
+  auto image = Image(a);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  o.Result = lumen::WindowThreshold(image, centre, width, range[0], range[1], label);
+}
+
+// grow: region growing from seeds, by a range or by confidence.
+void RunGrow(const lumen::SegmentArguments& a, int label, Outcome& o)
+{
+  lumen::RegionGrowingParameters p;
+  p.Seeds = Seeds(a, false);
+  p.Neighbours = ConnectivityOf(a);
+  p.Label = label;
+  const bool range = a.Has("--lower") || a.Has("--upper");
+  if (range == a.Has("--confidence"))
+    throw UsageError("grow: give either --lower and --upper or --confidence");
+  if (range)
+  {
+    if (a.Has("--iterations") || a.Has("--initial-radius"))
+      throw UsageError("grow: --iterations and --initial-radius go with --confidence");
+    p.Criterion = lumen::GrowingCriterion::Range;
+    p.Lower = Number(a, "--lower");
+    p.Upper = Number(a, "--upper");
+    if (p.Lower > p.Upper)
+      throw UsageError("--lower: " + a.Required("--lower") + " is above --upper");
+  }
+  else
+  {
+    p.Criterion = lumen::GrowingCriterion::Confidence;
+    p.Multiplier = Number(a, "--confidence");
+    if (!(p.Multiplier > 0.0))
+      throw UsageError("--confidence: " + a.Required("--confidence") + " is not positive");
+    p.Iterations = Integer(a, "--iterations", 4, 0, 100);
+    p.InitialRadius = Integer(a, "--initial-radius", 1, 0, 10);
+  }
+  const auto grown = lumen::GrowRegion(Image(a), p);
+  o.Result = grown.Labels;
+  o.Summary << " (interval " << grown.Lower << " to " << grown.Upper << ")";
+}
+
+// vesselness: Frangi's response (and its scale with --scale-out).
+void RunVesselness(const lumen::SegmentArguments& a, Outcome& o)
+{
+  lumen::VesselnessParameters p;
+  if (a.Has("--scales"))
+    p.Scales = NumberList("--scales", a.Required("--scales"));
+  for (double s : p.Scales)
+    if (!(s > 0.0))
+      throw UsageError("--scales: every scale must be positive");
+  p.Alpha = NumberOr(a, "--alpha", p.Alpha);
+  p.Beta = NumberOr(a, "--beta", p.Beta);
+  p.C = NumberOr(a, "--c", p.C);
+  if (!(p.Alpha > 0.0) || !(p.Beta > 0.0) || p.C < 0.0)
+    throw UsageError("vesselness: --alpha and --beta must be positive, --c not negative");
+  const auto v = lumen::Vesselness(Image(a), p);
+  o.Result = v.Response;
+  if (a.Has("--scale-out"))
+    lumen::WriteVolumeFile(v.Scale, a.Required("--scale-out"));
+  double range[2];
+  v.Response->GetPointData()->GetScalars()->GetRange(range, 0);
+  std::cout << "lumen-segment: vesselness c=" << v.C << " max=" << range[1] << "\n";
+}
+
+// dilate, erode, open, close: morphology of the labels with a ball or a box.
+void RunMorphology(const lumen::SegmentArguments& a, int label, int select, Outcome& o)
 {
   const std::string& op = a.Operation;
-  const std::string out = a.Required("--out");
-  const int label = Integer(a, "--label", 1, 1, 255);
-  const int select = Integer(a, "--select", -1, 0, 65535);
-  vtkSmartPointer<vtkImageData> result;
-  std::ostringstream summary;
+  const double radius = Number(a, "--radius");
+  if (radius < 0.0)
+    throw UsageError("--radius: " + a.Required("--radius") + " is negative");
+  const std::string shape = a.Optional("--shape", "ball");
+  if (shape != "ball" && shape != "box")
+    throw UsageError("--shape: '" + shape + "' is not ball or box");
+  const auto operation = op == "dilate" ? lumen::MorphologyOperation::Dilate
+    : op == "erode"                     ? lumen::MorphologyOperation::Erode
+    : op == "open"                      ? lumen::MorphologyOperation::Open
+                                        : lumen::MorphologyOperation::Close;
+  o.Result = lumen::Morphology(Labels(a), operation,
+    shape == "ball" ? lumen::StructuringElement::Ball : lumen::StructuringElement::Box, radius,
+    select, label);
+}
+
+// remove-islands: components below --min-voxels or --min-volume removed.
+void RunRemoveIslands(const lumen::SegmentArguments& a, int label, int select, Outcome& o)
+{
+  if (a.Has("--min-voxels") == a.Has("--min-volume"))
+    throw UsageError("remove-islands: give one of --min-voxels and --min-volume");
+  auto labels = Labels(a);
+  std::size_t minimum = 0;
+  if (a.Has("--min-voxels"))
+    minimum =
+      static_cast<std::size_t>(Integer(a, "--min-voxels", 0, 0, std::numeric_limits<int>::max()));
+  else
+  {
+    const double volume = Number(a, "--min-volume");
+    if (volume < 0.0)
+      throw UsageError("--min-volume: " + a.Required("--min-volume") + " is negative");
+    minimum = lumen::MinimumVoxelsForVolume(labels, volume);
+  }
+  o.Result = lumen::RemoveIslands(labels, ConnectivityOf(a), minimum, select, label);
+}
+
+// split: the labels divided among labelled seeds along the image's gradient.
+void RunSplit(const lumen::SegmentArguments& a, int select, Outcome& o)
+{
+  lumen::SplitParameters p;
+  p.Seeds = Seeds(a, true);
+  p.Neighbours = ConnectivityOf(a);
+  auto image = Image(a);
+  const double* s = image->GetSpacing();
+  p.GradientScale = NumberOr(a, "--gradient-scale", std::min({ s[0], s[1], s[2] }));
+  if (!(p.GradientScale > 0.0))
+    throw UsageError("--gradient-scale: " + a.Required("--gradient-scale") + " is not positive");
+  o.Result = lumen::SplitBySeeds(image, Labels(a), p, select);
+}
+
+// The operation a.Operation names.
+void Operate(const lumen::SegmentArguments& a, int label, int select, Outcome& o)
+{
+  const std::string& op = a.Operation;
   if (op == "threshold")
-  {
-    const double lower = Number(a, "--lower"), upper = Number(a, "--upper");
-    if (lower > upper)
-      throw UsageError("--lower: " + a.Required("--lower") + " is above --upper");
-    result = lumen::Threshold(Image(a), lower, upper, label);
-  }
+    RunThreshold(a, label, o);
   else if (op == "window")
-  {
-    const double centre = Number(a, "--center"), width = Number(a, "--width");
-    if (width < 0.0)
-      throw UsageError("--width: " + a.Required("--width") + " is negative");
-    auto image = Image(a);
-    double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range, 0);
-    result = lumen::WindowThreshold(image, centre, width, range[0], range[1], label);
-  }
+    RunWindow(a, label, o);
   else if (op == "grow")
-  {
-    lumen::RegionGrowingParameters p;
-    p.Seeds = Seeds(a, false);
-    p.Neighbours = ConnectivityOf(a);
-    p.Label = label;
-    const bool range = a.Has("--lower") || a.Has("--upper");
-    if (range == a.Has("--confidence"))
-      throw UsageError("grow: give either --lower and --upper or --confidence");
-    if (range)
-    {
-      if (a.Has("--iterations") || a.Has("--initial-radius"))
-        throw UsageError("grow: --iterations and --initial-radius go with --confidence");
-      p.Criterion = lumen::GrowingCriterion::Range;
-      p.Lower = Number(a, "--lower");
-      p.Upper = Number(a, "--upper");
-      if (p.Lower > p.Upper)
-        throw UsageError("--lower: " + a.Required("--lower") + " is above --upper");
-    }
-    else
-    {
-      p.Criterion = lumen::GrowingCriterion::Confidence;
-      p.Multiplier = Number(a, "--confidence");
-      if (!(p.Multiplier > 0.0))
-        throw UsageError("--confidence: " + a.Required("--confidence") + " is not positive");
-      p.Iterations = Integer(a, "--iterations", 4, 0, 100);
-      p.InitialRadius = Integer(a, "--initial-radius", 1, 0, 10);
-    }
-    const auto grown = lumen::GrowRegion(Image(a), p);
-    result = grown.Labels;
-    summary << " (interval " << grown.Lower << " to " << grown.Upper << ")";
-  }
+    RunGrow(a, label, o);
   else if (op == "vesselness")
-  {
-    lumen::VesselnessParameters p;
-    if (a.Has("--scales"))
-      p.Scales = NumberList("--scales", a.Required("--scales"));
-    for (double s : p.Scales)
-      if (!(s > 0.0))
-        throw UsageError("--scales: every scale must be positive");
-    p.Alpha = NumberOr(a, "--alpha", p.Alpha);
-    p.Beta = NumberOr(a, "--beta", p.Beta);
-    p.C = NumberOr(a, "--c", p.C);
-    if (!(p.Alpha > 0.0) || !(p.Beta > 0.0) || p.C < 0.0)
-      throw UsageError("vesselness: --alpha and --beta must be positive, --c not negative");
-    const auto v = lumen::Vesselness(Image(a), p);
-    result = v.Response;
-    if (a.Has("--scale-out"))
-      lumen::WriteVolumeFile(v.Scale, a.Required("--scale-out"));
-    double range[2];
-    v.Response->GetPointData()->GetScalars()->GetRange(range, 0);
-    std::cout << "lumen-segment: vesselness c=" << v.C << " max=" << range[1] << "\n";
-  }
+    RunVesselness(a, o);
   else if (op == "dilate" || op == "erode" || op == "open" || op == "close")
-  {
-    const double radius = Number(a, "--radius");
-    if (radius < 0.0)
-      throw UsageError("--radius: " + a.Required("--radius") + " is negative");
-    const std::string shape = a.Optional("--shape", "ball");
-    if (shape != "ball" && shape != "box")
-      throw UsageError("--shape: '" + shape + "' is not ball or box");
-    const auto operation = op == "dilate" ? lumen::MorphologyOperation::Dilate
-      : op == "erode"                     ? lumen::MorphologyOperation::Erode
-      : op == "open"                      ? lumen::MorphologyOperation::Open
-                                          : lumen::MorphologyOperation::Close;
-    result = lumen::Morphology(Labels(a), operation,
-      shape == "ball" ? lumen::StructuringElement::Ball : lumen::StructuringElement::Box, radius,
-      select, label);
-  }
+    RunMorphology(a, label, select, o);
   else if (op == "fill-holes")
-  {
-    result = lumen::FillHoles(Labels(a), select, label);
-  }
+    o.Result = lumen::FillHoles(Labels(a), select, label);
   else if (op == "components")
   {
-    result = lumen::ConnectedComponents(Labels(a), ConnectivityOf(a), select);
+    o.Result = lumen::ConnectedComponents(Labels(a), ConnectivityOf(a), select);
     double range[2];
-    result->GetPointData()->GetScalars()->GetRange(range, 0);
-    summary << " in " << static_cast<long>(range[1]) << " components";
+    o.Result->GetPointData()->GetScalars()->GetRange(range, 0);
+    o.Summary << " in " << static_cast<long>(range[1]) << " components";
   }
   else if (op == "keep-largest")
-  {
-    result = lumen::KeepLargestComponents(
+    o.Result = lumen::KeepLargestComponents(
       Labels(a), ConnectivityOf(a), Integer(a, "--count", 1, 1, 1 << 30), select, label);
-  }
   else if (op == "remove-islands")
-  {
-    if (a.Has("--min-voxels") == a.Has("--min-volume"))
-      throw UsageError("remove-islands: give one of --min-voxels and --min-volume");
-    auto labels = Labels(a);
-    std::size_t minimum = 0;
-    if (a.Has("--min-voxels"))
-      minimum =
-        static_cast<std::size_t>(Integer(a, "--min-voxels", 0, 0, std::numeric_limits<int>::max()));
-    else
-    {
-      const double volume = Number(a, "--min-volume");
-      if (volume < 0.0)
-        throw UsageError("--min-volume: " + a.Required("--min-volume") + " is negative");
-      minimum = lumen::MinimumVoxelsForVolume(labels, volume);
-    }
-    result = lumen::RemoveIslands(labels, ConnectivityOf(a), minimum, select, label);
-  }
+    RunRemoveIslands(a, label, select, o);
   else if (op == "split")
-  {
-    lumen::SplitParameters p;
-    p.Seeds = Seeds(a, true);
-    p.Neighbours = ConnectivityOf(a);
-    auto image = Image(a);
-    const double* s = image->GetSpacing();
-    p.GradientScale = NumberOr(a, "--gradient-scale", std::min({ s[0], s[1], s[2] }));
-    if (!(p.GradientScale > 0.0))
-      throw UsageError("--gradient-scale: " + a.Required("--gradient-scale") + " is not positive");
-    result = lumen::SplitBySeeds(image, Labels(a), p, select);
-  }
+    RunSplit(a, select, o);
+}
+
+// --into: the result applied into a label map as the GUI does (lumen::LabelEditModel::ApplyMask).
+void ApplyInto(const lumen::SegmentArguments& a, int label, Outcome& o)
+{
   if (a.Has("--into"))
   {
-    // The GUI's "apply into a segment", headless: lumen::LabelEditModel::ApplyMask.
     const std::string mode = a.Optional("--mode", "add");
     const auto applyMode = mode == "add" ? lumen::ApplyMode::Add
       : mode == "replace"                ? lumen::ApplyMode::Replace
@@ -329,23 +361,34 @@ int Run(const lumen::SegmentArguments& a)
     table.Segments.resize(1);
     table.Segments[0].Id = static_cast<std::uint16_t>(label);
     lumen::LabelEditModel model;
-    model.Reset(result, lumen::ReadVolumeFile(a.Required("--into")), table, a.Required("--into"));
-    model.ApplyMask(result, static_cast<std::uint16_t>(label), applyMode, op);
-    result = model.GetLabels();
-    summary << " (into " << a.Required("--into") << ", " << mode << " label " << label << ")";
+    model.Reset(o.Result, lumen::ReadVolumeFile(a.Required("--into")), table, a.Required("--into"));
+    model.ApplyMask(o.Result, static_cast<std::uint16_t>(label), applyMode, a.Operation);
+    o.Result = model.GetLabels();
+    o.Summary << " (into " << a.Required("--into") << ", " << mode << " label " << label << ")";
   }
   else if (a.Has("--mode"))
   {
     throw UsageError("--mode: goes with --into");
   }
-  lumen::WriteVolumeFile(result, out);
+}
+
+int Run(const lumen::SegmentArguments& a)
+{
+  const std::string& op = a.Operation;
+  const std::string out = a.Required("--out");
+  const int label = Integer(a, "--label", 1, 1, 255);
+  const int select = Integer(a, "--select", -1, 0, 65535);
+  Outcome o;
+  Operate(a, label, select, o);
+  ApplyInto(a, label, o);
+  lumen::WriteVolumeFile(o.Result, out);
   for (const std::string& warning : LoaderWarnings())
   {
     std::cerr << "lumen-segment: warning: " << warning << "\n";
   }
   if (op != "vesselness")
-    std::cout << "lumen-segment: " << op << " wrote " << out << ": " << Count(result)
-              << " voxels labelled" << summary.str() << "\n";
+    std::cout << "lumen-segment: " << op << " wrote " << out << ": " << Count(o.Result)
+              << " voxels labelled" << o.Summary.str() << "\n";
   else
     std::cout << "lumen-segment: vesselness wrote " << out << "\n";
   return 0;
