@@ -3,11 +3,12 @@ find_package(GDCM REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # private/: the decoder, tag access, frame conversion, stack geometry and resampling, and the
-# structure check, used only by this module's sources (and white-boxed by tests/IO).
+# structure check (the element walker and the codestream checks), used only by this module's sources (and white-boxed by tests/IO).
 lumen_add_module(IO
   SOURCES
     lumenDICOMScanner.cxx
     lumenDICOMSeriesLoader.cxx
+    private/lumenDICOMCodestreamCheck.cxx
     private/lumenDICOMGeometry.cxx
     private/lumenDICOMPixelDecoder.cxx
     private/lumenDICOMStructureCheck.cxx
