@@ -7,7 +7,9 @@ lumen_add_module(Rendering
     lumenImageQuad.cxx
     lumenPreIntegration.cxx
     lumenRayCastMapper.cxx
+    lumenLaneWalk.cxx
     lumenRayIntegrator.cxx
+    lumenRayWalk.cxx
     lumenSceneDepth.cxx
     lumenSceneLights.cxx
     lumenSegmentClasses.cxx

@@ -76,7 +76,6 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
     }
     this->GradientScale = static_cast<float>((n - 1) / top);
     this->GradientLastEntry = n - 1;
-    this->GradientLastIndex = static_cast<float>(n - 1);
   }
   this->UnitDistance = property->GetScalarOpacityUnitDistance();
   this->Ratio = -1.0;

@@ -2,6 +2,8 @@
 #define lumenClassifier_h
 
 #include "lumenPreset.h"
+#include "lumenTableLookup.h"
+
 #include <algorithm>
 
 #include <array>
@@ -37,29 +39,29 @@ public:
   /** Table position of a value, clamped to the table. */
   inline float Position(float value) const
   {
-    float x = (value - this->Minimum) * this->Scale;
-    x = x < 0.f ? 0.f : x;
-    return x > this->LastIndex ? this->LastIndex : x;
+    return simd::ClampPosition((value - this->Minimum) * this->Scale, this->LastIndex);
   }
 
   /** Colour at a value (linear in the table). */
   inline void Color(float value, float rgb[3]) const
   {
-    const float x = this->Position(value);
-    const int i = static_cast<int>(x);
-    const int j = i < this->LastEntry ? i + 1 : i;
-    const float f = x - static_cast<float>(i);
-    const float* a = &this->RGB[3 * i];
-    const float* b = &this->RGB[3 * j];
-    rgb[0] = a[0] + f * (b[0] - a[0]);
-    rgb[1] = a[1] + f * (b[1] - a[1]);
-    rgb[2] = a[2] + f * (b[2] - a[2]);
+    const kernels::TableEntry<float> e = this->Entry(value);
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = kernels::TableLookup(this->RGB.data() + c, e, 3);
+    }
   }
 
   /** Opacity per unit distance at a value, uncorrected. */
-  inline float Opacity(float value) const { return this->Lookup(this->Alpha, value); }
+  inline float Opacity(float value) const
+  {
+    return kernels::TableLookup(this->Alpha.data(), this->Entry(value));
+  }
   /** Opacity for the current sample distance (see CorrectFor). */
-  inline float CorrectedOpacity(float value) const { return this->Lookup(this->Corrected, value); }
+  inline float CorrectedOpacity(float value) const
+  {
+    return kernels::TableLookup(this->Corrected.data(), this->Entry(value));
+  }
 
   /** Gradient-opacity factor at a gradient magnitude (1 when disabled). */
   inline float GradientFactor(float magnitude) const
@@ -68,12 +70,8 @@ public:
     {
       return 1.f;
     }
-    float x = magnitude * this->GradientScale;
-    x = x > this->GradientLastIndex ? this->GradientLastIndex : (x < 0.f ? 0.f : x);
-    const int i = static_cast<int>(x);
-    const int j = i < this->GradientLastEntry ? i + 1 : i;
-    const float f = x - static_cast<float>(i);
-    return this->Gradient[i] + f * (this->Gradient[j] - this->Gradient[i]);
+    return kernels::ScaledLookup(
+      this->Gradient.data(), magnitude, this->GradientScale, this->GradientLastEntry);
   }
 
   /** True when some value in [lo, hi] has non-zero opacity. */
@@ -127,7 +125,8 @@ public:
   }
 
   /**
-   * The 1D tables as raw arrays, for lookups in SIMD lanes that repeat Position and Lookup:
+   * The 1D tables as raw arrays, for the sample kernels (lumenSampleKernels.h) of the scalar
+   * walk and the SIMD lanes, which look them up as the methods above do (lumenTableLookup.h):
    * entry i holds the value Minimum + i / Scale, and a value's position is clamped to
    * [0, LastEntry]. RGB is interleaved, three floats per entry.
    */
@@ -168,13 +167,9 @@ public:
   std::optional<IsoContourSettings> IsoContour;
 
 private:
-  inline float Lookup(const std::vector<float>& table, float value) const
+  inline kernels::TableEntry<float> Entry(float value) const
   {
-    const float x = this->Position(value);
-    const int i = static_cast<int>(x);
-    const int j = i < this->LastEntry ? i + 1 : i;
-    const float f = x - static_cast<float>(i);
-    return table[i] + f * (table[j] - table[i]);
+    return kernels::ValueEntry(value, this->Minimum, this->Scale, this->LastEntry);
   }
 
   std::vector<float> RGB;
@@ -188,7 +183,6 @@ private:
   int LastEntry = 0;
   bool UseGradientOpacity = false;
   float GradientScale = 0.f;
-  float GradientLastIndex = 0.f;
   int GradientLastEntry = 0;
   double UnitDistance = 1.0;
   double Ratio = -1.0;

@@ -5,12 +5,7 @@
 
 class vtkDataArray;
 
-// The sampling functions sit in the innermost loop of every ray; make sure they are inlined.
-#if defined(__GNUC__)
-#define LUMEN_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define LUMEN_ALWAYS_INLINE inline
-#endif
+#include "lumenAlwaysInline.h"
 
 #include <algorithm>
 #include <cmath>
