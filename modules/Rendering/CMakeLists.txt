@@ -8,7 +8,9 @@ lumen_add_module(Rendering
     lumenPreIntegration.cxx
     lumenRayCastFrame.cxx
     lumenRayCastMapper.cxx
+    lumenLaneWalk.cxx
     lumenRayIntegrator.cxx
+    lumenRayWalk.cxx
     lumenSceneDepth.cxx
     lumenSceneLights.cxx
     lumenSegmentClasses.cxx
