@@ -74,111 +74,138 @@ std::string Number(double value)
   s << value;
   return s.str();
 }
-}
 
-int lumen::PreIntegrationTable::QuadraturePerCell(int resolution)
+// Throws lumen::Error naming the first argument of Build that the table cannot be built from.
+void CheckBuildArguments(const lumen::Classifier& classifier, double slabLength, int resolution)
 {
-  const int cells = std::max(resolution - 1, 1);
-  return std::max(MinimumQuadraturePerCell, (MinimumQuadrature + cells - 1) / cells);
-}
-
-void lumen::PreIntegrationTable::Build(
-  const Classifier& classifier, double slabLength, int resolution)
-{
-  if (resolution < MinimumResolution || resolution > MaximumResolution)
+  using Table = lumen::PreIntegrationTable;
+  if (resolution < Table::MinimumResolution || resolution > Table::MaximumResolution)
   {
-    throw Error("pre-integration: resolution " + std::to_string(resolution) + " is outside [" +
-      std::to_string(MinimumResolution) + ", " + std::to_string(MaximumResolution) + "]");
+    throw lumen::Error("pre-integration: resolution " + std::to_string(resolution) +
+      " is outside [" + std::to_string(Table::MinimumResolution) + ", " +
+      std::to_string(Table::MaximumResolution) + "]");
   }
   if (!std::isfinite(slabLength) || !(slabLength > 0.0))
   {
-    throw Error(
+    throw lumen::Error(
       "pre-integration: slab length " + Number(slabLength) + " mm is not finite and positive");
   }
   if (!classifier.IsBuilt())
   {
-    throw Error("pre-integration: the classifier has not been built");
+    throw lumen::Error("pre-integration: the classifier has not been built");
   }
   if (classifier.Uses2D() || classifier.IsoContour)
   {
-    throw Error("pre-integration: the classifier uses a 2D transfer function or iso-contour "
-                "opacity; the table needs a 1D transfer function");
+    throw lumen::Error("pre-integration: the classifier uses a 2D transfer function or "
+                       "iso-contour opacity; the table needs a 1D transfer function");
   }
   const std::array<double, 2> range = classifier.GetRange();
   if (!std::isfinite(range[0]) || !std::isfinite(range[1]) || range[1] < range[0])
   {
-    throw Error("pre-integration: the classifier's range [" + Number(range[0]) + ", " +
+    throw lumen::Error("pre-integration: the classifier's range [" + Number(range[0]) + ", " +
       Number(range[1]) + "] is not a finite interval");
   }
   const double unit = classifier.GetUnitDistance();
   if (!std::isfinite(unit) || !(unit > 0.0))
   {
-    throw Error(
+    throw lumen::Error(
       "pre-integration: the classifier's unit distance " + Number(unit) + " is not positive");
   }
+}
 
-  const int n = resolution;
-  const int per = QuadraturePerCell(n);
-  const long long intervals = static_cast<long long>(n - 1) * per;
-  const double span = range[1] - range[0];
-
-  // The value axis at (N − 1)·P + 1 points: colour and opacity from the classifier, and each
-  // interval's mean optical depth per Δs₀.
-  auto valueAt = [&](long long g)
-  { return range[0] + span * (static_cast<double>(g) / static_cast<double>(intervals)); };
-  // Table positions of the classifier's entries (0 for an empty range: no splits).
-  const double nodeScale = span > 0.0 ? (classifier.GetTableSize() - 1) / span : 0.0;
-  std::vector<double> rgb(3 * static_cast<size_t>(intervals + 1));
-  std::vector<double> tau(static_cast<size_t>(intervals));
+// The quadrature's value axis: (N − 1)·P intervals across the classifier's range.
+struct ValueAxis
+{
+  ValueAxis(const std::array<double, 2>& range, int resolution)
+    : Range(range)
+    , N(resolution)
+    , Per(lumen::PreIntegrationTable::QuadraturePerCell(resolution))
+    , Intervals(static_cast<long long>(resolution - 1) * Per)
+    , Span(range[1] - range[0])
   {
-    std::vector<double> alpha(static_cast<size_t>(intervals + 1));
-    vtkSMPTools::For(0, intervals + 1, 1024,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType g = begin; g < end; ++g)
-        {
-          const float value = static_cast<float>(valueAt(g));
-          float c[3];
-          classifier.Color(value, c);
-          for (int k = 0; k < 3; ++k)
-          {
-            rgb[3 * g + k] = Clamp01(c[k]);
-          }
-          alpha[g] = Clamp01(classifier.Opacity(value));
-        }
-      });
-    vtkSMPTools::For(0, intervals, 1024,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType g = begin; g < end; ++g)
-        {
-          // Split at the classifier's table entries inside the interval: α is linear between
-          // them, so each piece's mean optical depth is exact.
-          const double x0 = (valueAt(g) - range[0]) * nodeScale;
-          const double x1 = (valueAt(g + 1) - range[0]) * nodeScale;
-          double from = x0, a0 = alpha[g], sum = 0.0;
-          for (double node = std::floor(x0) + 1.0; node < x1 - 1e-9; node += 1.0)
-          {
-            if (node - from < 1e-9)
-            {
-              continue;
-            }
-            const double a1 = Clamp01(classifier.OpacityEntry(static_cast<int>(node)));
-            sum += (node - from) * ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
-            from = node;
-            a0 = a1;
-          }
-          const double a1 = alpha[g + 1];
-          sum += (x1 - from) * ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
-          tau[g] =
-            x1 > x0 ? sum / (x1 - x0) : ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
-        }
-      });
   }
 
-  // Sub-cells: table cell i is cut into S_i runs of its P intervals, S_i such that no channel's
-  // colour varies by more than ε within a run that has extinction (S_i = 1 without), ε starting
-  // at ColourStep and doubled until the sub-cells fit MaximumSubCells.
+  // The value at quadrature point g of [0, Intervals].
+  double At(long long g) const
+  {
+    return this->Range[0] +
+      this->Span * (static_cast<double>(g) / static_cast<double>(this->Intervals));
+  }
+
+  std::array<double, 2> Range;
+  int N;               // table resolution
+  int Per;             // quadrature intervals per table cell
+  long long Intervals; // quadrature intervals in all
+  double Span;         // range[1] − range[0]
+};
+
+// Step 1, quadrature: colour and opacity at each of the axis's points (rgb, 3 per point) and each
+// interval's mean optical depth per Δs₀ (tau, 1 per interval).
+void SampleValueAxis(const lumen::Classifier& classifier, const ValueAxis& axis,
+  std::vector<double>& rgb, std::vector<double>& tau)
+{
+  const std::array<double, 2>& range = axis.Range;
+  const long long intervals = axis.Intervals;
+  const double span = axis.Span;
+  // Table positions of the classifier's entries (0 for an empty range: no splits).
+  const double nodeScale = span > 0.0 ? (classifier.GetTableSize() - 1) / span : 0.0;
+  rgb.assign(3 * static_cast<size_t>(intervals + 1), 0.0);
+  tau.assign(static_cast<size_t>(intervals), 0.0);
+  std::vector<double> alpha(static_cast<size_t>(intervals + 1));
+  vtkSMPTools::For(0, intervals + 1, 1024,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType g = begin; g < end; ++g)
+      {
+        const float value = static_cast<float>(axis.At(g));
+        float c[3];
+        classifier.Color(value, c);
+        for (int k = 0; k < 3; ++k)
+        {
+          rgb[3 * g + k] = Clamp01(c[k]);
+        }
+        alpha[g] = Clamp01(classifier.Opacity(value));
+      }
+    });
+  vtkSMPTools::For(0, intervals, 1024,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType g = begin; g < end; ++g)
+      {
+        // Split at the classifier's table entries inside the interval: α is linear between
+        // them, so each piece's mean optical depth is exact.
+        const double x0 = (axis.At(g) - range[0]) * nodeScale;
+        const double x1 = (axis.At(g + 1) - range[0]) * nodeScale;
+        double from = x0, a0 = alpha[g], sum = 0.0;
+        for (double node = std::floor(x0) + 1.0; node < x1 - 1e-9; node += 1.0)
+        {
+          if (node - from < 1e-9)
+          {
+            continue;
+          }
+          const double a1 = Clamp01(classifier.OpacityEntry(static_cast<int>(node)));
+          sum += (node - from) * ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
+          from = node;
+          a0 = a1;
+        }
+        const double a1 = alpha[g + 1];
+        sum += (x1 - from) * ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
+        tau[g] =
+          x1 > x0 ? sum / (x1 - x0) : ((a0 > 0.0 || a1 > 0.0) ? MeanOpticalDepth(a0, a1) : 0.0);
+      }
+    });
+}
+
+// Step 2a, sub-cells: table cell i is cut into S_i runs of its P intervals, S_i such that no
+// channel's colour varies by more than ε within a run that has extinction (S_i = 1 without), ε
+// starting at ColourStep and doubled until the sub-cells fit MaximumSubCells. Returns first:
+// the sub-cells of table cell i are [first[i], first[i + 1]).
+std::vector<int> CutSubCells(
+  const ValueAxis& axis, const std::vector<double>& rgb, const std::vector<double>& tau)
+{
+  using Table = lumen::PreIntegrationTable;
+  const int n = axis.N;
+  const int per = axis.Per;
   std::vector<double> variation(n - 1, 0.0);
   for (int i = 0; i < n - 1; ++i)
   {
@@ -195,9 +222,9 @@ void lumen::PreIntegrationTable::Build(
     }
     variation[i] = absorbs ? std::max({ total[0], total[1], total[2] }) : 0.0;
   }
-  std::vector<int> first(n); // sub-cells of table cell i: [first[i], first[i + 1])
-  const int most = std::min(per, MaximumSubCellsPerCell);
-  for (double step = ColourStep;; step *= 2.0)
+  std::vector<int> first(n);
+  const int most = std::min(per, Table::MaximumSubCellsPerCell);
+  for (double step = Table::ColourStep;; step *= 2.0)
   {
     first[0] = 0;
     for (int i = 0; i < n - 1; ++i)
@@ -205,20 +232,42 @@ void lumen::PreIntegrationTable::Build(
       const double wanted = std::ceil(variation[i] / step);
       first[i + 1] = first[i] + static_cast<int>(std::clamp(wanted, 1.0, double(most)));
     }
-    if (first[n - 1] <= MaximumSubCells)
+    if (first[n - 1] <= Table::MaximumSubCells)
     {
       break;
     }
   }
-  const int cells = first[n - 1];
+  return first;
+}
 
-  // Per sub-cell, as functions of φ ∈ [0, 1], the fraction of the sub-cell's optical depth
-  // reached (which maps it onto [0, 1] whatever the slab's length): its optical depth per Δs₀
-  // for a slab that crosses one table cell over Δs₀, the colour's mean ∫c dφ and the slope of
-  // its linear fit, 12∫c·(φ − ½) dφ.
-  std::vector<double> depth(cells);
-  std::vector<double> meanColour(3 * static_cast<size_t>(cells));
-  std::vector<double> slopeColour(3 * static_cast<size_t>(cells));
+// Per sub-cell j, as functions of φ ∈ [0, 1], the fraction of the sub-cell's optical depth
+// reached (which maps it onto [0, 1] whatever the slab's length): its optical depth per Δs₀ for
+// a slab that crosses one table cell over Δs₀, the colour's mean ∫c dφ and the slope of its
+// linear fit, 12∫c·(φ − ½) dφ.
+struct SubCells
+{
+  std::vector<int> First; // the sub-cells of table cell i: [First[i], First[i + 1])
+  std::vector<double> Depth;
+  std::vector<double> MeanColour;  // 3 per sub-cell
+  std::vector<double> SlopeColour; // 3 per sub-cell
+
+  int Count() const { return this->First.back(); }
+};
+
+// Step 2b: each sub-cell's optical depth and colour moments from the quadrature.
+void IntegrateSubCells(const ValueAxis& axis, const std::vector<double>& rgb,
+  const std::vector<double>& tau, SubCells& sub)
+{
+  const int n = axis.N;
+  const int per = axis.Per;
+  const std::vector<int>& first = sub.First;
+  const int cells = sub.Count();
+  std::vector<double>& depth = sub.Depth;
+  std::vector<double>& meanColour = sub.MeanColour;
+  std::vector<double>& slopeColour = sub.SlopeColour;
+  depth.assign(cells, 0.0);
+  meanColour.assign(3 * static_cast<size_t>(cells), 0.0);
+  slopeColour.assign(3 * static_cast<size_t>(cells), 0.0);
   vtkSMPTools::For(0, n - 1, 4,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -263,14 +312,20 @@ void lumen::PreIntegrationTable::Build(
         }
       }
     });
+}
 
-  std::vector<float> data(4 * static_cast<size_t>(n) * n);
-  // The diagonal: d·τ(s) at the table value itself, i.e. exactly the opacity correction.
+// Step 3a, the diagonal: d·τ(s) at the table value itself, i.e. exactly the opacity correction.
+void FillDiagonal(const lumen::Classifier& classifier, const ValueAxis& axis,
+  const std::vector<double>& rgb, double slabLength, double unit, std::vector<float>& data)
+{
+  const int n = axis.N;
+  const int per = axis.Per;
   for (int i = 0; i < n; ++i)
   {
     const size_t g = static_cast<size_t>(i) * per;
-    const double alpha = Clamp01(classifier.Opacity(static_cast<float>(valueAt(g))));
-    const double opticalDepth = alpha >= 1.0 ? MaximumOpticalDepth : -std::log1p(-alpha);
+    const double alpha = Clamp01(classifier.Opacity(static_cast<float>(axis.At(g))));
+    const double opticalDepth =
+      alpha >= 1.0 ? lumen::PreIntegrationTable::MaximumOpticalDepth : -std::log1p(-alpha);
     const double opacity = -std::expm1(-(slabLength / unit) * opticalDepth);
     float* e = &data[4 * (static_cast<size_t>(i) * n + i)];
     for (int k = 0; k < 3; ++k)
@@ -279,9 +334,19 @@ void lumen::PreIntegrationTable::Build(
     }
     e[3] = static_cast<float>(opacity);
   }
+}
 
-  // Off the diagonal, per distance |b − f|: the slab crosses each table cell over d/|b − f|, so
-  // each sub-cell's opacity and colour terms are computed once for all entries of that distance.
+// Step 3b, off the diagonal, per distance |b − f|: the slab crosses each table cell over
+// d/|b − f|, so each sub-cell's opacity and colour terms are computed once for all entries of
+// that distance; each entry then composites its sub-cells front to back.
+void FillOffDiagonal(
+  const SubCells& sub, int n, double slabLength, double unit, std::vector<float>& data)
+{
+  const std::vector<int>& first = sub.First;
+  const int cells = sub.Count();
+  const std::vector<double>& depth = sub.Depth;
+  const std::vector<double>& meanColour = sub.MeanColour;
+  const std::vector<double>& slopeColour = sub.SlopeColour;
   vtkSMPTools::For(1, n, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -348,8 +413,35 @@ void lumen::PreIntegrationTable::Build(
         }
       }
     });
+}
+}
 
-  this->SubCellCount = cells;
+int lumen::PreIntegrationTable::QuadraturePerCell(int resolution)
+{
+  const int cells = std::max(resolution - 1, 1);
+  return std::max(MinimumQuadraturePerCell, (MinimumQuadrature + cells - 1) / cells);
+}
+
+void lumen::PreIntegrationTable::Build(
+  const Classifier& classifier, double slabLength, int resolution)
+{
+  CheckBuildArguments(classifier, slabLength, resolution);
+  const std::array<double, 2> range = classifier.GetRange();
+  const double unit = classifier.GetUnitDistance();
+  const int n = resolution;
+  const ValueAxis axis(range, n);
+
+  std::vector<double> rgb, tau;
+  SampleValueAxis(classifier, axis, rgb, tau);
+  SubCells sub;
+  sub.First = CutSubCells(axis, rgb, tau);
+  IntegrateSubCells(axis, rgb, tau, sub);
+  std::vector<float> data(4 * static_cast<size_t>(n) * n);
+  FillDiagonal(classifier, axis, rgb, slabLength, unit, data);
+  FillOffDiagonal(sub, n, slabLength, unit, data);
+
+  const double span = axis.Span;
+  this->SubCellCount = sub.Count();
   this->Data = std::move(data);
   this->Resolution = n;
   this->SlabLength = slabLength;

@@ -61,6 +61,202 @@ bool PlaneNormal(const double m[16], int axis, double normal[3], double& distanc
   distance = 1.0 / length;
   return true;
 }
+
+// The nearest and farthest depth along `dir` of the corners of the whole volume's box.
+void VolumeDepthRange(const double indexToWorld[16], const int dims[3], const double dir[3],
+  double& nearest, double& farthest)
+{
+  lumen::SliceBrick whole;
+  for (int a = 0; a < 3; ++a)
+  {
+    whole.Hi[a] = std::max(dims[a] - 1, 0);
+  }
+  double box[3][2];
+  CentreBox(dims, whole, box);
+  nearest = 0.0;
+  farthest = 0.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const double index[3] = { box[0][c & 1], box[1][(c >> 1) & 1], box[2][(c >> 2) & 1] };
+    double world[3];
+    Transform(indexToWorld, index, world);
+    const double d = Dot(world, dir);
+    nearest = c == 0 ? d : std::min(nearest, d);
+    farthest = c == 0 ? d : std::max(farthest, d);
+  }
+}
+
+// Sets the stack's Slices and Spacing over the depth range [nearest, farthest] and returns the
+// depth of plane 0; plane k lies at depth first − k·Spacing (back to front).
+double PlaceLattice(
+  double nearest, double farthest, double spacing, int count, lumen::SliceStack& stack)
+{
+  const double range = farthest - nearest;
+  const double centre = 0.5 * (nearest + farthest);
+  double first = 0.0;
+  if (count > 0)
+  {
+    stack.Slices = count;
+    stack.Spacing = range / count;
+    first = centre + 0.5 * (count - 1) * stack.Spacing;
+  }
+  else
+  {
+    // A lattice through the box's centre: the planes stay put as the view turns (a lattice
+    // centred on the depth range would shift by half a spacing whenever the count changes).
+    // Planes at centre ± (m + ½)·spacing, m = 0 .. n − 1, with n = round(range / 2 / spacing):
+    // their slabs add up to the depth range within one spacing (exactly when it is a multiple).
+    stack.Spacing = spacing;
+    const long long n = static_cast<long long>(std::floor(0.5 * range / spacing + 0.5 - 1e-9));
+    stack.Slices = n > 0 ? static_cast<int>(2 * n) : 1;
+    first = n > 0 ? centre + (static_cast<double>(n) - 0.5) * spacing : centre;
+  }
+  if (!(stack.Spacing > 0.0))
+  {
+    // A flat volume seen edge-on: one plane through it.
+    stack.Slices = 1;
+    stack.Spacing = count > 0 || !(spacing > 0.0) ? 1.0 : spacing;
+    first = centre;
+  }
+  return first;
+}
+
+// An orthonormal basis u, v of the planes perpendicular to the unit vector `dir`, to order each
+// polygon's vertices by angle.
+void PlaneBasis(const double dir[3], double u[3], double v[3])
+{
+  const double helper[3] = { std::abs(dir[0]) < 0.9 ? 1.0 : 0.0, std::abs(dir[0]) < 0.9 ? 0.0 : 1.0,
+    0.0 };
+  u[0] = dir[1] * helper[2] - dir[2] * helper[1];
+  u[1] = dir[2] * helper[0] - dir[0] * helper[2];
+  u[2] = dir[0] * helper[1] - dir[1] * helper[0];
+  const double ul = std::sqrt(Dot(u, u));
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] /= ul;
+  }
+  v[0] = dir[1] * u[2] - dir[2] * u[1];
+  v[1] = dir[2] * u[0] - dir[0] * u[2];
+  v[2] = dir[0] * u[1] - dir[1] * u[0];
+}
+
+// The box's 12 edges: corner pairs that differ in one index bit.
+std::vector<std::array<int, 2>> BoxEdges()
+{
+  std::vector<std::array<int, 2>> edges;
+  for (int c = 0; c < 8; ++c)
+  {
+    for (int bit = 1; bit < 8; bit <<= 1)
+    {
+      if (!(c & bit))
+      {
+        edges.push_back({ { c, c | bit } });
+      }
+    }
+  }
+  return edges;
+}
+
+// One brick's corners in the world (with their texture coordinates) and their depths.
+struct BrickCorners
+{
+  Point Corner[8];
+  double Depth[8];
+};
+
+// The corners of each brick's box of voxel centres, with depths along `dir`.
+std::vector<BrickCorners> CornersOfBricks(const double indexToWorld[16], const int dims[3],
+  const std::vector<lumen::SliceBrick>& bricks, const double dir[3])
+{
+  std::vector<BrickCorners> corners(bricks.size());
+  for (size_t b = 0; b < bricks.size(); ++b)
+  {
+    double bbox[3][2];
+    CentreBox(dims, bricks[b], bbox);
+    for (int c = 0; c < 8; ++c)
+    {
+      const double index[3] = { bbox[0][c & 1], bbox[1][(c >> 1) & 1], bbox[2][(c >> 2) & 1] };
+      Point& p = corners[b].Corner[c];
+      Transform(indexToWorld, index, p.data());
+      for (int a = 0; a < 3; ++a)
+      {
+        p[3 + a] = (index[a] - bricks[b].Lo[a] + 0.5) / bricks[b].Size(a);
+      }
+      corners[b].Depth[c] = Dot(p.data(), dir);
+    }
+  }
+  return corners;
+}
+
+// The distinct points where the plane at depth d crosses the brick's edges, in edge order.
+void CutBrick(const BrickCorners& bc, const std::vector<std::array<int, 2>>& edges, double d,
+  double tolerance, std::vector<Point>& polygon)
+{
+  polygon.clear();
+  for (const auto& e : edges)
+  {
+    const double da = bc.Depth[e[0]] - d, db = bc.Depth[e[1]] - d;
+    if ((da > 0.0 && db > 0.0) || (da < 0.0 && db < 0.0) || std::abs(da - db) <= tolerance)
+    {
+      continue; // the edge does not cross the plane, or lies in it (its ends are found)
+    }
+    const double s = da / (da - db);
+    Point p;
+    for (int i = 0; i < 6; ++i)
+    {
+      p[i] = bc.Corner[e[0]][i] + s * (bc.Corner[e[1]][i] - bc.Corner[e[0]][i]);
+    }
+    const bool seen = std::any_of(polygon.begin(), polygon.end(),
+      [&](const Point& q)
+      {
+        return std::abs(q[0] - p[0]) + std::abs(q[1] - p[1]) + std::abs(q[2] - p[2]) <=
+          16 * tolerance;
+      });
+    if (!seen)
+    {
+      polygon.push_back(p);
+    }
+  }
+}
+
+// Sorts the convex polygon's vertices by angle in the plane basis u, v and appends it to the
+// stack as a triangle fan, one draw with brick texture `texture`.
+void AppendFan(const std::vector<Point>& polygon, const double u[3], const double v[3], int texture,
+  std::vector<std::pair<double, Point>>& ordered, lumen::SliceStack& stack)
+{
+  double mid[3] = { 0, 0, 0 };
+  for (const Point& p : polygon)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      mid[i] += p[i] / static_cast<double>(polygon.size());
+    }
+  }
+  ordered.clear();
+  for (const Point& p : polygon)
+  {
+    const double r[3] = { p[0] - mid[0], p[1] - mid[1], p[2] - mid[2] };
+    ordered.emplace_back(std::atan2(Dot(r, v), Dot(r, u)), p);
+  }
+  std::sort(ordered.begin(), ordered.end(),
+    [](const std::pair<double, Point>& a, const std::pair<double, Point>& c)
+    { return a.first < c.first; });
+  lumen::SliceDraw draw;
+  draw.Texture = texture;
+  draw.First = static_cast<int>(stack.Vertices.size() / 6);
+  for (size_t t = 1; t + 1 < ordered.size(); ++t)
+  {
+    for (const Point* p : { &ordered[0].second, &ordered[t].second, &ordered[t + 1].second })
+    {
+      for (double x : *p)
+      {
+        stack.Vertices.push_back(static_cast<float>(x));
+      }
+    }
+  }
+  draw.Count = static_cast<int>(stack.Vertices.size() / 6) - draw.First;
+  stack.Draws.push_back(draw);
+}
 }
 
 std::vector<lumen::SliceBrick> lumen::PartitionBricks(
@@ -137,101 +333,13 @@ lumen::SliceStack lumen::CutViewAlignedSlices(const double indexToWorld[16], con
   std::copy(dir, dir + 3, stack.Normal);
 
   // The plane lattice spans the whole volume's depth range.
-  SliceBrick whole;
-  for (int a = 0; a < 3; ++a)
-  {
-    whole.Hi[a] = std::max(dims[a] - 1, 0);
-  }
-  double box[3][2];
-  CentreBox(dims, whole, box);
-  double nearest = 0.0, farthest = 0.0;
-  for (int c = 0; c < 8; ++c)
-  {
-    const double index[3] = { box[0][c & 1], box[1][(c >> 1) & 1], box[2][(c >> 2) & 1] };
-    double world[3];
-    Transform(indexToWorld, index, world);
-    const double d = Dot(world, dir);
-    nearest = c == 0 ? d : std::min(nearest, d);
-    farthest = c == 0 ? d : std::max(farthest, d);
-  }
-  const double range = farthest - nearest;
-  const double centre = 0.5 * (nearest + farthest);
-  // Plane k lies at depth first − k·Spacing (back to front).
-  double first = 0.0;
-  if (count > 0)
-  {
-    stack.Slices = count;
-    stack.Spacing = range / count;
-    first = centre + 0.5 * (count - 1) * stack.Spacing;
-  }
-  else
-  {
-    // A lattice through the box's centre: the planes stay put as the view turns (a lattice
-    // centred on the depth range would shift by half a spacing whenever the count changes).
-    // Planes at centre ± (m + ½)·spacing, m = 0 .. n − 1, with n = round(range / 2 / spacing):
-    // their slabs add up to the depth range within one spacing (exactly when it is a multiple).
-    stack.Spacing = spacing;
-    const long long n = static_cast<long long>(std::floor(0.5 * range / spacing + 0.5 - 1e-9));
-    stack.Slices = n > 0 ? static_cast<int>(2 * n) : 1;
-    first = n > 0 ? centre + (static_cast<double>(n) - 0.5) * spacing : centre;
-  }
-  if (!(stack.Spacing > 0.0))
-  {
-    // A flat volume seen edge-on: one plane through it.
-    stack.Slices = 1;
-    stack.Spacing = count > 0 || !(spacing > 0.0) ? 1.0 : spacing;
-    first = centre;
-  }
-
-  // A basis of the planes, to order each polygon's vertices by angle.
-  const double helper[3] = { std::abs(dir[0]) < 0.9 ? 1.0 : 0.0, std::abs(dir[0]) < 0.9 ? 0.0 : 1.0,
-    0.0 };
-  double u[3] = { dir[1] * helper[2] - dir[2] * helper[1], dir[2] * helper[0] - dir[0] * helper[2],
-    dir[0] * helper[1] - dir[1] * helper[0] };
-  const double ul = std::sqrt(Dot(u, u));
-  for (double& x : u)
-  {
-    x /= ul;
-  }
-  const double v[3] = { dir[1] * u[2] - dir[2] * u[1], dir[2] * u[0] - dir[0] * u[2],
-    dir[0] * u[1] - dir[1] * u[0] };
-
-  // The box's 12 edges: corner pairs that differ in one index bit.
-  std::vector<std::array<int, 2>> edges;
-  for (int c = 0; c < 8; ++c)
-  {
-    for (int bit = 1; bit < 8; bit <<= 1)
-    {
-      if (!(c & bit))
-      {
-        edges.push_back({ { c, c | bit } });
-      }
-    }
-  }
-
-  // Per brick: its corners in the world, their depths and texture coordinates.
-  struct BrickCorners
-  {
-    Point Corner[8];
-    double Depth[8];
-  };
-  std::vector<BrickCorners> corners(bricks.size());
-  for (size_t b = 0; b < bricks.size(); ++b)
-  {
-    double bbox[3][2];
-    CentreBox(dims, bricks[b], bbox);
-    for (int c = 0; c < 8; ++c)
-    {
-      const double index[3] = { bbox[0][c & 1], bbox[1][(c >> 1) & 1], bbox[2][(c >> 2) & 1] };
-      Point& p = corners[b].Corner[c];
-      Transform(indexToWorld, index, p.data());
-      for (int a = 0; a < 3; ++a)
-      {
-        p[3 + a] = (index[a] - bricks[b].Lo[a] + 0.5) / bricks[b].Size(a);
-      }
-      corners[b].Depth[c] = Dot(p.data(), dir);
-    }
-  }
+  double nearest, farthest;
+  VolumeDepthRange(indexToWorld, dims, dir, nearest, farthest);
+  const double first = PlaceLattice(nearest, farthest, spacing, count, stack);
+  double u[3], v[3];
+  PlaneBasis(dir, u, v);
+  const std::vector<std::array<int, 2>> edges = BoxEdges();
+  const std::vector<BrickCorners> corners = CornersOfBricks(indexToWorld, dims, bricks, dir);
 
   const double tolerance = 1e-12 * std::max(1.0, std::abs(farthest) + std::abs(nearest));
   stack.Vertices.reserve(static_cast<size_t>(stack.Slices) * bricks.size() * 4 * 3 * 6);
@@ -244,68 +352,12 @@ lumen::SliceStack lumen::CutViewAlignedSlices(const double indexToWorld[16], con
     bool cut = false;
     for (size_t b = 0; b < bricks.size(); ++b)
     {
-      const BrickCorners& bc = corners[b];
-      polygon.clear();
-      for (const auto& e : edges)
-      {
-        const double da = bc.Depth[e[0]] - d, db = bc.Depth[e[1]] - d;
-        if ((da > 0.0 && db > 0.0) || (da < 0.0 && db < 0.0) || std::abs(da - db) <= tolerance)
-        {
-          continue; // the edge does not cross the plane, or lies in it (its ends are found)
-        }
-        const double s = da / (da - db);
-        Point p;
-        for (int i = 0; i < 6; ++i)
-        {
-          p[i] = bc.Corner[e[0]][i] + s * (bc.Corner[e[1]][i] - bc.Corner[e[0]][i]);
-        }
-        const bool seen = std::any_of(polygon.begin(), polygon.end(),
-          [&](const Point& q)
-          {
-            return std::abs(q[0] - p[0]) + std::abs(q[1] - p[1]) + std::abs(q[2] - p[2]) <=
-              16 * tolerance;
-          });
-        if (!seen)
-        {
-          polygon.push_back(p);
-        }
-      }
+      CutBrick(corners[b], edges, d, tolerance, polygon);
       if (polygon.size() < 3)
       {
         continue;
       }
-      double mid[3] = { 0, 0, 0 };
-      for (const Point& p : polygon)
-      {
-        for (int i = 0; i < 3; ++i)
-        {
-          mid[i] += p[i] / static_cast<double>(polygon.size());
-        }
-      }
-      ordered.clear();
-      for (const Point& p : polygon)
-      {
-        const double r[3] = { p[0] - mid[0], p[1] - mid[1], p[2] - mid[2] };
-        ordered.emplace_back(std::atan2(Dot(r, v), Dot(r, u)), p);
-      }
-      std::sort(ordered.begin(), ordered.end(),
-        [](const std::pair<double, Point>& a, const std::pair<double, Point>& c)
-        { return a.first < c.first; });
-      SliceDraw draw;
-      draw.Texture = static_cast<int>(b);
-      draw.First = static_cast<int>(stack.Vertices.size() / 6);
-      for (size_t t = 1; t + 1 < ordered.size(); ++t)
-      {
-        for (const Point* p : { &ordered[0].second, &ordered[t].second, &ordered[t + 1].second })
-        {
-          for (double x : *p)
-          {
-            stack.Vertices.push_back(static_cast<float>(x));
-          }
-        }
-      }
-      draw.Count = static_cast<int>(stack.Vertices.size() / 6) - draw.First;
-      stack.Draws.push_back(draw);
+      AppendFan(polygon, u, v, static_cast<int>(b), ordered, stack);
       cut = true;
     }
     stack.Polygons += cut ? 1 : 0;
