@@ -4,8 +4,10 @@
 
 #include <vtk_jsoncpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -106,8 +108,236 @@ public:
     return points;
   }
 
+  // Fails on a top-level key that no preset has.
+  void CheckKnownKeys(const Json::Value& root) const
+  {
+    static const std::set<std::string> known = { "name", "description", "color", "opacity",
+      "gradient_opacity", "transfer_function_2d", "scalar_opacity_unit_distance", "shade",
+      "ambient", "diffuse", "specular", "specular_power", "interpolation", "blend", "iso_contour" };
+    for (const auto& key : root.getMemberNames())
+    {
+      if (!known.count(key))
+      {
+        this->Fail("key '" + key + "'", "unknown key");
+      }
+    }
+  }
+
+  // The optional string `key` into `out`.
+  void Text(const Json::Value& root, const char* key, std::string& out) const
+  {
+    if (root.isMember(key))
+    {
+      if (!root[key].isString())
+      {
+        this->Fail(key, "expected a string");
+      }
+      out = root[key].asString();
+    }
+  }
+
+  // The 1D transfer functions: colour and opacity (required), gradient opacity (optional).
+  void TransferFunctions(const Json::Value& root, lumen::Preset& preset) const
+  {
+    if (!root.isMember("color"))
+    {
+      this->Fail("color", "missing (a preset needs colour and opacity control points)");
+    }
+    if (!root.isMember("opacity"))
+    {
+      this->Fail("opacity", "missing (a preset needs colour and opacity control points)");
+    }
+    for (const auto& c : this->Points(root["color"], "color", 4))
+    {
+      preset.Color.push_back({ c[0], c[1], c[2], c[3] });
+    }
+    for (const auto& o : this->Points(root["opacity"], "opacity", 2))
+    {
+      preset.Opacity.push_back({ o[0], o[1] });
+    }
+    if (root.isMember("gradient_opacity"))
+    {
+      for (const auto& o : this->Points(root["gradient_opacity"], "gradient_opacity", 2))
+      {
+        if (o[0] < 0.0)
+        {
+          this->Fail("gradient_opacity", "gradient magnitudes must not be negative");
+        }
+        preset.GradientOpacity.push_back({ o[0], o[1] });
+      }
+    }
+  }
+
+  // Fails unless the object `v` at `where` has exactly the keys `keys`; `prefix` + key names a
+  // missing one.
+  void ExactKeys(const Json::Value& v, const std::string& where, const std::string& prefix,
+    std::initializer_list<const char*> keys) const
+  {
+    for (const auto& key : v.getMemberNames())
+    {
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
+      {
+        this->Fail(where + ".'" + key + "'", "unknown key");
+      }
+    }
+    for (const char* key : keys)
+    {
+      if (!v.isMember(key))
+      {
+        this->Fail(prefix + key, "missing");
+      }
+    }
+  }
+
+  // One region of the 2D transfer function, at `where`.
+  lumen::TransferFunction2DRegion Region(const Json::Value& r, const std::string& where) const
+  {
+    if (!r.isObject())
+    {
+      this->Fail(where, "expected an object with value, gradient, color and opacity");
+    }
+    this->ExactKeys(r, where, where + ".", { "value", "gradient", "color", "opacity" });
+    const auto value = this->Tuple(r["value"], where + ".value", 2);
+    const auto gradient = this->Tuple(r["gradient"], where + ".gradient", 2);
+    const auto color = this->Tuple(r["color"], where + ".color", 3);
+    const double alpha = this->Number(r["opacity"], where + ".opacity", 0.0, 1.0);
+    if (!(value[0] < value[1]) || !(gradient[0] < gradient[1]) || gradient[0] < 0.0)
+    {
+      this->Fail(where, "ranges must be [low, high] with low < high and gradients >= 0");
+    }
+    for (double c : color)
+    {
+      if (c < 0.0 || c > 1.0)
+      {
+        this->Fail(where + ".color", "components must lie in [0, 1]");
+      }
+    }
+    return { value[0], value[1], gradient[0], gradient[1], color[0], color[1], color[2], alpha };
+  }
+
+  // The optional 2D transfer function: a non-empty list of regions.
+  void TransferFunction2D(const Json::Value& root, lumen::Preset& preset) const
+  {
+    if (!root.isMember("transfer_function_2d"))
+    {
+      return;
+    }
+    const Json::Value& regions = root["transfer_function_2d"];
+    if (!regions.isArray() || regions.empty())
+    {
+      this->Fail("transfer_function_2d", "expected a non-empty array of regions");
+    }
+    for (Json::ArrayIndex i = 0; i < regions.size(); ++i)
+    {
+      preset.TransferFunction2D.push_back(
+        this->Region(regions[i], "transfer_function_2d[" + std::to_string(i) + "]"));
+    }
+  }
+
+  // The optional Levoy iso-contour opacity.
+  void IsoContour(const Json::Value& root, lumen::Preset& preset) const
+  {
+    if (!root.isMember("iso_contour"))
+    {
+      return;
+    }
+    const Json::Value& c = root["iso_contour"];
+    if (!c.isObject())
+    {
+      this->Fail("iso_contour", "expected an object with value, opacity and radius");
+    }
+    this->ExactKeys(c, "iso_contour", "iso_contour.", { "value", "opacity", "radius" });
+    preset.IsoContour =
+      lumen::IsoContourSettings{ this->Number(c["value"], "iso_contour.value", -1e300, 1e300),
+        this->Number(c["opacity"], "iso_contour.opacity", 0.0, 1.0),
+        this->Number(c["radius"], "iso_contour.radius", 1e-9, 1e9) };
+  }
+
+  // The optional number `key` in [lo, hi] into `out`.
+  void OptionalNumber(
+    const Json::Value& root, const char* key, double lo, double hi, double& out) const
+  {
+    if (root.isMember(key))
+    {
+      out = this->Number(root[key], key, lo, hi);
+    }
+  }
+
+  // The optional unit distance, shading and lighting coefficients.
+  void Shading(const Json::Value& root, lumen::Preset& preset) const
+  {
+    this->OptionalNumber(
+      root, "scalar_opacity_unit_distance", 1e-6, 1e6, preset.ScalarOpacityUnitDistance);
+    if (root.isMember("shade"))
+    {
+      if (!root["shade"].isBool())
+      {
+        this->Fail("shade", "expected true or false");
+      }
+      preset.Shade = root["shade"].asBool();
+    }
+    this->OptionalNumber(root, "ambient", 0.0, 1.0, preset.Ambient);
+    this->OptionalNumber(root, "diffuse", 0.0, 1.0, preset.Diffuse);
+    this->OptionalNumber(root, "specular", 0.0, 1.0, preset.Specular);
+    this->OptionalNumber(root, "specular_power", 0.0, 128.0, preset.SpecularPower);
+  }
+
+  // The optional interpolation and blend modes, by name.
+  void Modes(const Json::Value& root, lumen::Preset& preset) const
+  {
+    if (root.isMember("interpolation"))
+    {
+      lumen::Interpolation mode;
+      if (!root["interpolation"].isString() ||
+        !lumen::FromString(root["interpolation"].asString(), mode))
+      {
+        this->Fail("interpolation", "expected \"nearest\", \"linear\" or \"cubic\"");
+      }
+      preset.InterpolationMode = mode;
+    }
+    if (root.isMember("blend"))
+    {
+      lumen::BlendMode mode;
+      if (!root["blend"].isString() || !lumen::FromString(root["blend"].asString(), mode))
+      {
+        this->Fail("blend", "expected composite, mip, minip, average, additive or isosurface");
+      }
+      preset.Blend = mode;
+    }
+  }
+
   std::string Source;
 };
+
+// Parses `json` strictly into an object; malformed JSON is an error with jsoncpp's location.
+Json::Value ReadJson(const std::string& json, const std::string& source, const Parser& p)
+{
+  Json::CharReaderBuilder builder;
+  Json::CharReaderBuilder::strictMode(&builder.settings_);
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  Json::Value root;
+  std::string errors;
+  if (!reader->parse(json.data(), json.data() + json.size(), &root, &errors))
+  {
+    // jsoncpp reports "* Line 3, Column 5\n  Missing ',' ...": keep its first two lines.
+    std::istringstream lines(errors);
+    std::string first, second;
+    std::getline(lines, first);
+    std::getline(lines, second);
+    auto trim = [](std::string s)
+    {
+      const auto b = s.find_first_not_of(" *");
+      return b == std::string::npos ? std::string() : s.substr(b);
+    };
+    throw lumen::Error(
+      "preset " + source + ": malformed JSON: " + trim(first) + ": " + trim(second));
+  }
+  if (!root.isObject())
+  {
+    p.Fail("top level", "expected a JSON object");
+  }
+  return root;
+}
 }
 
 const char* lumen::ToString(BlendMode mode)
@@ -163,205 +393,16 @@ bool lumen::FromString(const std::string& text, Interpolation& mode)
 lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& source)
 {
   const Parser p(source);
-  Json::CharReaderBuilder builder;
-  Json::CharReaderBuilder::strictMode(&builder.settings_);
-  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
-  Json::Value root;
-  std::string errors;
-  if (!reader->parse(json.data(), json.data() + json.size(), &root, &errors))
-  {
-    // jsoncpp reports "* Line 3, Column 5\n  Missing ',' ...": keep its first two lines.
-    std::istringstream lines(errors);
-    std::string first, second;
-    std::getline(lines, first);
-    std::getline(lines, second);
-    auto trim = [](std::string s)
-    {
-      const auto b = s.find_first_not_of(" *");
-      return b == std::string::npos ? std::string() : s.substr(b);
-    };
-    throw lumen::Error(
-      "preset " + source + ": malformed JSON: " + trim(first) + ": " + trim(second));
-  }
-  if (!root.isObject())
-  {
-    p.Fail("top level", "expected a JSON object");
-  }
-
-  static const std::set<std::string> known = { "name", "description", "color", "opacity",
-    "gradient_opacity", "transfer_function_2d", "scalar_opacity_unit_distance", "shade", "ambient",
-    "diffuse", "specular", "specular_power", "interpolation", "blend", "iso_contour" };
-  for (const auto& key : root.getMemberNames())
-  {
-    if (!known.count(key))
-    {
-      p.Fail("key '" + key + "'", "unknown key");
-    }
-  }
-
+  const Json::Value root = ReadJson(json, source, p);
+  p.CheckKnownKeys(root);
   Preset preset;
-  auto text = [&](const char* key, std::string& out)
-  {
-    if (root.isMember(key))
-    {
-      if (!root[key].isString())
-      {
-        p.Fail(key, "expected a string");
-      }
-      out = root[key].asString();
-    }
-  };
-  text("name", preset.Name);
-  text("description", preset.Description);
-
-  if (!root.isMember("color"))
-  {
-    p.Fail("color", "missing (a preset needs colour and opacity control points)");
-  }
-  if (!root.isMember("opacity"))
-  {
-    p.Fail("opacity", "missing (a preset needs colour and opacity control points)");
-  }
-  for (const auto& c : p.Points(root["color"], "color", 4))
-  {
-    preset.Color.push_back({ c[0], c[1], c[2], c[3] });
-  }
-  for (const auto& o : p.Points(root["opacity"], "opacity", 2))
-  {
-    preset.Opacity.push_back({ o[0], o[1] });
-  }
-  if (root.isMember("gradient_opacity"))
-  {
-    for (const auto& o : p.Points(root["gradient_opacity"], "gradient_opacity", 2))
-    {
-      if (o[0] < 0.0)
-      {
-        p.Fail("gradient_opacity", "gradient magnitudes must not be negative");
-      }
-      preset.GradientOpacity.push_back({ o[0], o[1] });
-    }
-  }
-  if (root.isMember("transfer_function_2d"))
-  {
-    const Json::Value& regions = root["transfer_function_2d"];
-    if (!regions.isArray() || regions.empty())
-    {
-      p.Fail("transfer_function_2d", "expected a non-empty array of regions");
-    }
-    for (Json::ArrayIndex i = 0; i < regions.size(); ++i)
-    {
-      const std::string where = "transfer_function_2d[" + std::to_string(i) + "]";
-      const Json::Value& r = regions[i];
-      if (!r.isObject())
-      {
-        p.Fail(where, "expected an object with value, gradient, color and opacity");
-      }
-      for (const auto& key : r.getMemberNames())
-      {
-        if (key != "value" && key != "gradient" && key != "color" && key != "opacity")
-        {
-          p.Fail(where + ".'" + key + "'", "unknown key");
-        }
-      }
-      for (const char* key : { "value", "gradient", "color", "opacity" })
-      {
-        if (!r.isMember(key))
-        {
-          p.Fail(where + "." + key, "missing");
-        }
-      }
-      const auto value = p.Tuple(r["value"], where + ".value", 2);
-      const auto gradient = p.Tuple(r["gradient"], where + ".gradient", 2);
-      const auto color = p.Tuple(r["color"], where + ".color", 3);
-      const double alpha = p.Number(r["opacity"], where + ".opacity", 0.0, 1.0);
-      if (!(value[0] < value[1]) || !(gradient[0] < gradient[1]) || gradient[0] < 0.0)
-      {
-        p.Fail(where, "ranges must be [low, high] with low < high and gradients >= 0");
-      }
-      for (double c : color)
-      {
-        if (c < 0.0 || c > 1.0)
-        {
-          p.Fail(where + ".color", "components must lie in [0, 1]");
-        }
-      }
-      preset.TransferFunction2D.push_back(
-        { value[0], value[1], gradient[0], gradient[1], color[0], color[1], color[2], alpha });
-    }
-  }
-  if (root.isMember("iso_contour"))
-  {
-    const Json::Value& c = root["iso_contour"];
-    if (!c.isObject())
-    {
-      p.Fail("iso_contour", "expected an object with value, opacity and radius");
-    }
-    for (const auto& key : c.getMemberNames())
-    {
-      if (key != "value" && key != "opacity" && key != "radius")
-      {
-        p.Fail("iso_contour.'" + key + "'", "unknown key");
-      }
-    }
-    for (const char* key : { "value", "opacity", "radius" })
-    {
-      if (!c.isMember(key))
-      {
-        p.Fail(std::string("iso_contour.") + key, "missing");
-      }
-    }
-    preset.IsoContour =
-      lumen::IsoContourSettings{ p.Number(c["value"], "iso_contour.value", -1e300, 1e300),
-        p.Number(c["opacity"], "iso_contour.opacity", 0.0, 1.0),
-        p.Number(c["radius"], "iso_contour.radius", 1e-9, 1e9) };
-  }
-  if (root.isMember("scalar_opacity_unit_distance"))
-  {
-    preset.ScalarOpacityUnitDistance =
-      p.Number(root["scalar_opacity_unit_distance"], "scalar_opacity_unit_distance", 1e-6, 1e6);
-  }
-  if (root.isMember("shade"))
-  {
-    if (!root["shade"].isBool())
-    {
-      p.Fail("shade", "expected true or false");
-    }
-    preset.Shade = root["shade"].asBool();
-  }
-  if (root.isMember("ambient"))
-  {
-    preset.Ambient = p.Number(root["ambient"], "ambient", 0.0, 1.0);
-  }
-  if (root.isMember("diffuse"))
-  {
-    preset.Diffuse = p.Number(root["diffuse"], "diffuse", 0.0, 1.0);
-  }
-  if (root.isMember("specular"))
-  {
-    preset.Specular = p.Number(root["specular"], "specular", 0.0, 1.0);
-  }
-  if (root.isMember("specular_power"))
-  {
-    preset.SpecularPower = p.Number(root["specular_power"], "specular_power", 0.0, 128.0);
-  }
-  if (root.isMember("interpolation"))
-  {
-    Interpolation mode;
-    if (!root["interpolation"].isString() || !FromString(root["interpolation"].asString(), mode))
-    {
-      p.Fail("interpolation", "expected \"nearest\", \"linear\" or \"cubic\"");
-    }
-    preset.InterpolationMode = mode;
-  }
-  if (root.isMember("blend"))
-  {
-    BlendMode mode;
-    if (!root["blend"].isString() || !FromString(root["blend"].asString(), mode))
-    {
-      p.Fail("blend", "expected composite, mip, minip, average, additive or isosurface");
-    }
-    preset.Blend = mode;
-  }
+  p.Text(root, "name", preset.Name);
+  p.Text(root, "description", preset.Description);
+  p.TransferFunctions(root, preset);
+  p.TransferFunction2D(root, preset);
+  p.IsoContour(root, preset);
+  p.Shading(root, preset);
+  p.Modes(root, preset);
   return preset;
 }
 

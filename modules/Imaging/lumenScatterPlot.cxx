@@ -147,11 +147,16 @@ void VerticalText(cv::Mat& image, const std::string& text, cv::Point centre)
     turned.copyTo(image(where));
   }
 }
-}
 
-void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
+// Margins around the plot area (pixels); the right one holds the legend.
+struct Margins
 {
-  // The legend column is as wide as its longest entry.
+  int Left = 90, Right = 60, Top = 50, Bottom = 70;
+};
+
+// The legend column is as wide as its longest entry.
+int LegendWidth(const lumen::ScatterPlot& plot)
+{
   int legendWidth = 0;
   for (const auto& series : plot.Series)
   {
@@ -166,19 +171,18 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
     legendWidth =
       std::max(legendWidth, cv::getTextSize(note, Font, FontScale * 0.9, 1, nullptr).width);
   }
-  const int left = 90, right = std::max(60, legendWidth + 64), top = 50, bottom = 70;
-  if (plot.Width < left + right + 100 || plot.Height < top + bottom + 100)
-  {
-    throw lumen::Error(path + ": the plot is too small to draw");
-  }
-  cv::Mat image(plot.Height, plot.Width, CV_8UC3, cv::Scalar(255, 255, 255));
-  Axis x, y;
+  return legendWidth;
+}
+
+// Places the axes inside the margins and fits them to the points and guides they show.
+void FitAxes(const lumen::ScatterPlot& plot, const Margins& margins, Axis& x, Axis& y)
+{
   x.Log = plot.LogX;
   y.Log = plot.LogY;
-  x.PixelLow = left;
-  x.PixelHigh = plot.Width - right;
-  y.PixelLow = plot.Height - bottom; // rows grow downwards
-  y.PixelHigh = top;
+  x.PixelLow = margins.Left;
+  x.PixelHigh = plot.Width - margins.Right;
+  y.PixelLow = plot.Height - margins.Bottom; // rows grow downwards
+  y.PixelHigh = margins.Top;
 
   std::vector<double> xs, ys;
   for (const auto& series : plot.Series)
@@ -201,8 +205,11 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
   }
   x.Fit(xs);
   y.Fit(ys);
+}
 
-  // Grid and tick labels.
+// Grid lines with their tick labels, and the frame of the plot area.
+void DrawGrid(cv::Mat& image, const Axis& x, const Axis& y)
+{
   for (double v : x.Ticks())
   {
     const int px = x.Pixel(v);
@@ -223,7 +230,11 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
   }
   cv::rectangle(
     image, cv::Point(x.PixelLow, y.PixelHigh), cv::Point(x.PixelHigh, y.PixelLow), Black, 1);
+}
 
+// The horizontal guides that the y axis shows, dashed, with their labels.
+void DrawGuides(cv::Mat& image, const lumen::ScatterPlot& plot, const Axis& x, const Axis& y)
+{
   for (const auto& guide : plot.Guides)
   {
     if (!y.Shows(guide.Y))
@@ -235,46 +246,56 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
     cv::putText(image, guide.Label, cv::Point(x.PixelLow + 6, py - 5), Font, FontScale * 0.9, Guide,
       1, cv::LINE_AA);
   }
+}
 
-  // Series: connecting lines first, so the markers sit on top.
-  for (const auto& series : plot.Series)
+// One series: its connecting line first, so the markers and their labels sit on top.
+void DrawSeries(cv::Mat& image, const lumen::PlotSeries& series, const Axis& x, const Axis& y)
+{
+  const cv::Scalar color = BGR(series.Color);
+  std::vector<cv::Point> shown;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < series.Points.size(); ++i)
   {
-    const cv::Scalar color = BGR(series.Color);
-    std::vector<cv::Point> shown;
-    std::vector<size_t> index;
-    for (size_t i = 0; i < series.Points.size(); ++i)
+    const auto& p = series.Points[i];
+    if (x.Shows(p[0]) && y.Shows(p[1]))
     {
-      const auto& p = series.Points[i];
-      if (x.Shows(p[0]) && y.Shows(p[1]))
-      {
-        shown.emplace_back(x.Pixel(p[0]), y.Pixel(p[1]));
-        index.push_back(i);
-      }
-    }
-    if (series.Connect && shown.size() > 1)
-    {
-      cv::polylines(image, shown, false, color, 2, cv::LINE_AA);
-    }
-    for (size_t k = 0; k < shown.size(); ++k)
-    {
-      cv::circle(
-        image, shown[k], series.Radius, color, series.Filled ? cv::FILLED : 1, cv::LINE_AA);
-      if (index[k] < series.Labels.size() && !series.Labels[index[k]].empty())
-      {
-        cv::putText(image, series.Labels[index[k]], shown[k] + cv::Point(8, -6), Font,
-          FontScale * 0.85, color, 1, cv::LINE_AA);
-      }
+      shown.emplace_back(x.Pixel(p[0]), y.Pixel(p[1]));
+      index.push_back(i);
     }
   }
+  if (series.Connect && shown.size() > 1)
+  {
+    cv::polylines(image, shown, false, color, 2, cv::LINE_AA);
+  }
+  for (size_t k = 0; k < shown.size(); ++k)
+  {
+    cv::circle(image, shown[k], series.Radius, color, series.Filled ? cv::FILLED : 1, cv::LINE_AA);
+    if (index[k] < series.Labels.size() && !series.Labels[index[k]].empty())
+    {
+      cv::putText(image, series.Labels[index[k]], shown[k] + cv::Point(8, -6), Font,
+        FontScale * 0.85, color, 1, cv::LINE_AA);
+    }
+  }
+}
 
-  // Title, axis labels and the legend beside the plot.
-  cv::putText(image, plot.Title, cv::Point(left, top - 18), Font, 0.6, Black, 1, cv::LINE_AA);
+// The title above the plot area and the two axis labels.
+void DrawTitles(cv::Mat& image, const lumen::ScatterPlot& plot, const Margins& margins,
+  const Axis& x, const Axis& y)
+{
+  cv::putText(
+    image, plot.Title, cv::Point(margins.Left, margins.Top - 18), Font, 0.6, Black, 1, cv::LINE_AA);
   const cv::Size xLabel = cv::getTextSize(plot.XLabel, Font, FontScale, 1, nullptr);
   cv::putText(image, plot.XLabel,
     cv::Point((x.PixelLow + x.PixelHigh - xLabel.width) / 2, plot.Height - 22), Font, FontScale,
     Black, 1, cv::LINE_AA);
   VerticalText(image, plot.YLabel, cv::Point(22, (y.PixelLow + y.PixelHigh) / 2));
-  int legendY = top + 10;
+}
+
+// The legend beside the plot area: one entry per series in it, then the notes.
+void DrawLegend(
+  cv::Mat& image, const lumen::ScatterPlot& plot, const Margins& margins, const Axis& x)
+{
+  int legendY = margins.Top + 10;
   for (const auto& series : plot.Series)
   {
     if (!series.InLegend)
@@ -295,7 +316,11 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
       1, cv::LINE_AA);
     legendY += 20;
   }
+}
 
+// Writes the image as PNG, an OpenCV failure or exception becoming a lumen::Error.
+void WritePng(const cv::Mat& image, const std::string& path)
+{
   bool written = false;
   try
   {
@@ -309,4 +334,28 @@ void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
   {
     throw lumen::Error(path + ": cannot write the plot");
   }
+}
+}
+
+void lumen::WriteScatterPlot(const ScatterPlot& plot, const std::string& path)
+{
+  Margins margins;
+  margins.Right = std::max(60, LegendWidth(plot) + 64);
+  if (plot.Width < margins.Left + margins.Right + 100 ||
+    plot.Height < margins.Top + margins.Bottom + 100)
+  {
+    throw lumen::Error(path + ": the plot is too small to draw");
+  }
+  cv::Mat image(plot.Height, plot.Width, CV_8UC3, cv::Scalar(255, 255, 255));
+  Axis x, y;
+  FitAxes(plot, margins, x, y);
+  DrawGrid(image, x, y);
+  DrawGuides(image, plot, x, y);
+  for (const auto& series : plot.Series)
+  {
+    DrawSeries(image, series, x, y);
+  }
+  DrawTitles(image, plot, margins, x, y);
+  DrawLegend(image, plot, margins, x);
+  WritePng(image, path);
 }
