@@ -61,6 +61,119 @@ double Gaussian(std::uint64_t seed, std::uint64_t index)
   const double u2 = static_cast<double>(b >> 11) * 0x1.0p-53;         // [0, 1)
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
+
+// Throws lumen::Error for dimensions, extents or a noise level that MakePhantom cannot use.
+void CheckParameters(const lumen::PhantomParameters& parameters)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    if (parameters.Dimensions[d] < 8 || parameters.Dimensions[d] > 4096)
+    {
+      throw lumen::Error(
+        "phantom: dimension " + std::to_string(parameters.Dimensions[d]) + " is outside [8, 4096]");
+    }
+    if (!(parameters.Extent[d] > 0.0) || !std::isfinite(parameters.Extent[d]))
+    {
+      throw lumen::Error("phantom: extent must be positive and finite");
+    }
+  }
+  if (!(parameters.NoiseSigma >= 0.0))
+  {
+    throw lumen::Error("phantom: noise sigma must not be negative");
+  }
+}
+
+// Distance along z to the nearest vertebral body's slab (the same for a whole plane of z).
+double VertebraSlabDistance(const lumen::PhantomGeometry& g, double z)
+{
+  double slab = std::numeric_limits<double>::max();
+  for (double c : g.VertebraCentresZ)
+  {
+    slab = std::min(slab, std::abs(z - c) - 0.5 * g.VertebraHeight);
+  }
+  return slab;
+}
+
+// Signed distances (mm, negative inside) from one point to each of the phantom's shapes.
+struct ShapeDistances
+{
+  double Body, Kidney, Bone, Cancellous, Vessel, Aneurysm, Lumen;
+};
+
+// The distances at p, with `slab` its VertebraSlabDistance.
+ShapeDistances DistancesAt(const lumen::PhantomGeometry& g, const Vec3& p, double slab)
+{
+  const double x = p[0], y = p[1], z = p[2];
+  ShapeDistances d;
+  // Body: elliptic cylinder, distance approximated by the scaled radial excess.
+  const double ex = x / g.BodySemiAxisX, ey = y / g.BodySemiAxisY;
+  const double er = std::sqrt(ex * ex + ey * ey);
+  d.Body = (er - 1.0) * std::min(g.BodySemiAxisX, g.BodySemiAxisY);
+
+  d.Kidney = std::numeric_limits<double>::max();
+  for (const auto& c : g.KidneyCentre)
+  {
+    const double kx = (x - c[0]) / g.KidneySemiAxes[0];
+    const double ky = (y - c[1]) / g.KidneySemiAxes[1];
+    const double kz = (z - c[2]) / g.KidneySemiAxes[2];
+    const double kr = std::sqrt(kx * kx + ky * ky + kz * kz);
+    d.Kidney = std::min(d.Kidney, (kr - 1.0) * g.KidneySemiAxes[1]);
+  }
+
+  // Vertebral bodies: intersection of a cylinder and the slabs.
+  const double radial = std::hypot(x - g.SpineX, y - g.SpineY) - g.VertebraRadius;
+  d.Bone = std::max(radial, slab);
+  d.Cancellous = d.Bone + g.CorticalThickness;
+
+  d.Vessel = TubeDistance(g.Vessels[0], p);
+  for (size_t v = 1; v < g.Vessels.size(); ++v)
+  {
+    d.Vessel = std::min(d.Vessel, TubeDistance(g.Vessels[v], p));
+  }
+  const Vec3 a{ x - g.AneurysmCentre[0], y - g.AneurysmCentre[1], z - g.AneurysmCentre[2] };
+  d.Aneurysm = std::sqrt(Dot(a, a)) - g.AneurysmRadius;
+  d.Lumen = std::min(d.Vessel, d.Aneurysm);
+  return d;
+}
+
+// The HU value at p before noise: the materials mixed from the outside in, each by its
+// coverage of a voxel of width w.
+double MixMaterials(
+  const lumen::PhantomMaterials& m, const ShapeDistances& d, const Vec3& p, double w)
+{
+  const double x = p[0], y = p[1], z = p[2];
+  const double softTissue =
+    m.SoftTissue + 8.0 * std::sin(x / 13.0) * std::cos(y / 17.0) * std::sin(z / 29.0);
+  double value = m.Air;
+  value += (softTissue - value) * Coverage(d.Body, w);
+  value += (m.Kidney - value) * Coverage(d.Kidney, w) * Coverage(d.Body, w);
+  value += (m.CorticalBone - value) * Coverage(d.Bone, w);
+  value += (m.CancellousBone - value) * Coverage(d.Cancellous, w);
+  value += (m.Contrast - value) * Coverage(d.Lumen, w);
+  return value;
+}
+
+// The ground-truth label of a voxel centre: vessel, aneurysm, bone, soft tissue or air.
+unsigned char LabelOf(const ShapeDistances& d)
+{
+  if (d.Vessel < 0.0)
+  {
+    return lumen::LabelVessel;
+  }
+  if (d.Aneurysm < 0.0)
+  {
+    return lumen::LabelAneurysm;
+  }
+  if (d.Bone < 0.0)
+  {
+    return lumen::LabelBone;
+  }
+  if (d.Body < 0.0)
+  {
+    return lumen::LabelSoftTissue;
+  }
+  return lumen::LabelAir;
+}
 }
 
 lumen::PhantomGeometry lumen::MakePhantomGeometry(const PhantomParameters& parameters)
@@ -110,23 +223,7 @@ lumen::PhantomGeometry lumen::MakePhantomGeometry(const PhantomParameters& param
 
 lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
 {
-  for (int d = 0; d < 3; ++d)
-  {
-    if (parameters.Dimensions[d] < 8 || parameters.Dimensions[d] > 4096)
-    {
-      throw lumen::Error(
-        "phantom: dimension " + std::to_string(parameters.Dimensions[d]) + " is outside [8, 4096]");
-    }
-    if (!(parameters.Extent[d] > 0.0) || !std::isfinite(parameters.Extent[d]))
-    {
-      throw lumen::Error("phantom: extent must be positive and finite");
-    }
-  }
-  if (!(parameters.NoiseSigma >= 0.0))
-  {
-    throw lumen::Error("phantom: noise sigma must not be negative");
-  }
-
+  CheckParameters(parameters);
   Phantom phantom;
   phantom.Geometry = MakePhantomGeometry(parameters);
   const PhantomGeometry& g = phantom.Geometry;
@@ -162,12 +259,7 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
       for (vtkIdType k = zBegin; k < zEnd; ++k)
       {
         const double z = (k + 0.5) * spacing[2] - 0.5 * parameters.Extent[2];
-        // Distance along z to the nearest vertebral body's slab.
-        double slab = std::numeric_limits<double>::max();
-        for (double c : g.VertebraCentresZ)
-        {
-          slab = std::min(slab, std::abs(z - c) - 0.5 * g.VertebraHeight);
-        }
+        const double slab = VertebraSlabDistance(g, z);
         for (int j = 0; j < dims[1]; ++j)
         {
           const double y = (j + 0.5) * spacing[1] - 0.5 * parameters.Extent[1];
@@ -175,47 +267,8 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
           {
             const double x = (i + 0.5) * spacing[0] - 0.5 * parameters.Extent[0];
             const Vec3 p{ x, y, z };
-
-            // Body: elliptic cylinder, distance approximated by the scaled radial excess.
-            const double ex = x / g.BodySemiAxisX, ey = y / g.BodySemiAxisY;
-            const double er = std::sqrt(ex * ex + ey * ey);
-            const double dBody = (er - 1.0) * std::min(g.BodySemiAxisX, g.BodySemiAxisY);
-
-            double dKidney = std::numeric_limits<double>::max();
-            for (const auto& c : g.KidneyCentre)
-            {
-              const double kx = (x - c[0]) / g.KidneySemiAxes[0];
-              const double ky = (y - c[1]) / g.KidneySemiAxes[1];
-              const double kz = (z - c[2]) / g.KidneySemiAxes[2];
-              const double kr = std::sqrt(kx * kx + ky * ky + kz * kz);
-              dKidney = std::min(dKidney, (kr - 1.0) * g.KidneySemiAxes[1]);
-            }
-
-            // Vertebral bodies: intersection of a cylinder and the slabs.
-            const double radial = std::hypot(x - g.SpineX, y - g.SpineY) - g.VertebraRadius;
-            const double dBone = std::max(radial, slab);
-            const double dCancellous = dBone + g.CorticalThickness;
-
-            double dVessel = TubeDistance(g.Vessels[0], p);
-            for (size_t v = 1; v < g.Vessels.size(); ++v)
-            {
-              dVessel = std::min(dVessel, TubeDistance(g.Vessels[v], p));
-            }
-            const Vec3 a{ x - g.AneurysmCentre[0], y - g.AneurysmCentre[1],
-              z - g.AneurysmCentre[2] };
-            const double dAneurysm = std::sqrt(Dot(a, a)) - g.AneurysmRadius;
-            const double dLumen = std::min(dVessel, dAneurysm);
-
-            // Mix the materials from the outside in.
-            const double softTissue =
-              m.SoftTissue + 8.0 * std::sin(x / 13.0) * std::cos(y / 17.0) * std::sin(z / 29.0);
-            double value = m.Air;
-            value += (softTissue - value) * Coverage(dBody, w);
-            value += (m.Kidney - value) * Coverage(dKidney, w) * Coverage(dBody, w);
-            value += (m.CorticalBone - value) * Coverage(dBone, w);
-            value += (m.CancellousBone - value) * Coverage(dCancellous, w);
-            value += (m.Contrast - value) * Coverage(dLumen, w);
-
+            const ShapeDistances d = DistancesAt(g, p, slab);
+            double value = MixMaterials(m, d, p, w);
             const vtkIdType index = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]) + i;
             if (parameters.NoiseSigma > 0.0)
             {
@@ -223,25 +276,7 @@ lumen::Phantom lumen::MakePhantom(const PhantomParameters& parameters)
                 Gaussian(parameters.Seed, static_cast<std::uint64_t>(index));
             }
             huData[index] = static_cast<short>(std::lround(std::clamp(value, -32768.0, 32767.0)));
-
-            unsigned char label = LabelAir;
-            if (dVessel < 0.0)
-            {
-              label = LabelVessel;
-            }
-            else if (dAneurysm < 0.0)
-            {
-              label = LabelAneurysm;
-            }
-            else if (dBone < 0.0)
-            {
-              label = LabelBone;
-            }
-            else if (dBody < 0.0)
-            {
-              label = LabelSoftTissue;
-            }
-            labelData[index] = label;
+            labelData[index] = LabelOf(d);
           }
         }
       }
