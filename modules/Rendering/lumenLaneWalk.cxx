@@ -42,9 +42,9 @@ struct LaneWalk
     const VolumeGrid& g = *s.Grid;
     const double voxels = static_cast<double>(g.Dims[0]) * g.Dims[1] * g.Dims[2];
     return !s.Labels && !s.PreIntegrated && !s.PreClassification &&
-      s.Interpolation == SampleInterpolation::Linear && !s.Tables->Uses2D() &&
-      !s.Tables->IsoContour && g.Stride[0] == 1 && g.Dims[0] >= 2 && voxels < 2147483647.0 &&
-      (g.Compact || g.Data) && (!s.EmptySpace || EmptySpaceMap::BlockSize == 4);
+      s.Interpolation == Interpolation::Linear && !s.Tables->Uses2D() && !s.Tables->IsoContour &&
+      g.Stride[0] == 1 && g.Dims[0] >= 2 && voxels < 2147483647.0 && (g.Compact || g.Data) &&
+      (!s.EmptySpace || EmptySpaceMap::BlockSize == 4);
   }
 
   // The rays of a bundle, handed to the lanes of several walks in turn.
@@ -393,7 +393,7 @@ private:
       {
         const float q[3] = { position[0][l], position[1][l], position[2][l] };
         float gi[3];
-        grid.LatticeGradient(q, SampleInterpolation::Linear, gi);
+        grid.LatticeGradient(q, Interpolation::Linear, gi);
         for (int a = 0; a < 3; ++a)
         {
           index[a][l] = gi[a];

@@ -394,10 +394,7 @@ void lumenRayCastMapper::PrepareIntegration(
   setup.Grid = &impl.Grid;
   setup.Tables = impl.Tables;
   setup.Blend = volume.Blend;
-  setup.Interpolation = volume.Sampling == lumen::Interpolation::Cubic
-    ? lumen::SampleInterpolation::CatmullRom
-    : volume.Sampling == lumen::Interpolation::Nearest ? lumen::SampleInterpolation::Nearest
-                                                       : lumen::SampleInterpolation::Linear;
+  setup.Interpolation = volume.Sampling;
   setup.PreClassification = this->PreClassification;
   setup.CentralDifferences = this->GradientMode == lumen::GradientMode::Central;
   setup.BackToFront = this->BackToFront;

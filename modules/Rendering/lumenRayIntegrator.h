@@ -42,7 +42,7 @@ struct IntegrationSetup
    */
   const PreIntegrationTable* PreIntegrated = nullptr;
   BlendMode Blend = BlendMode::Composite;
-  SampleInterpolation Interpolation = SampleInterpolation::Linear;
+  lumen::Interpolation Interpolation = lumen::Interpolation::Linear;
   bool PreClassification = false;
   bool CentralDifferences = true;
   bool BackToFront = false;

@@ -310,7 +310,7 @@ struct RayWalker
       haveGradient = true;
     };
 
-    if (this->S.PreClassification && this->S.Interpolation == SampleInterpolation::Linear)
+    if (this->S.PreClassification && this->S.Interpolation == Interpolation::Linear)
     {
       if (!this->PreClassified(p, full, ratio, rgb, alpha))
       {

@@ -1,26 +1,20 @@
 #ifndef lumenVolumeGrid_h
 #define lumenVolumeGrid_h
 
-#include <vtkType.h>
-
-class vtkDataArray;
-
 #include "lumenAlwaysInline.h"
+#include "lumenPreset.h"
+
+#include <vtkType.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+class vtkDataArray;
+
 namespace lumen
 {
-enum class SampleInterpolation
-{
-  Nearest,
-  Linear,
-  CatmullRom
-};
-
 /**
  * The sampling part of the shared integration core: a scalar volume as float voxels, sampled at
  * continuous index positions (voxel centres at integers) by nearest neighbour, trilinear, or
@@ -78,17 +72,17 @@ struct VolumeGrid
   }
 
   template <typename Real>
-  LUMEN_ALWAYS_INLINE float Sample(const Real p[3], SampleInterpolation mode) const
+  LUMEN_ALWAYS_INLINE float Sample(const Real p[3], Interpolation mode) const
   {
     switch (mode)
     {
-      case SampleInterpolation::Nearest:
+      case Interpolation::Nearest:
         return this->At(static_cast<int>(std::floor(p[0] + Real(0.5))),
           static_cast<int>(std::floor(p[1] + Real(0.5))),
           static_cast<int>(std::floor(p[2] + Real(0.5))));
-      case SampleInterpolation::Linear:
+      case Interpolation::Linear:
         return this->Trilinear(p);
-      case SampleInterpolation::CatmullRom:
+      case Interpolation::Cubic:
         return this->Cubic(p);
     }
     return 0.f;
@@ -167,7 +161,7 @@ struct VolumeGrid
   /** Gradient per index step at p; `center` is the already sampled f(p) (forward differences). */
   template <typename Real>
   inline void IndexGradient(
-    const Real p[3], SampleInterpolation mode, bool central, float center, Real g[3]) const
+    const Real p[3], Interpolation mode, bool central, float center, Real g[3]) const
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -191,8 +185,7 @@ struct VolumeGrid
    * value equals Sample's up to rounding).
    */
   template <typename Real>
-  LUMEN_ALWAYS_INLINE float LatticeSample(
-    const Real p[3], SampleInterpolation mode, Real g[3]) const
+  LUMEN_ALWAYS_INLINE float LatticeSample(const Real p[3], Interpolation mode, Real g[3]) const
   {
     float r[4];
     this->LatticeLanes(this->Lattice, p, mode, r);
@@ -204,8 +197,7 @@ struct VolumeGrid
 
   /** Index-space gradient at p from CompactLattice or else Lattice (one must be set). */
   template <typename Real>
-  LUMEN_ALWAYS_INLINE void LatticeGradient(
-    const Real p[3], SampleInterpolation mode, Real g[3]) const
+  LUMEN_ALWAYS_INLINE void LatticeGradient(const Real p[3], Interpolation mode, Real g[3]) const
   {
     if (!this->CompactLattice)
     {
@@ -227,9 +219,9 @@ struct VolumeGrid
    */
   template <typename Lane, typename Real>
   LUMEN_ALWAYS_INLINE void LatticeLanes(
-    const Lane* lattice, const Real p[3], SampleInterpolation mode, float r[4]) const
+    const Lane* lattice, const Real p[3], Interpolation mode, float r[4]) const
   {
-    if (mode == SampleInterpolation::Nearest)
+    if (mode == Interpolation::Nearest)
     {
       int n[3];
       for (int a = 0; a < 3; ++a)

@@ -90,8 +90,8 @@ TEST(CompactVoxels, SampleAsTheFloatVoxels)
       {
         ASSERT_EQ(both.At(i, j, k), floats.At(i, j, k));
         const float p[3] = { static_cast<float>(i), static_cast<float>(j), static_cast<float>(k) };
-        ASSERT_EQ(both.Sample(p, lumen::SampleInterpolation::Linear),
-          floats.Sample(p, lumen::SampleInterpolation::Linear));
+        ASSERT_EQ(both.Sample(p, lumen::Interpolation::Linear),
+          floats.Sample(p, lumen::Interpolation::Linear));
       }
   // Between them: the same up to float rounding (values up to 3000: an ulp is 2.4e-4), for
   // every interpolation, and positions outside clamped alike.
@@ -101,8 +101,8 @@ TEST(CompactVoxels, SampleAsTheFloatVoxels)
   {
     float p[3];
     RandomPosition(state, p);
-    for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear,
-           lumen::SampleInterpolation::CatmullRom })
+    for (auto mode :
+      { lumen::Interpolation::Nearest, lumen::Interpolation::Linear, lumen::Interpolation::Cubic })
     {
       worst = std::max(
         worst, std::abs(static_cast<double>(both.Sample(p, mode)) - floats.Sample(p, mode)));
@@ -137,7 +137,7 @@ TEST(CompactVoxels, LatticeGradientsAsTheFloatLattice)
     {
       float p[3];
       RandomPosition(state, p);
-      for (auto mode : { lumen::SampleInterpolation::Nearest, lumen::SampleInterpolation::Linear })
+      for (auto mode : { lumen::Interpolation::Nearest, lumen::Interpolation::Linear })
       {
         float expected[3], actual[3];
         floats.LatticeSample(p, mode, expected);
