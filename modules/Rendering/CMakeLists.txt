@@ -1,26 +1,29 @@
 find_package(OpenGL REQUIRED) # glDrawArrays is OpenGL 1.1, called directly (not through glew)
+# private/: the ray caster's frame and walks, the per-sample kernels, the slicer's textures, labels
+# and shared state, the scene's depth and lights, the segment classes: used by this module's
+# sources only.
 lumen_add_module(Rendering
   SOURCES
     lumenClassifier.cxx
     lumenEmptySpaceMap.cxx
-    lumenVisibleFootprint.cxx
     lumenImageQuad.cxx
     lumenPreIntegration.cxx
-    lumenRayCastFrame.cxx
     lumenRayCastMapper.cxx
-    lumenLaneWalk.cxx
     lumenRayIntegrator.cxx
-    lumenRayWalk.cxx
-    lumenSceneDepth.cxx
-    lumenSceneLights.cxx
-    lumenSegmentClasses.cxx
     lumenSliceDraw.cxx
     lumenSliceGeometry.cxx
-    lumenSliceLabels.cxx
     lumenSliceMapper.cxx
-    lumenSliceTextures.cxx
+    lumenVisibleFootprint.cxx
     lumenVolumeGrid.cxx
     lumenVolumeMapperBase.cxx
+    private/lumenLaneWalk.cxx
+    private/lumenRayCastFrame.cxx
+    private/lumenRayWalk.cxx
+    private/lumenSceneDepth.cxx
+    private/lumenSceneLights.cxx
+    private/lumenSegmentClasses.cxx
+    private/lumenSliceLabels.cxx
+    private/lumenSliceTextures.cxx
   PUBLIC_LINK
     lumen::Core lumen::LabelMap VTK::RenderingCore VTK::RenderingVolume
   PRIVATE_LINK
