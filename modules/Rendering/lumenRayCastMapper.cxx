@@ -43,9 +43,6 @@ struct lumenRayCastMapper::Internals
   lumen::VolumeGrid Grid;
   unsigned long GridVersion = 0;
   std::optional<lumen::IsoContourSettings> IsoContour;
-  // The base's classification tables for this frame (valid from PrepareVolume on).
-  lumen::Classifier* Tables = nullptr;
-  unsigned long TableVersion = 0;
 
   // Lattice gradients: 16-bit when the compact voxels' differences fit (half the memory; their
   // scale is kept in Grid), else float; one of the two is kept.
@@ -64,7 +61,6 @@ struct lumenRayCastMapper::Internals
   };
   PreIntegratedSlot PreIntegrated[2];
   int NextPreIntegrated = 0;
-  double Range[2] = { 0, 0 };
 
   lumen::EmptySpaceMap EmptySpace;
   lumen::VisibleFootprint Footprint;
@@ -180,12 +176,8 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
     return false;
   }
   this->PrepareGrid(volume);
-  impl.Tables = volume.Tables;
-  impl.TableVersion = volume.TableVersion;
-  impl.Range[0] = volume.Range[0];
-  impl.Range[1] = volume.Range[1];
-  impl.Tables->IsoContour = impl.IsoContour;
-  impl.Tables->CorrectFor(sampleDistance / impl.Tables->GetUnitDistance());
+  volume.Tables->IsoContour = impl.IsoContour;
+  volume.Tables->CorrectFor(sampleDistance / volume.Tables->GetUnitDistance());
   frame.Setup.Labels = nullptr;
   if (volume.Labelled)
   {
@@ -200,7 +192,7 @@ bool lumenRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int widt
   this->PrepareEmptySpace(volume, frame);
   this->PrepareView(ren, volume, width, height, aspect, frame);
   this->PrepareIntegration(ren, volume, sampleDistance, frame);
-  if (this->PreIntegration && !this->PreparePreIntegration(sampleDistance, frame))
+  if (this->PreIntegration && !this->PreparePreIntegration(volume, sampleDistance, frame))
   {
     return false;
   }
@@ -298,7 +290,7 @@ void lumenRayCastMapper::PrepareEmptySpace(const PreparedVolume& volume, lumen::
     ? static_cast<float>(volume.Property->GetIsoSurfaceValues()->GetValue(0))
     : 0.f;
   const int mode = blend == lumen::BlendMode::IsoSurface ? 1 : 0;
-  if (impl.EmptySpaceMode != mode || impl.EmptySpaceClassVersion != impl.TableVersion ||
+  if (impl.EmptySpaceMode != mode || impl.EmptySpaceClassVersion != volume.TableVersion ||
     (mode == 1 && impl.EmptySpaceIso != iso))
   {
     if (mode == 1)
@@ -311,10 +303,10 @@ void lumenRayCastMapper::PrepareEmptySpace(const PreparedVolume& volume, lumen::
     }
     else
     {
-      impl.EmptySpace.Classify(*impl.Tables);
+      impl.EmptySpace.Classify(*volume.Tables);
     }
     impl.EmptySpaceMode = mode;
-    impl.EmptySpaceClassVersion = impl.TableVersion;
+    impl.EmptySpaceClassVersion = volume.TableVersion;
     impl.EmptySpaceIso = iso;
   }
   setup.EmptySpace = &impl.EmptySpace;
@@ -392,7 +384,7 @@ void lumenRayCastMapper::PrepareIntegration(
   vtkVolumeProperty* property = volume.Property;
   this->GatherLights(ren, lumen::IntegrationSetup::MaximumLights, setup.Lights);
   setup.Grid = &impl.Grid;
-  setup.Tables = impl.Tables;
+  setup.Tables = volume.Tables;
   setup.Blend = volume.Blend;
   setup.Interpolation = volume.Sampling;
   setup.PreClassification = this->PreClassification;
@@ -414,14 +406,15 @@ void lumenRayCastMapper::PrepareIntegration(
 
 // The slab table of pre-integration; two are kept, since the still and the interactive pass
 // differ in their step.
-bool lumenRayCastMapper::PreparePreIntegration(double sampleDistance, lumen::RayCastFrame& frame)
+bool lumenRayCastMapper::PreparePreIntegration(
+  const PreparedVolume& volume, double sampleDistance, lumen::RayCastFrame& frame)
 {
   Internals& impl = *this->Impl;
   Internals::PreIntegratedSlot* slot = nullptr;
   for (auto& candidate : impl.PreIntegrated)
   {
-    if (candidate.Table.IsBuilt() && candidate.TableVersion == impl.TableVersion &&
-      candidate.Range[0] == impl.Range[0] && candidate.Range[1] == impl.Range[1] &&
+    if (candidate.Table.IsBuilt() && candidate.TableVersion == volume.TableVersion &&
+      candidate.Range[0] == volume.Range[0] && candidate.Range[1] == volume.Range[1] &&
       candidate.Distance == sampleDistance && candidate.Size == this->PreIntegrationTableSize)
     {
       slot = &candidate;
@@ -434,7 +427,7 @@ bool lumenRayCastMapper::PreparePreIntegration(double sampleDistance, lumen::Ray
     impl.NextPreIntegrated = 1 - impl.NextPreIntegrated;
     try
     {
-      slot->Table.Build(*impl.Tables, sampleDistance, this->PreIntegrationTableSize);
+      slot->Table.Build(*volume.Tables, sampleDistance, this->PreIntegrationTableSize);
     }
     catch (const std::exception& e)
     {
@@ -442,9 +435,9 @@ bool lumenRayCastMapper::PreparePreIntegration(double sampleDistance, lumen::Ray
       vtkErrorMacro(<< e.what());
       return false;
     }
-    slot->TableVersion = impl.TableVersion;
-    slot->Range[0] = impl.Range[0];
-    slot->Range[1] = impl.Range[1];
+    slot->TableVersion = volume.TableVersion;
+    slot->Range[0] = volume.Range[0];
+    slot->Range[1] = volume.Range[1];
     slot->Distance = sampleDistance;
     slot->Size = this->PreIntegrationTableSize;
   }

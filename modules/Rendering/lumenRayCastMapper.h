@@ -157,7 +157,8 @@ private:
     double aspect, lumen::RayCastFrame& frame);
   void PrepareIntegration(vtkRenderer* ren, const PreparedVolume& volume, double sampleDistance,
     lumen::RayCastFrame& frame);
-  bool PreparePreIntegration(double sampleDistance, lumen::RayCastFrame& frame);
+  bool PreparePreIntegration(
+    const PreparedVolume& volume, double sampleDistance, lumen::RayCastFrame& frame);
   void PrepareLattice(const lumen::RayCastFrame& frame);
   /** Reads the z-buffer of geometry drawn before the volume into the frame (Render only). */
   void ReadSceneDepth(vtkRenderer* ren, int isd, int width, int height, lumen::RayCastFrame& frame);

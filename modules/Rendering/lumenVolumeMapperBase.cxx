@@ -172,11 +172,11 @@ std::string BlendList(const std::set<lumen::BlendMode>& blends)
 bool lumenVolumeMapperBase::CheckRequest(vtkVolumeProperty* property, lumen::BlendMode& blend)
 {
   const lumen::RenderingCapabilities c = this->GetCapabilities();
-  if (!ToBlendMode(this->BlendMode, blend) || !c.Blends.count(blend))
+  const bool named = ToBlendMode(this->BlendMode, blend);
+  if (!named || !c.Blends.count(blend))
   {
     vtkErrorMacro(<< this->GetClassName() << " has no blend mode "
-                  << (ToBlendMode(this->BlendMode, blend) ? lumen::ToString(blend)
-                                                          : std::to_string(this->BlendMode)));
+                  << (named ? lumen::ToString(blend) : std::to_string(this->BlendMode)));
     return false;
   }
   const bool twoD = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
