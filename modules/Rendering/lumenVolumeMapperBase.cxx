@@ -100,49 +100,45 @@ void lumenVolumeMapperBase::ApplyOptions(const lumen::MapperOptions& options)
   this->ApplyMapperOptions(options);
 }
 
+namespace
+{
+// VTK's blend modes and Lumen's, one pair a row: both translations read this table.
+struct BlendPair
+{
+  int VTK;
+  lumen::BlendMode Lumen;
+};
+constexpr BlendPair BlendPairs[] = {
+  { vtkVolumeMapper::COMPOSITE_BLEND, lumen::BlendMode::Composite },
+  { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, lumen::BlendMode::MaximumIntensity },
+  { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, lumen::BlendMode::MinimumIntensity },
+  { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, lumen::BlendMode::AverageIntensity },
+  { vtkVolumeMapper::ADDITIVE_BLEND, lumen::BlendMode::Additive },
+  { vtkVolumeMapper::ISOSURFACE_BLEND, lumen::BlendMode::IsoSurface },
+};
+}
+
 bool lumenVolumeMapperBase::ToBlendMode(int vtkBlend, lumen::BlendMode& mode)
 {
-  switch (vtkBlend)
+  for (const auto& pair : BlendPairs)
   {
-    case COMPOSITE_BLEND:
-      mode = lumen::BlendMode::Composite;
+    if (pair.VTK == vtkBlend)
+    {
+      mode = pair.Lumen;
       return true;
-    case MAXIMUM_INTENSITY_BLEND:
-      mode = lumen::BlendMode::MaximumIntensity;
-      return true;
-    case MINIMUM_INTENSITY_BLEND:
-      mode = lumen::BlendMode::MinimumIntensity;
-      return true;
-    case AVERAGE_INTENSITY_BLEND:
-      mode = lumen::BlendMode::AverageIntensity;
-      return true;
-    case ADDITIVE_BLEND:
-      mode = lumen::BlendMode::Additive;
-      return true;
-    case ISOSURFACE_BLEND:
-      mode = lumen::BlendMode::IsoSurface;
-      return true;
-    default:
-      return false;
+    }
   }
+  return false;
 }
 
 int lumenVolumeMapperBase::ToVTKBlendMode(lumen::BlendMode mode)
 {
-  switch (mode)
+  for (const auto& pair : BlendPairs)
   {
-    case lumen::BlendMode::Composite:
-      return COMPOSITE_BLEND;
-    case lumen::BlendMode::MaximumIntensity:
-      return MAXIMUM_INTENSITY_BLEND;
-    case lumen::BlendMode::MinimumIntensity:
-      return MINIMUM_INTENSITY_BLEND;
-    case lumen::BlendMode::AverageIntensity:
-      return AVERAGE_INTENSITY_BLEND;
-    case lumen::BlendMode::Additive:
-      return ADDITIVE_BLEND;
-    case lumen::BlendMode::IsoSurface:
-      return ISOSURFACE_BLEND;
+    if (pair.Lumen == mode)
+    {
+      return pair.VTK;
+    }
   }
   return COMPOSITE_BLEND;
 }

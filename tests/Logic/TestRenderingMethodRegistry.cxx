@@ -11,6 +11,9 @@
 #include <vtkSmartVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
+#include <iterator>
+#include <set>
+
 namespace
 {
 lumen::Preset Composite()
@@ -384,4 +387,26 @@ TEST(RenderingMethodRegistry, DoublePrecisionOnlyWhereSupported)
     EXPECT_NE(ErrorOf(name, Composite(), settings).find("double-precision"), std::string::npos)
       << name;
   }
+}
+
+TEST(RenderingMethodRegistry, BlendModesTranslateBothWaysAndOnlyKnownOnes)
+{
+  const lumen::BlendMode all[] = { lumen::BlendMode::Composite, lumen::BlendMode::MaximumIntensity,
+    lumen::BlendMode::MinimumIntensity, lumen::BlendMode::AverageIntensity,
+    lumen::BlendMode::Additive, lumen::BlendMode::IsoSurface };
+  std::set<int> vtkModes;
+  for (auto mode : all)
+  {
+    const int vtk = lumenVolumeMapperBase::ToVTKBlendMode(mode);
+    vtkModes.insert(vtk);
+    lumen::BlendMode back = lumen::BlendMode::Composite;
+    ASSERT_TRUE(lumenVolumeMapperBase::ToBlendMode(vtk, back)) << lumen::ToString(mode);
+    EXPECT_EQ(back, mode) << lumen::ToString(mode);
+  }
+  EXPECT_EQ(vtkModes.size(), std::size(all)) << "two Lumen modes map to one VTK mode";
+  EXPECT_EQ(lumenVolumeMapperBase::ToVTKBlendMode(lumen::BlendMode::MaximumIntensity),
+    vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  lumen::BlendMode unchanged = lumen::BlendMode::Additive;
+  EXPECT_FALSE(lumenVolumeMapperBase::ToBlendMode(-1, unchanged));
+  EXPECT_EQ(unchanged, lumen::BlendMode::Additive);
 }

@@ -264,7 +264,7 @@ struct RayWalker
   }
 
   // Blinn-Phong (kernels::BlinnPhong) with the ray's lights.
-  void Shade(Real rgb[3], const Real g[3], Real magnitude) const
+  LUMEN_ALWAYS_INLINE void Shade(Real rgb[3], const Real g[3], Real magnitude) const
   {
     kernels::BlinnPhong(this->Surface, this->Lights, this->R.ViewDir, rgb, g, magnitude);
   }
