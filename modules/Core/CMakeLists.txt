@@ -4,6 +4,7 @@ lumen_add_module(Core
   SOURCES
     lumenCamera.cxx
     lumenError.cxx
+    lumenMemoryLimit.cxx
     lumenParallelFor.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
