@@ -290,3 +290,14 @@ if(CMAKE_GENERATOR MATCHES "Makefiles" OR CMAKE_GENERATOR STREQUAL "Ninja")
 else()
   message(STATUS "Lumen: no Link.NoQt tests with the ${CMAKE_GENERATOR} generator")
 endif()
+
+# The volume-file header checks (MetaImage, NIfTI-1/2, NRRD, VTI) and the capped decompression,
+# on synthetic files the tests write (lumenVolumeFileWriters); no display needed.
+lumen_add_test_executable(lumenVolumeFileTests SOURCES
+  IO/lumenVolumeFileWriters.cxx
+  IO/TestMetaImageHeaders.cxx
+  IO/TestNiftiHeaders.cxx
+  IO/TestNrrdHeaders.cxx
+  IO/TestVTIHeaders.cxx
+  LINK lumen::IO ZLIB::ZLIB VTK::IOXML)
+lumen_use_private_headers(lumenVolumeFileTests IO)

@@ -3,7 +3,9 @@ find_package(GDCM REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # private/: the decoder, tag access, frame conversion, stack geometry and resampling, and the
-# structure check (the element walker and the codestream checks), used only by this module's sources (and white-boxed by tests/IO).
+# structure check (the element walker and the codestream checks), the volume-file header checks
+# (lumen*Header, lumenHeaderCheck, lumenCappedInflate, lumenReaderSupport), used only by this
+# module's sources (and white-boxed by tests/IO).
 lumen_add_module(IO
   SOURCES
     lumenDICOMScanner.cxx
@@ -13,6 +15,13 @@ lumen_add_module(IO
     private/lumenDICOMPixelDecoder.cxx
     private/lumenDICOMStructureCheck.cxx
     private/lumenDICOMTags.cxx
+    private/lumenCappedInflate.cxx
+    private/lumenHeaderCheck.cxx
+    private/lumenMetaImageHeader.cxx
+    private/lumenNiftiHeader.cxx
+    private/lumenNrrdHeader.cxx
+    private/lumenReaderSupport.cxx
+    private/lumenVTIHeader.cxx
     lumenVolumeFileReader.cxx
     lumenVolumeFileWriter.cxx
     lumenVolumeLoader.cxx
