@@ -6,7 +6,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <vector>
 
 namespace
 {
@@ -26,6 +25,21 @@ struct Inflater
     if (this->Open)
       inflateEnd(&this->Stream);
   }
+};
+
+// An uninitialised byte buffer.
+struct Buffer
+{
+  explicit Buffer(std::size_t n)
+    : Data(new unsigned char[n])
+    , Size(n)
+  {
+  }
+  unsigned char* data() { return this->Data.get(); }
+  unsigned char& operator[](std::size_t i) { return this->Data[i]; }
+  std::size_t size() const { return this->Size; }
+  std::unique_ptr<unsigned char[]> Data;
+  std::size_t Size;
 };
 
 std::string Count(std::uint64_t n)
@@ -50,8 +64,14 @@ lumen::InflateCount lumen::InflateCapped(const std::string& path, std::uint64_t 
     throw Error(path + ": cannot start zlib");
   inflater.Open = true;
 
-  std::vector<unsigned char> in(Chunk);
-  std::vector<unsigned char> out(Chunk);
+  // Buffers no larger than the stream and its promised output need (a VTI zlib block is 32 KiB),
+  // left uninitialised: zeroing 512 KiB per block cost more than inflating it.
+  const std::size_t inSize = length >= 0 && static_cast<std::uint64_t>(length) < Chunk
+    ? static_cast<std::size_t>(length) + 2
+    : Chunk;
+  const std::size_t outSize = expected < Chunk ? static_cast<std::size_t>(expected) + 1 : Chunk;
+  Buffer in(inSize);
+  Buffer out(outSize);
   InflateCount count;
   std::uint64_t left = length < 0 ? UINT64_MAX : static_cast<std::uint64_t>(length);
   bool gzip = false;
@@ -61,7 +81,7 @@ lumen::InflateCount lumen::InflateCapped(const std::string& path, std::uint64_t 
   {
     if (inflater.Stream.avail_in == 0)
     {
-      const std::size_t want = left < Chunk ? static_cast<std::size_t>(left) : Chunk;
+      const std::size_t want = left < in.size() ? static_cast<std::size_t>(left) : in.size();
       const std::size_t got = want ? std::fread(in.data(), 1, want, file.get()) : 0;
       if (got == 0)
         break; // the input ends before the stream does
@@ -98,7 +118,7 @@ lumen::InflateCount lumen::InflateCapped(const std::string& path, std::uint64_t 
         const std::size_t kept = inflater.Stream.avail_in;
         if (kept)
           in[0] = inflater.Stream.next_in[0];
-        const std::size_t room = Chunk - kept;
+        const std::size_t room = in.size() - kept;
         const std::size_t want = left < room ? static_cast<std::size_t>(left) : room;
         const std::size_t got = want ? std::fread(in.data() + kept, 1, want, file.get()) : 0;
         left -= got;
