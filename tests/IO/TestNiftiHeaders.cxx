@@ -68,10 +68,15 @@ TEST(NiftiHeaders, CrashesAndHangsAreRefused)
   EXPECT_NE(ReadError(u).find("datatype 1536 is not supported"), std::string::npos);
 
   Nifti1 zero;
-  zero.Dim[2] = 0; // gzread looped forever
+  zero.Dim[2] = 0;
   const std::string z = VolumePath("zero-dim.nii.gz");
   WriteBytes(z, Gzip(zero.Bytes()));
   EXPECT_NE(ReadError(z).find("dim[2] = 0"), std::string::npos);
+  Nifti1 empty;
+  empty.Dim[1] = empty.Dim[2] = empty.Dim[3] = 0; // the hang; dim[3] = 0 alone segfaulted
+  const std::string e = VolumePath("zero-dims.nii.gz");
+  WriteBytes(e, Gzip(empty.Bytes()));
+  EXPECT_NE(ReadError(e).find("dim[1] = 0"), std::string::npos);
 
   Nifti1 none;
   none.Dim[0] = 0; // read as 1 x 1 x 1
