@@ -123,6 +123,44 @@ void ExpandPattern(const std::string& path, const std::vector<std::string>& word
   }
 }
 
+// "sizes" and "spacings": one value per dimension, sizes 1 to INT_MAX, spacings numbers.
+void ParseCounts(const std::string& path, const std::string& field, const std::string& value,
+  int dimension, int line, Parsed& p)
+{
+  const auto tokens = lumen::Tokens(value);
+  if (dimension < 1 || tokens.size() != static_cast<std::size_t>(dimension))
+  {
+    throw Error(path + ": " + field + " has " + std::to_string(tokens.size()) +
+      " values where the dimension is " + std::to_string(dimension) + " (" + Where(line) + ")");
+  }
+  if (field == "spacings")
+    p.Spacings.clear();
+  else
+    p.Sizes.clear();
+  for (const auto& t : tokens)
+  {
+    if (field == "sizes")
+    {
+      std::int64_t n;
+      if (!lumen::ParseInteger(t, n))
+        throw Error(path + ": sizes: '" + t.substr(0, 32) + "' is not an integer");
+      if (n < 1 || n > INT_MAX)
+      {
+        throw Error(path + ": sizes: " + t.substr(0, 32) + " voxels along an axis (1 to " +
+          std::to_string(INT_MAX) + " needed)");
+      }
+      p.Sizes.push_back(n);
+    }
+    else
+    {
+      double v;
+      if (!lumen::ParseDecimal(t, v, true))
+        throw Error(path + ": spacings: '" + t.substr(0, 32) + "' is not a number");
+      p.Spacings.push_back(v);
+    }
+  }
+}
+
 void ParseLines(const std::string& path, const std::string& text, Parsed& p)
 {
   std::size_t at = 0;
@@ -167,40 +205,7 @@ void ParseLines(const std::string& path, const std::string& text, Parsed& p)
       p.Header.Space = lumen::LowerCase(value);
     }
     else if (field == "sizes" || field == "spacings")
-    {
-      const auto tokens = lumen::Tokens(value);
-      if (dimension < 1 || tokens.size() != static_cast<std::size_t>(dimension))
-      {
-        throw Error(path + ": " + field + " has " + std::to_string(tokens.size()) +
-          " values where the dimension is " + std::to_string(dimension) + " (" + Where(line) + ")");
-      }
-      if (field == "spacings")
-        p.Spacings.clear();
-      else
-        p.Sizes.clear();
-      for (const auto& t : tokens)
-      {
-        if (field == "sizes")
-        {
-          std::int64_t n;
-          if (!lumen::ParseInteger(t, n))
-            throw Error(path + ": sizes: '" + t.substr(0, 32) + "' is not an integer");
-          if (n < 1 || n > INT_MAX)
-          {
-            throw Error(path + ": sizes: " + t.substr(0, 32) + " voxels along an axis (1 to " +
-              std::to_string(INT_MAX) + " needed)");
-          }
-          p.Sizes.push_back(n);
-        }
-        else
-        {
-          double v;
-          if (!lumen::ParseDecimal(t, v, true))
-            throw Error(path + ": spacings: '" + t.substr(0, 32) + "' is not a number");
-          p.Spacings.push_back(v);
-        }
-      }
-    }
+      ParseCounts(path, field, value, dimension, line, p);
     else if (field == "type")
     {
       p.TypeSize = TypeSize(value);

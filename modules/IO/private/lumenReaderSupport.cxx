@@ -23,8 +23,8 @@ std::string WithoutLoggerLines(const std::string& text)
   std::string kept;
   while (std::getline(lines, line))
   {
-    const bool logger = line.size() > 12 && line[0] == '(' && line.find("s) [") != std::string::npos &&
-      line.find("s) [") < 16;
+    const bool logger = line.size() > 12 && line[0] == '(' &&
+      line.find("s) [") != std::string::npos && line.find("s) [") < 16;
     if (!logger)
       kept += line + "\n";
   }
