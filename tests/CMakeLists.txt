@@ -298,6 +298,7 @@ lumen_add_test_executable(lumenVolumeFileTests SOURCES
   IO/TestMetaImageHeaders.cxx
   IO/TestNiftiHeaders.cxx
   IO/TestNrrdHeaders.cxx
+  IO/TestReaderSupport.cxx
   IO/TestVTIHeaders.cxx
   LINK lumen::IO ZLIB::ZLIB VTK::IOXML)
 lumen_use_private_headers(lumenVolumeFileTests IO)

@@ -10,22 +10,25 @@
 #include <vtkNew.h>
 
 #include <cmath>
+#include <regex>
 #include <sstream>
 
 namespace
 {
 // VTK's errors and warnings also go to vtkLogger (loguru), which prints them on stderr unless a
-// command switched it off: those lines are VTKMessageCapture's already, so they are dropped.
+// command switched it off, as "[date] (   0.034s) [thread]  file.cxx:30  ERR| text", coloured
+// on a terminal. Those lines are VTKMessageCapture's already, so they are dropped, and so are
+// the colour codes.
 std::string WithoutLoggerLines(const std::string& text)
 {
-  std::istringstream lines(text);
+  static const std::regex escape("\x1b\\[[0-9;]*m");
+  static const std::regex logger("\\(\\s*[0-9.]+s\\) \\[[^\\]]*\\]");
+  std::istringstream lines(std::regex_replace(text, escape, ""));
   std::string line;
   std::string kept;
   while (std::getline(lines, line))
   {
-    const bool logger = line.size() > 12 && line[0] == '(' &&
-      line.find("s) [") != std::string::npos && line.find("s) [") < 16;
-    if (!logger)
+    if (!std::regex_search(line, logger))
       kept += line + "\n";
   }
   return kept;
