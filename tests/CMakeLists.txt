@@ -170,6 +170,7 @@ lumen_add_test_executable(lumenIOTests SOURCES
   IO/TestDICOMRealData.cxx
   IO/TestDICOMCommands.cxx
   IO/TestDICOMStructureCheck.cxx
+  IO/TestDICOMBadFiles.cxx
   LINK lumenSyntheticDICOM lumen::IO gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB VTK::jsoncpp)
 target_compile_definitions(lumenIOTests PRIVATE LUMEN_CMAKE_COMMAND="${CMAKE_COMMAND}")
 # The stack geometry and the structure check are white-boxed.

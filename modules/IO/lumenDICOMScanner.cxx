@@ -248,7 +248,9 @@ DICOMFrame ReadTopLevelFrame(const std::string& path, const gdcm::Reader& reader
   std::error_code sizeError;
   const auto fileSize = fs::file_size(path, sizeError);
   const size_t at = reader.GetStreamCurrentPosition();
-  if (!syntax.IsEncapsulated() && !sizeError && at > 0)
+  // (A deflated data set's stream position is not an offset into the file.)
+  if (!syntax.IsEncapsulated() && syntax != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian &&
+    !sizeError && at > 0)
     top.PixelBytesInFile = static_cast<long long>(fileSize) - static_cast<long long>(at);
   top.InstanceNumber = instance;
   SetPosition(top, tags.String(ds, PositionTag));
@@ -325,6 +327,37 @@ SplitKey MakeSplitKey(const DICOMFrame& frame, const DICOMSeries& s, bool locali
   return key;
 }
 
+/**
+ * Why a file cannot hold the NumberOfFrames it states ("" when it can): each frame is listed
+ * before any pixel is read, so a count that the file's size rules out (uncompressed: more bytes
+ * than follow the pixel data header; encapsulated: more frames than 8-byte fragment headers fit
+ * in the file) is refused here. One frame is left to the loader, which names a truncated file.
+ */
+std::string ImpossibleFrameCount(
+  const std::string& path, const DICOMFrame& top, const DICOMSeries& s, int frames)
+{
+  if (frames <= 1)
+    return "";
+  const lumen::DICOMPixelFormat& f = s.Format;
+  const long long frameBytes = static_cast<long long>(s.Columns) * s.Rows *
+    std::max(1, f.SamplesPerPixel) * f.BitsAllocated / 8;
+  if (top.PixelBytesInFile >= 0)
+  {
+    const long long promised = frameBytes * frames;
+    if (promised > top.PixelBytesInFile)
+      return "truncated: " + std::to_string(top.PixelBytesInFile) +
+        " bytes of pixel data where the header promises " + std::to_string(promised) + " (" +
+        std::to_string(frames) + " frames)";
+    return "";
+  }
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (!ec && static_cast<unsigned long long>(frames) > size / 8)
+    return "NumberOfFrames " + std::to_string(frames) + " cannot fit in a file of " +
+      std::to_string(size) + " bytes";
+  return "";
+}
+
 // Every frame of a file with its split key: the top-level values, overridden per frame by the
 // functional groups of an enhanced object.
 void ReadFrames(const std::string& path, const gdcm::Reader& reader,
@@ -339,6 +372,9 @@ void ReadFrames(const std::string& path, const gdcm::Reader& reader,
   const std::string temporal = tags.String(ds, gdcm::Tag(0x0020, 0x0100));
   const int instance = tags.Int(ds, gdcm::Tag(0x0020, 0x0013));
   const DICOMFrame top = ReadTopLevelFrame(path, reader, tags, instance);
+  h.SkipReason = ImpossibleFrameCount(path, top, s, frames);
+  if (!h.SkipReason.empty())
+    return;
 
   const gdcm::Tag perFrameTag(0x5200, 0x9230);
   gdcm::SmartPointer<gdcm::SequenceOfItems> perFrame;
@@ -414,6 +450,8 @@ FileHeader ReadHeader(const std::string& path)
   }
   CheckPixelFormat(s);
   ReadFrames(path, reader, tags, h);
+  if (!h.SkipReason.empty())
+    return h;
   h.GroupKey = !s.SeriesUID.empty() ? "uid:" + s.SeriesUID
                                     : "attributes:" + s.StudyUID + "|" + s.PatientID + "|" +
       s.StudyDate + "|" + s.SeriesNumber + "|" + s.SeriesDescription + "|" + s.Modality;
@@ -478,6 +516,31 @@ std::vector<std::string> DICOMDIRFiles(const std::string& path, lumen::DICOMScan
   return files;
 }
 
+// Why a path that is neither a regular file nor a folder cannot be scanned.
+std::string NotAFileOrFolder(const std::string& path)
+{
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(path, ec);
+  if (ec || link.type() == fs::file_type::not_found)
+    return "no such file or folder";
+  const fs::file_status target = fs::status(path, ec);
+  if (link.type() == fs::file_type::symlink && (ec || target.type() == fs::file_type::not_found))
+    return "a symbolic link to nothing (no such file or folder)";
+  switch (target.type())
+  {
+    case fs::file_type::fifo:
+      return "not a regular file or folder (a FIFO)";
+    case fs::file_type::socket:
+      return "not a regular file or folder (a socket)";
+    case fs::file_type::character:
+      return "not a regular file or folder (a character device)";
+    case fs::file_type::block:
+      return "not a regular file or folder (a block device)";
+    default:
+      return "not a regular file or folder";
+  }
+}
+
 std::string SplitNote(const std::vector<SplitKey>& keys, size_t which)
 {
   std::string differ;
@@ -539,7 +602,7 @@ lumen::DICOMScanResult lumen::ScanDICOM(const std::string& path, const DICOMProg
   }
   else
   {
-    throw Error(path + ": no such file or folder");
+    throw Error(path + ": " + NotAFileOrFolder(path));
   }
 
   // With a cold cache, each header read would wait on the disk in turn: ask for the beginnings of

@@ -25,6 +25,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <new>
 #include <type_traits>
 
 #ifdef __linux__
@@ -139,7 +140,9 @@ vtkSmartPointer<vtkDataArray> NewArray(int type, std::size_t values)
     {
       using T = std::remove_pointer_t<decltype(tag)>;
       auto typed = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
-      typed->SetNumberOfValues(static_cast<vtkIdType>(values));
+      // VTK reports a failed allocation on stderr and returns false: the load says so instead.
+      if (!typed->SetNumberOfValues(static_cast<vtkIdType>(values)))
+        throw std::bad_alloc();
       AdviseHugePages(typed->GetVoidPointer(0), values * sizeof(T));
       array = typed;
     });
@@ -261,6 +264,71 @@ struct Loader
   lumen::DICOMGrid Grid;
   std::vector<FileJob> Jobs;
   std::size_t SliceSize = 0;
+  // With Tolerant, a file whose check, read or decoding fails is recorded here (by job: the
+  // work item that failed first in index order, and its one-line error) instead of ending the
+  // load; the caller then loads the series again without those files (docs/dicom.md).
+  bool Tolerant = false;
+  std::mutex FailureMutex;
+  std::map<std::size_t, std::pair<std::size_t, std::string>> Failures;
+
+  // Runs one file's part of the work (item `item` of job `job`), recording its lumen::Error
+  // when Tolerant. Cancelled always ends the load.
+  template <typename F>
+  void PerFile(std::size_t job, std::size_t item, F&& work)
+  {
+    try
+    {
+      work();
+    }
+    catch (const lumen::Cancelled&)
+    {
+      throw;
+    }
+    catch (const lumen::Error& e)
+    {
+      if (!this->Tolerant)
+        throw;
+      std::lock_guard<std::mutex> lock(this->FailureMutex);
+      auto it = this->Failures.find(job);
+      if (it == this->Failures.end() || item < it->second.first)
+        this->Failures[job] = { item, e.what() };
+    }
+  }
+
+  bool Failed(std::size_t job)
+  {
+    std::lock_guard<std::mutex> lock(this->FailureMutex);
+    return this->Failures.count(job) > 0;
+  }
+
+  /**
+   * Files whose uncompressed pixel data (the bytes after its header, from the scan) is shorter
+   * than the frames taken from them need: found before any memory is allocated for those frames,
+   * since a corrupt header may promise gigabytes that the file does not hold.
+   */
+  void CheckPixelBytes()
+  {
+    const lumen::DICOMPixelFormat& f = this->Series.Format;
+    const long long frameBytes = static_cast<long long>(this->Series.Columns) * this->Series.Rows *
+      f.SamplesPerPixel * f.BitsAllocated / 8;
+    for (std::size_t j = 0; j < this->Jobs.size(); ++j)
+    {
+      const FileJob& job = this->Jobs[j];
+      if (job.PixelBytesInFile < 0)
+        continue;
+      int last = 0;
+      for (const auto& frame : job.Frames)
+        last = std::max(last, frame.first);
+      const long long promised = (static_cast<long long>(last) + 1) * frameBytes;
+      if (job.PixelBytesInFile < promised)
+        this->PerFile(j, 0,
+          [&]
+          {
+            throw lumen::Error(job.File + ": truncated: " + std::to_string(job.PixelBytesInFile) +
+              " bytes of pixel data where the header promises " + std::to_string(promised));
+          });
+    }
+  }
 
   lumen::DICOMProgress Stage(double from, double to) const
   {
@@ -363,7 +431,11 @@ struct Loader
       [&](std::size_t i)
       {
         FileJob& job = this->Jobs[several[i]];
-        job.Source = lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
+        this->PerFile(several[i], 0,
+          [&] {
+            job.Source =
+              lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
+          });
       },
       this->Stage(0.0, 0.05), "checking " + SeriesName(this->Series));
 
@@ -371,6 +443,8 @@ struct Loader
     for (std::size_t j = 0; j < this->Jobs.size(); ++j)
     {
       const FileJob& job = this->Jobs[j];
+      if (this->Failed(j))
+        continue;
       if (!single(job) && job.Source.Native)
         for (std::size_t i = 0; i < job.Frames.size(); ++i)
           items.push_back({ j, i, 1 });
@@ -388,55 +462,57 @@ struct Loader
       else
         this->Convert(levels, levels.Current(), frame.second, samples, bytes, form, rescales);
     };
+    // One work item: its frames read or decoded into the output.
+    auto decode = [&](const WorkItem& item)
+    {
+      const FileJob& job = this->Jobs[item.Job];
+      thread_local std::vector<char> contents, samples;
+      lumen::DICOMPixelSource source = job.Source;
+      if (single(job))
+      {
+        const auto& frame = job.Frames.front();
+        if (lumen::ReadDICOMFile(job.File, MaxFileInMemory, contents))
+        {
+          source =
+            lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File), &contents);
+          if (source.Native)
+          {
+            lumen::CheckNativeDICOMFrame(job.File, source, frame.first);
+            native(source, frame,
+              contents.data() + source.Offset +
+                static_cast<long long>(frame.first) * source.FrameBytes);
+            return;
+          }
+        }
+        else
+          source = lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
+      }
+      if (source.Native)
+      {
+        const auto& frame = job.Frames[item.First];
+        samples.resize(static_cast<std::size_t>(source.FrameBytes));
+        lumen::ReadNativeDICOMFrame(job.File, source, frame.first, samples.data());
+        native(source, frame, samples.data());
+        return;
+      }
+      thread_local lumen::DecodedPixels pixels;
+      lumen::DecodeDICOMPixels(
+        job.File, this->Series, job.PixelBytesInFile, pixels, source.PaddingOffset);
+      for (std::size_t i = item.First; i < item.First + item.Count; ++i)
+      {
+        const auto& frame = job.Frames[i];
+        if (frame.first >= pixels.Frames)
+        {
+          throw lumen::Error(job.File + ": frame " + std::to_string(frame.first + 1) +
+            " is missing (the pixel data holds " + std::to_string(pixels.Frames) + ")");
+        }
+        this->Convert(levels, levels.Current(), frame.second, pixels.Frame(frame.first),
+          pixels.BytesPerSample, form, rescales);
+      }
+    };
     lumen::ParallelFor(
       items.size(), this->Options.Threads,
-      [&](std::size_t w)
-      {
-        const WorkItem& item = items[w];
-        const FileJob& job = this->Jobs[item.Job];
-        thread_local std::vector<char> contents, samples;
-        lumen::DICOMPixelSource source = job.Source;
-        if (single(job))
-        {
-          const auto& frame = job.Frames.front();
-          if (lumen::ReadDICOMFile(job.File, MaxFileInMemory, contents))
-          {
-            source = lumen::InspectDICOMPixels(
-              job.File, this->Series, framesInFile.at(job.File), &contents);
-            if (source.Native)
-            {
-              lumen::CheckNativeDICOMFrame(job.File, source, frame.first);
-              native(source, frame,
-                contents.data() + source.Offset +
-                  static_cast<long long>(frame.first) * source.FrameBytes);
-              return;
-            }
-          }
-          else
-            source = lumen::InspectDICOMPixels(job.File, this->Series, framesInFile.at(job.File));
-        }
-        if (source.Native)
-        {
-          const auto& frame = job.Frames[item.First];
-          samples.resize(static_cast<std::size_t>(source.FrameBytes));
-          lumen::ReadNativeDICOMFrame(job.File, source, frame.first, samples.data());
-          native(source, frame, samples.data());
-          return;
-        }
-        thread_local lumen::DecodedPixels pixels;
-        lumen::DecodeDICOMPixels(job.File, this->Series, job.PixelBytesInFile, pixels);
-        for (std::size_t i = item.First; i < item.First + item.Count; ++i)
-        {
-          const auto& frame = job.Frames[i];
-          if (frame.first >= pixels.Frames)
-          {
-            throw lumen::Error(job.File + ": frame " + std::to_string(frame.first + 1) +
-              " is missing (the pixel data holds " + std::to_string(pixels.Frames) + ")");
-          }
-          this->Convert(levels, levels.Current(), frame.second, pixels.Frame(frame.first),
-            pixels.BytesPerSample, form, rescales);
-        }
-      },
+      [&](std::size_t w) { this->PerFile(items[w].Job, w, [&] { decode(items[w]); }); },
       this->Stage(0.05, 0.85), "loading " + SeriesName(this->Series));
     return levels.Finish(this->Options.Threads, this->Stage(0.85, 0.95));
   }
@@ -480,8 +556,70 @@ struct Loader
 
 namespace
 {
+/** The files of a series skipped so far, over the passes of one load. */
+struct SkippedFiles
+{
+  std::size_t Files = 0;                                   // in the series as scanned
+  std::vector<std::pair<std::string, std::string>> Failed; // file, its one-line error
+};
+
 lumen::DICOMVolume LoadSeries(const DICOMSeries& series, const lumen::DICOMLoadOptions& options,
-  const lumen::DICOMProgress& progress)
+  const lumen::DICOMProgress& progress, SkippedFiles* skipped);
+
+/**
+ * The policy for files of a series that fail their check, read or decoding (docs/dicom.md, "One
+ * bad file in a series"): they are skipped and the series is loaded again from the others (so
+ * that the geometry, the gaps reported as missing slices and the output type are those of the
+ * files that load; a file that fails only in that pass is skipped the same way) -- unless every
+ * file failed, more than one file in ten (at least one) failed, or fewer than two slices would
+ * remain of a stack: then one error naming the series and the first failed file.
+ */
+lumen::DICOMVolume LoadWithoutFailedFiles(const DICOMSeries& series, const Loader& loader,
+  const lumen::DICOMLoadOptions& options, const lumen::DICOMProgress& progress,
+  SkippedFiles& skipped)
+{
+  using namespace lumen;
+  std::map<std::string, bool> now;
+  for (const auto& failure : loader.Failures)
+  {
+    skipped.Failed.emplace_back(loader.Jobs[failure.first].File, failure.second.second);
+    now[loader.Jobs[failure.first].File] = true;
+  }
+  const std::size_t files = skipped.Files;
+  const std::size_t failed = skipped.Failed.size();
+  const std::string& first = skipped.Failed.front().second;
+  const std::string more =
+    failed > 1 ? " (and " + std::to_string(failed - 1) + " more files that fail)" : "";
+  if (loader.Failures.size() == loader.Jobs.size())
+  {
+    if (files == 1)
+      throw Error(first);
+    throw Error(SeriesName(series) + ": none of its " + std::to_string(files) +
+      " files can be loaded; " + first + more);
+  }
+  const std::size_t allowed = std::max<std::size_t>(1, files / 10);
+  if (failed > allowed)
+  {
+    throw Error(SeriesName(series) + ": " + std::to_string(failed) + " of its " +
+      std::to_string(files) + " files cannot be loaded (at most " + std::to_string(allowed) +
+      " may be skipped); " + first + more);
+  }
+  DICOMSeries rest = series;
+  rest.Frames.clear();
+  for (const DICOMFrame& frame : series.Frames)
+    if (!now.count(frame.File))
+      rest.Frames.push_back(frame);
+  rest.NumberOfFiles = series.NumberOfFiles - static_cast<int>(now.size());
+  if (loader.Geometry.Order.size() >= 2 && AnalyzeDICOMStack(rest).Order.size() < 2)
+  {
+    throw Error(
+      SeriesName(series) + ": " + first + " (without this file, fewer than two slices remain)");
+  }
+  return LoadSeries(rest, options, progress, &skipped);
+}
+
+lumen::DICOMVolume LoadSeries(const DICOMSeries& series, const lumen::DICOMLoadOptions& options,
+  const lumen::DICOMProgress& progress, SkippedFiles* skipped)
 {
   using namespace lumen;
   if (!series.Loadable)
@@ -489,7 +627,7 @@ lumen::DICOMVolume LoadSeries(const DICOMSeries& series, const lumen::DICOMLoadO
   if (series.Frames.empty() || series.Columns <= 0 || series.Rows <= 0)
     throw Error(SeriesName(series) + ": holds no image");
   DICOMVolume volume;
-  Loader loader{ series, options, progress, AnalyzeDICOMStack(series), {}, {}, 0 };
+  Loader loader{ series, options, progress, AnalyzeDICOMStack(series), {}, {}, 0, false, {}, {} };
   volume.Warnings = loader.Geometry.Warnings;
   loader.Grid =
     ChooseDICOMGrid(loader.Geometry, series.Columns, series.Rows, options, volume.Warnings);
@@ -509,7 +647,20 @@ lumen::DICOMVolume LoadSeries(const DICOMSeries& series, const lumen::DICOMLoadO
     loader.Jobs[it->second].Frames.emplace_back(frame.Frame, k);
   }
 
+  // A file of several that fails is skipped (LoadWithoutFailedFiles); one file alone fails as
+  // it always did, with its own error.
+  if (skipped && skipped->Files == 0)
+    skipped->Files = loader.Jobs.size();
+  loader.Tolerant = skipped && skipped->Files > 1;
+  loader.CheckPixelBytes();
+  if (!loader.Failures.empty())
+    return LoadWithoutFailedFiles(series, loader, options, progress, *skipped);
   vtkSmartPointer<vtkDataArray> scalars = loader.Pixels();
+  if (!loader.Failures.empty())
+  {
+    scalars = nullptr; // the next pass allocates its own
+    return LoadWithoutFailedFiles(series, loader, options, progress, *skipped);
+  }
   if (loader.Grid.Resample)
     scalars = loader.Resample(scalars);
   if (progress && !progress(1.0))
@@ -560,9 +711,10 @@ lumen::DICOMVolume lumen::LoadDICOMSeries(
   // warnings as one line, so that a command's output stays one line.
   StderrCapture capture;
   DICOMVolume volume;
+  SkippedFiles skipped;
   try
   {
-    volume = LoadSeries(series, options, progress);
+    volume = LoadSeries(series, options, progress, &skipped);
   }
   catch (const Cancelled&)
   {
@@ -578,6 +730,15 @@ lumen::DICOMVolume lumen::LoadDICOMSeries(
       throw;
     throw Error(std::string(e.what()) + " (the decoder reported: " + said + ")");
   }
+  catch (const std::bad_alloc&)
+  {
+    const std::string said = OneLine(capture.Finish());
+    std::size_t frames = series.Frames.size();
+    throw Error(SeriesName(series) + ": out of memory for a volume of " +
+      std::to_string(series.Columns) + " x " + std::to_string(series.Rows) + " x " +
+      std::to_string(frames) + " voxels or more" +
+      (said.empty() ? std::string() : " (the decoder reported: " + said + ")"));
+  }
   catch (...)
   {
     const std::string said = OneLine(capture.Finish());
@@ -588,5 +749,12 @@ lumen::DICOMVolume lumen::LoadDICOMSeries(
   const std::string said = OneLine(capture.Finish());
   if (!said.empty())
     volume.Warnings.push_back(SeriesName(series) + ": the decoder reported: " + said);
+  // The skipped files come first: they are what a reader of the warnings must see.
+  std::vector<std::string> warnings;
+  for (const auto& failure : skipped.Failed)
+    warnings.push_back(failure.second + "; skipped: the series is loaded without this file (" +
+      std::to_string(skipped.Failed.size()) + " of " + std::to_string(skipped.Files) +
+      " files skipped)");
+  volume.Warnings.insert(volume.Warnings.begin(), warnings.begin(), warnings.end());
   return volume;
 }

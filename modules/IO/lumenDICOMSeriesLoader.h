@@ -44,9 +44,18 @@ struct DICOMVolume
  * What GDCM's decoders print to stderr meanwhile (all threads) is captured (lumenStderrCapture.h)
  * and attached as one line to the error, or to Warnings when the series loads.
  *
- * Throws lumen::Error naming the file and the problem on a file that cannot be read or decoded,
- * a frame whose size or pixel format differs from the series, or a series that is not loadable;
- * Cancelled when progress asks to stop. Nothing partial is ever returned.
+ * A file of a series of several that fails (its structure check, its read, its decoding, a
+ * frame size or pixel format unlike the series', or uncompressed pixel data shorter than its
+ * header promises, which is checked before any memory is allocated) is skipped: Warnings gets
+ * "FILE: problem; skipped: ..." first, and the series is loaded again from the other files, so
+ * that the gap is reported as missing slices are. When every file fails, more than one in ten
+ * (at least one may), or fewer than two slices would remain, the load throws instead
+ * (docs/dicom.md, "One bad file").
+ *
+ * Throws lumen::Error naming the file and the problem on a series of one file that cannot be read
+ * or decoded, naming the series and the first bad file when too many fail (above), and naming the
+ * series when the volume does not fit in memory; Cancelled when progress asks to stop. Nothing
+ * partial is ever returned.
  */
 DICOMVolume LoadDICOMSeries(const DICOMSeries& series, const DICOMLoadOptions& options = {},
   const DICOMProgress& progress = {});

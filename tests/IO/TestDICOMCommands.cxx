@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace lumen;
@@ -146,6 +147,8 @@ TEST(DICOMCommands, InfoText)
 TEST(DICOMCommands, ErrorsAreOneLineAndNonZero)
 {
   const std::string dir = TwoSeriesFolder();
+  const std::string fifo = FreshDirectory("fifo") + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   struct Case
   {
     const char* Program;
@@ -155,6 +158,7 @@ TEST(DICOMCommands, ErrorsAreOneLineAndNonZero)
   };
   const std::vector<Case> cases = {
     { "lumen-info", { dir + "/absent" }, 1, "no such file or folder" },
+    { "lumen-info", { fifo }, 1, "not a regular file or folder (a FIFO)" },
     { "lumen-info", { dir, "--series", "7" }, 1, "no series '7'" },
     { "lumen-info", { dir, "--series" }, 2, "--series: missing value" },
     { "lumen-info", { dir, "--bogus" }, 2, "--bogus: unknown option" },

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -446,4 +447,65 @@ TEST(DICOMStructureCheck, RLESegmentCountIsChecked)
   image.Rows = s.Rows;
   EXPECT_NE(lumen::CheckDICOMFileStructure(file, &image).find("has 39938 segments where 2 belong"),
     std::string::npos);
+}
+
+namespace
+{
+Bytes ReadBytes(const std::string& file)
+{
+  std::ostringstream contents;
+  contents << std::ifstream(file, std::ios::binary).rdbuf();
+  const std::string text = contents.str();
+  return Bytes(text.begin(), text.end());
+}
+
+std::string CheckBytes(const Bytes& bytes)
+{
+  return CheckDICOMStructure(bytes.data(), bytes.size());
+}
+}
+
+/**
+ * Zero padding after the pixel data (real exports append megabytes of zeros after a frame; GDCM
+ * and pydicom read such files) ends the data set; zeros anywhere else are still an error.
+ */
+TEST(DICOMStructureCheck, TrailingZeroPaddingAfterThePixelData)
+{
+  const char* syntaxes[] = { "1.2.840.10008.1.2", "1.2.840.10008.1.2.1", "1.2.840.10008.1.2.2",
+    "1.2.840.10008.1.2.5", "1.2.840.10008.1.2.4.70" };
+  int n = 0;
+  for (const char* syntax : syntaxes)
+  {
+    lumen::test::SyntheticSeries s;
+    s.Directory = lumen::test::FreshDirectory("padded" + std::to_string(n++));
+    s.TransferSyntax = syntax;
+    s.Columns = 12;
+    s.Rows = 10;
+    s.Positions = { { { 0, 0, 0 } } };
+    const Bytes sound = ReadBytes(lumen::test::WriteSyntheticSeries(s).front());
+    ASSERT_EQ(CheckBytes(sound), "") << syntax;
+    for (std::size_t zeros :
+      { std::size_t(1), std::size_t(7), std::size_t(8), std::size_t(2500) << 10 })
+    {
+      Bytes padded = sound;
+      padded.resize(sound.size() + zeros, 0);
+      EXPECT_EQ(CheckBytes(padded), "") << syntax << ", " << zeros << " zeros";
+    }
+    // A byte that is not zero after the padding: not padding, an element out of order.
+    Bytes junk = sound;
+    junk.resize(sound.size() + 64, 0);
+    junk.back() = 1;
+    EXPECT_NE(CheckBytes(junk), "") << syntax;
+    // Zeros in place of the pixel data (the file cut before it, then zero-filled): an error.
+    const std::size_t pixelData =
+      std::string(sound.begin(), sound.end())
+        .rfind(std::string(
+          syntax == std::string("1.2.840.10008.1.2.2") ? "\x7f\xe0\x00\x10" : "\xe0\x7f\x10\x00",
+          4));
+    ASSERT_NE(pixelData, std::string::npos) << syntax;
+    Bytes cut(sound.begin(), sound.begin() + static_cast<std::ptrdiff_t>(pixelData));
+    cut.resize(cut.size() + 4096, 0);
+    EXPECT_NE(CheckBytes(cut).find("(0000,0000)"), std::string::npos)
+      << syntax << ": " << CheckBytes(cut);
+  }
 }

@@ -521,26 +521,6 @@ TEST(DICOMSynthetic, MixedFolderIsSplitAndNonImagesAreSkipped)
   EXPECT_THROW(SelectDICOMSeries(scan, "9", dir), Error);
 }
 
-TEST(DICOMSynthetic, TruncatedFileNamesTheFile)
-{
-  SyntheticSeries s;
-  s.Directory = FreshDirectory("truncated");
-  s.Columns = 64;
-  s.Rows = 64;
-  const auto files = WriteSyntheticSeries(s);
-  std::filesystem::resize_file(files[1], std::filesystem::file_size(files[1]) - 3000);
-  const DICOMSeries series = OnlySeries(s.Directory);
-  try
-  {
-    LoadDICOMSeries(series);
-    FAIL() << "a truncated file loaded";
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(files[1]), std::string::npos) << e.what();
-  }
-}
-
 TEST(DICOMSynthetic, NonDICOMFileAloneIsAClearError)
 {
   const std::string dir = FreshDirectory("nondicom");

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <fcntl.h>
+#include <limits>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,6 +31,7 @@ lumen::DICOMPixelSource lumen::InspectDICOMPixels(const std::string& file,
   if (!problem.empty())
     throw Error(file + ": " + problem);
   DICOMPixelSource source;
+  source.PaddingOffset = native.PaddingOffset;
   const DICOMPixelFormat& format = series.Format;
   if (native.Offset < 0 || format.SamplesPerPixel != 1 ||
     (format.BitsAllocated != 8 && format.BitsAllocated != 16 && format.BitsAllocated != 32))
@@ -133,12 +136,25 @@ void lumen::ReadNativeDICOMFrame(
 }
 
 void lumen::DecodeDICOMPixels(const std::string& file, const DICOMSeries& series,
-  long long pixelBytesInFile, DecodedPixels& out)
+  long long pixelBytesInFile, DecodedPixels& out, long long paddingOffset)
 {
   // PixmapReader, not ImageReader: the pixels are all Lumen takes from GDCM (geometry and rescale
   // come from its own scan), and ImageReader's geometry code asserts on corrupt enhanced objects.
   gdcm::PixmapReader reader;
-  reader.SetFileName(file.c_str());
+  // A padded file is given to GDCM without its padding, from memory.
+  std::vector<char> unpadded;
+  std::istringstream stream;
+  if (paddingOffset >= 0)
+  {
+    if (!ReadDICOMFile(file, std::numeric_limits<std::size_t>::max(), unpadded) ||
+      static_cast<long long>(unpadded.size()) < paddingOffset)
+      throw Error(file + ": cannot be read (it changed since it was checked?)");
+    stream.str(std::string(unpadded.data(), static_cast<std::size_t>(paddingOffset)));
+    unpadded = std::vector<char>();
+    reader.SetStream(stream);
+  }
+  else
+    reader.SetFileName(file.c_str());
   if (!reader.Read())
   {
     throw Error(file + ": cannot be read as a DICOM image (truncated or corrupt pixel data?)");

@@ -32,6 +32,7 @@ struct DICOMPixelSource
   long long Offset = -1;
   long long FrameBytes = 0;
   int NativeFrames = 0;
+  long long PaddingOffset = -1; // where trailing zero padding begins (-1: none)
 };
 
 /**
@@ -83,9 +84,10 @@ struct DecodedPixels
  * naming the file when GDCM cannot read it or decode its transfer syntax, when its size, frame
  * count or pixel format differ from the series', or when `pixelBytesInFile`
  * (DICOMFrame::PixelBytesInFile; -1: unknown) is less than the uncompressed frames need.
+ * With `paddingOffset` (DICOMPixelSource::PaddingOffset) GDCM reads only the bytes before it.
  */
 void DecodeDICOMPixels(const std::string& file, const DICOMSeries& series,
-  long long pixelBytesInFile, DecodedPixels& out);
+  long long pixelBytesInFile, DecodedPixels& out, long long paddingOffset = -1);
 
 /**
  * A stored value as the DICOM pixel module defines it: BitsStored bits ending at HighBit of the

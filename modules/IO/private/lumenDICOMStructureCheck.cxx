@@ -127,6 +127,8 @@ public:
   long long NativePixelBytes = -1; // the outermost (7FE0,0010) of defined length
   long long NativePixelOffset = -1;
   bool PixelDataSeen = false;           // the walk reached the outermost (7FE0,0010)
+  bool PixelDataDone = false;           // ... and walked it whole
+  std::size_t TrailingZeros = 0;        // zero bytes after the last outermost element
   lumen::DICOMFragments PixelFragments; // offset, length
 
   std::uint16_t U16(std::size_t at, const Syntax& s) const
@@ -190,6 +192,15 @@ public:
     std::uint32_t previous = 0;
     while (at < end || delimited)
     {
+      // Zero padding after the outermost data set (real exports append megabytes of zeros):
+      // accepted once the pixel data has been walked whole, so that zeros cannot stand in for a
+      // cut header or missing pixels.
+      if (depth == 0 && !delimited && this->PixelDataDone && this->ZerosFrom(at, end))
+      {
+        this->TrailingZeros = end - at;
+        at = end;
+        break;
+      }
       if (!this->HeaderFits(at, end, delimited ? "item (no item delimiter)" : "element header"))
         return false;
       const std::uint32_t tag = this->Tag(at, s);
@@ -260,7 +271,10 @@ public:
         if (!ok)
           return false;
         if (depth == 0)
+        {
           ++this->TopLevelElements;
+          this->PixelDataDone = this->PixelDataDone || tag == PixelDataTag;
+        }
         continue;
       }
       if (!this->Fits(tag, length, value, end))
@@ -287,9 +301,18 @@ public:
       }
       at = value + length;
       if (depth == 0)
+      {
         ++this->TopLevelElements;
+        this->PixelDataDone = this->PixelDataDone || tag == PixelDataTag;
+      }
     }
     return true;
+  }
+
+  /** Whether every byte of [at, end) is zero. */
+  bool ZerosFrom(std::size_t at, std::size_t end) const
+  {
+    return std::all_of(this->Data + at, this->Data + end, [](std::uint8_t b) { return b == 0; });
   }
 
   /** Items of a sequence: up to `end`, or with `delimited` up to its delimiter. */
@@ -509,6 +532,8 @@ std::string lumen::CheckDICOMStructure(const std::uint8_t* data, std::size_t siz
   std::size_t start = at;
   const bool walked = walker.DataSet(start, size, syntax, 0, false);
   sound = walked || walker.PixelDataSeen;
+  if (walked && native && walker.TrailingZeros > 0)
+    native->PaddingOffset = static_cast<long long>(size - walker.TrailingZeros);
   if (walked && native && walker.NativePixelOffset >= 0 &&
     (syntaxUID == "1.2.840.10008.1.2" || syntaxUID == "1.2.840.10008.1.2.1"))
   {

@@ -24,6 +24,9 @@ struct DICOMNativePixels
 {
   long long Offset = -1; // of the outermost (7FE0,0010) value
   long long Length = -1;
+  // Where trailing zero padding begins (any sound file, any syntax but deflated; -1: none). GDCM
+  // must not be given the padding: it reads it as elements, slowly, and fails on big endian.
+  long long PaddingOffset = -1;
 };
 
 /**
@@ -49,6 +52,10 @@ struct DICOMNativePixels
  * an implicit VR value of defined length that begins with an item tag is walked as a sequence;
  * encapsulated pixel data holds items of defined length ended by a sequence delimiter.
  * Sequences nest at most 32 deep. Each step advances at least 8 bytes, so the walk ends.
+ * Trailing padding: once the outermost pixel data element has been walked whole, bytes that are
+ * all zero from the end of an outermost element to the end of the data end the data set (real
+ * exports append megabytes of zeros; GDCM and pydicom read such files). Zeros anywhere else, or
+ * before the pixel data, are still an element (0000,0000) out of order or cut.
  *
  * With `image` (what the loader is about to decode), the SIZ marker of every JPEG 2000
  * codestream (syntaxes 1.2.840.10008.1.2.4.90 to .93) that begins a fragment must give its
