@@ -41,6 +41,19 @@ lumenBackgroundTask::~lumenBackgroundTask()
     this->Thread->wait();
     delete this->Thread;
   }
+  for (QThread* thread : this->Abandoned)
+  {
+    thread->disconnect(this);
+    if (thread->wait(5000))
+    {
+      delete thread;
+    }
+    else
+    {
+      // Deleting a running QThread aborts the process: this one is left to the process's exit.
+      thread->setParent(nullptr);
+    }
+  }
 }
 
 bool lumenBackgroundTask::start(Work work, const QString& subject)
@@ -77,7 +90,10 @@ bool lumenBackgroundTask::start(Work work, const QString& subject)
         state->Error = QString::fromUtf8(e.what());
       }
     });
-  connect(this->Thread, &QThread::finished, this, &lumenBackgroundTask::Finish);
+  // One connection for the run's end whether or not it was abandoned meanwhile: a queued
+  // `finished` may already be posted when abandon() is called.
+  QThread* thread = this->Thread;
+  connect(thread, &QThread::finished, this, [this, thread] { this->Ended(thread); });
   this->Thread->start();
   this->Timer->start();
   return true;
@@ -96,11 +112,43 @@ void lumenBackgroundTask::cancel()
   }
 }
 
+void lumenBackgroundTask::abandon()
+{
+  if (!this->Thread)
+  {
+    return;
+  }
+  this->cancel();
+  this->Abandoned.append(this->Thread);
+  this->Thread = nullptr;
+  this->Timer->stop();
+  this->Current.reset();
+  emit this->finished(false, true, QString());
+}
+
+int lumenBackgroundTask::abandonedRunning() const
+{
+  return static_cast<int>(this->Abandoned.size());
+}
+
 void lumenBackgroundTask::wait()
 {
   if (this->Thread)
   {
     this->Thread->wait();
+  }
+}
+
+void lumenBackgroundTask::Ended(QThread* thread)
+{
+  if (thread == this->Thread)
+  {
+    this->Finish();
+  }
+  else if (this->Abandoned.removeOne(thread))
+  {
+    thread->wait();
+    thread->deleteLater();
   }
 }
 

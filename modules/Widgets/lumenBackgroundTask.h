@@ -1,6 +1,7 @@
 #ifndef lumenBackgroundTask_h
 #define lumenBackgroundTask_h
 
+#include <QList>
 #include <QObject>
 #include <QString>
 
@@ -24,6 +25,12 @@ class QTimer;
  * when it has one). `finished` comes on the GUI thread after the thread has ended (isRunning()
  * is already false then, and start() may begin the next run from the slot); the destructor
  * cancels and waits.
+ *
+ * Work that cannot stop (VTK's volume file readers report no progress) is abandoned instead:
+ * abandon() ends the run for the caller at once (`finished` as cancelled, isRunning() false, a new
+ * run may start) while its thread goes on to its end unseen, its result and error dropped. The
+ * destructor waits for such threads too, at most 5 s each, and leaves one still running to the
+ * process's exit rather than block the window's closing (the readers' own limits bound them).
  */
 class lumenBackgroundTask : public QObject
 {
@@ -45,6 +52,13 @@ public:
   bool isRunning() const;
   /** Asks the work to stop: its progress callback returns false from now on. */
   void cancel();
+  /**
+   * Cancels the run and stops waiting for it: `finished(false, true, "")` is emitted now, the
+   * thread ends on its own later and nothing more is heard of it. Nothing happens when idle.
+   */
+  void abandon();
+  /** Threads of abandoned runs that have not ended yet. */
+  int abandonedRunning() const;
   /** Blocks until the thread has ended (finished is still delivered through the event loop). */
   void wait();
 
@@ -59,10 +73,13 @@ signals:
 
 private:
   struct State;
+  /** A run's thread has ended: the current run's (Finish), or an abandoned one's. */
+  void Ended(QThread* thread);
   void Finish();
 
   std::shared_ptr<State> Current;
   QThread* Thread = nullptr;
+  QList<QThread*> Abandoned;
   QTimer* Timer = nullptr;
   int LastPermille = -1;
 };

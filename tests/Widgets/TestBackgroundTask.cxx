@@ -197,3 +197,53 @@ TEST(BackgroundTaskLifetime, DestructorCancelsAndWaits)
   }
   EXPECT_TRUE(ended.load());
 }
+
+// Work that cannot stop (a VTK reader) is abandoned: the run ends at once as cancelled, the next
+// run may start and ends on its own, and the abandoned thread's end and error are never heard.
+TEST_F(BackgroundTask, AbandonEndsTheRunAtOnceAndDropsItsResult)
+{
+  std::atomic<bool> release{ false };
+  std::atomic<bool> ended{ false };
+  ASSERT_TRUE(this->Task.start(
+    [&](const lumenBackgroundTask::Progress&)
+    {
+      Await(release);
+      ended = true;
+      throw std::runtime_error("dropped");
+    }));
+  this->Task.abandon();
+  EXPECT_EQ(this->Runs, 1);
+  EXPECT_FALSE(this->Ok);
+  EXPECT_TRUE(this->Cancelled);
+  EXPECT_TRUE(this->Error.isEmpty());
+  EXPECT_FALSE(this->Task.isRunning());
+  EXPECT_EQ(this->Task.abandonedRunning(), 1);
+  this->RunToEnd([](const lumenBackgroundTask::Progress&) {});
+  EXPECT_EQ(this->Runs, 2);
+  EXPECT_TRUE(this->Ok);
+  release = true;
+  ASSERT_TRUE(RunUntil([&] { return this->Task.abandonedRunning() == 0; }));
+  EXPECT_TRUE(ended.load());
+  EXPECT_EQ(this->Runs, 2);
+  EXPECT_TRUE(this->Ok);
+  this->Task.abandon(); // idle: nothing happens
+  EXPECT_EQ(this->Runs, 2);
+}
+
+// The destructor waits for an abandoned thread that is about to end.
+TEST_F(BackgroundTask, DestructorWaitsForAnAbandonedRun)
+{
+  std::atomic<bool> ended{ false };
+  {
+    lumenBackgroundTask task;
+    ASSERT_TRUE(task.start(
+      [&](const lumenBackgroundTask::Progress&)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        ended = true;
+      }));
+    task.abandon();
+    EXPECT_FALSE(task.isRunning());
+  }
+  EXPECT_TRUE(ended.load());
+}
