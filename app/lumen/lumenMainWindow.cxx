@@ -378,12 +378,13 @@ void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
   settings.Input = path.toStdString();
   // The phantom and the readers touch no OpenGL and no widget, so they can run off the GUI
   // thread; the image is handed over only once the thread has finished. They report no
-  // progress and cannot be stopped: no percentage, no Cancel.
+  // progress and cannot be stopped: no percentage, and Cancel abandons the run (its thread ends
+  // unseen, its volume dropped) while the window goes back to what it showed.
   this->StartWork(
-    pending, tr("Loading %1…").arg(what), false,
+    pending, tr("Loading %1…").arg(what), true,
     [settings](LoadResult& r, const lumenBackgroundTask::Progress&)
     { r.Image = lumen::LoadSceneVolume(settings); },
-    &lumenMainWindow::FinishLoad);
+    &lumenMainWindow::FinishLoad, false);
 }
 
 void lumenMainWindow::OpenDICOM(const QString& chosen)
@@ -410,7 +411,7 @@ void lumenMainWindow::OpenDICOM(const QString& chosen)
 }
 
 void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label,
-  bool cancellable, Work work, Finish finish)
+  bool cancellable, Work work, Finish finish, bool stoppable)
 {
   this->Pending = pending;
   this->Finisher = finish;
@@ -424,10 +425,17 @@ void lumenMainWindow::StartWork(const std::shared_ptr<LoadResult>& pending, cons
   this->Progress->setAutoClose(false);
   this->Progress->setAutoReset(false);
   connect(this->Progress, &QProgressDialog::canceled, this,
-    [this]
+    [this, stoppable]
     {
-      this->Task->cancel();
       this->statusBar()->showMessage(tr("Cancelling…"));
+      if (stoppable)
+      {
+        this->Task->cancel();
+      }
+      else
+      {
+        this->Task->abandon(); // finishes the run now, as cancelled
+      }
     });
   this->Progress->show();
   this->Task->start([pending, work](const lumenBackgroundTask::Progress& progress)
@@ -500,10 +508,18 @@ void lumenMainWindow::FinishLoad(bool cancelled, const QString& loadError)
     return;
   }
   // The loader's warnings (its stderr capture holds what the decoders printed) go to the
-  // terminal, one line each, as lumen-convert writes them.
+  // terminal, one line each, as lumen-convert writes them; the status bar shows the first (a
+  // skipped file comes first, docs/dicom.md).
   for (const std::string& warning : result->Warnings)
   {
     std::cerr << "lumen: warning: " << warning << "\n";
+  }
+  if (!result->Warnings.empty())
+  {
+    this->statusBar()->showMessage(tr("Loaded %1 with %2 warning(s): %3")
+                                     .arg(source)
+                                     .arg(result->Warnings.size())
+                                     .arg(QString::fromStdString(result->Warnings.front())));
   }
   if (result->HasWindow)
   {

@@ -37,15 +37,17 @@ struct RenderSettings;
  * each edit re-renders the 3D view, Save preset… writes it), and File > Open volume, Open
  * DICOM, Save screenshot and Quit.
  *
- * Volumes load on a worker thread (lumenBackgroundTask) behind a progress dialog; a new volume
- * replaces the previous one in all four views, and a failed or cancelled load leaves what was
- * shown. Open DICOM asks for a folder, scans it on the worker thread (progress bar, Cancel), shows
- * the series browser (lumenDICOMSeriesBrowser) and loads the chosen series the same way, with a
- * percentage and Cancel, which stops the loader (lumen::Cancelled). A folder given as PATH loads
- * through the same DICOM loader without the browser (one series, or an error naming them). A DICOM
- * series' WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings that the 3D
- * view cannot apply are reported in the status bar and the panel, which returns to the last
- * settings that worked; the view keeps showing them.
+ * Volumes load on a worker thread (lumenBackgroundTask) behind a progress dialog with Cancel; a
+ * new volume replaces the previous one in all four views, and a failed or cancelled load leaves
+ * what was shown (volume, labels, transfer function). Volume files and the phantom cannot stop
+ * (VTK's readers): their Cancel abandons the run, whose thread ends unseen. Open DICOM asks for a
+ * folder, scans it on the worker thread (progress bar, Cancel), shows the series browser
+ * (lumenDICOMSeriesBrowser) and loads the chosen series the same way, with a percentage and Cancel,
+ * which stops the loader (lumen::Cancelled). A folder given as PATH loads through the same DICOM
+ * loader without the browser (one series, or an error naming them). A DICOM series'
+ * WindowWidth/WindowCenter becomes the MPR views' window. Rendering settings that the 3D view
+ * cannot apply are reported in the status bar and the panel, which returns to the last settings
+ * that worked; the view keeps showing them.
  *
  * Label maps (docs/segmentation.md, "In the main window"): a lumen::LabelEditModel holds the
  * label map being edited and its segment table; the "Segments" dock (lumenSegmentPanel) and the
@@ -125,11 +127,12 @@ private:
   void FinishLoad(bool cancelled, const QString& error);
   /**
    * Runs `work` on the worker thread behind a progress dialog (with Cancel when `cancellable`:
-   * the work's progress callbacks then ask it to stop), then `finish` on this one with whether
-   * it was cancelled and its one-line error.
+   * the work's progress callbacks then ask it to stop, or, for work that cannot stop
+   * (`stoppable` false: VTK's readers), the run is abandoned), then `finish` on this one with
+   * whether it was cancelled and its one-line error.
    */
   void StartWork(const std::shared_ptr<LoadResult>& pending, const QString& label, bool cancellable,
-    Work work, Finish finish);
+    Work work, Finish finish, bool stoppable = true);
   /** Closes the progress dialog after a run; the work's result. */
   std::shared_ptr<LoadResult> EndWork();
   void FinishScan(bool cancelled, const QString& error);

@@ -3,11 +3,16 @@
 // cancelled series browser, a cancelled load or a cancelled scan keeps the volume shown before.
 #include "lumenDICOMSeriesBrowser.h"
 #include "lumenDICOMTestSupport.h"
+#include "lumenLabelEditModel.h"
 #include "lumenMainWindow.h"
+#include "lumenPreset.h"
 #include "lumenQtTestApplication.h"
+#include "lumenSegmentTransferFunction.h"
 #include "lumenSliceScene.h"
 #include "lumenSliceViewWidget.h"
 #include "lumenStderrCapture.h"
+#include "lumenTransferFunctionPanel.h"
+#include "lumenVolumeFileWriter.h"
 
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -19,10 +24,14 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 
 using namespace lumen::test;
@@ -319,4 +328,147 @@ TEST_F(MainWindowDICOM, FailedAndCancelledLoadsKeepTheVolume)
   EXPECT_EQ(answers.Browsers, 1);
   ASSERT_NE(window.GetLabelModel().GetImage(), first);
   EXPECT_EQ(window.GetLabelModel().GetImage()->GetDimensions()[2], 300);
+}
+
+namespace
+{
+// A 20 x 18 x 16 int16 volume with a value per voxel, as a MetaImage file.
+std::string WriteGoodVolume(const std::string& path)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(20, 18, 16);
+  image->SetSpacing(0.8, 0.9, 1.1);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* p = static_cast<short*>(image->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+    p[i] = static_cast<short>((i * 37) % 2000 - 1000);
+  lumen::WriteVolumeFile(image.Get(), path);
+  return path;
+}
+
+// The sum of a volume's scalars, and its dimensions: what "the same volume" is checked by.
+std::string Fingerprint(vtkImageData* image)
+{
+  if (!image)
+    return "none";
+  const int* d = image->GetDimensions();
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double sum = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    sum += a->GetComponent(
+      i / a->GetNumberOfComponents(), static_cast<int>(i % a->GetNumberOfComponents()));
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) + " " +
+    a->GetDataTypeAsString() + " sum " + std::to_string(sum);
+}
+}
+
+// A good volume file, then bad input of every kind the window loads: a truncated and a malformed
+// MetaImage, a DICOM folder whose every file is cut (as PATH and through Open DICOM), each
+// reported in one line naming the file or folder while the volume (pointer, dimensions,
+// scalars), the label map, the segment table and the transfer function stay; a DICOM series
+// with one cut file of five loads with the skipped file named in the status bar; Cancel on a
+// volume file (whose reader cannot stop) abandons it at once, and the window loads again.
+TEST_F(MainWindowDICOM, BadInputAfterAGoodVolumeKeepsItLoaded)
+{
+  const std::string dir = FreshDirectory("mainwindow-bad");
+  const std::string good = WriteGoodVolume(dir + "/good.mha");
+  const std::string truncated = dir + "/truncated.mha";
+  {
+    std::ofstream out(truncated, std::ios::binary);
+    out << "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_SHORT\n"
+           "ElementDataFile = LOCAL\n"
+        << std::string(100, '\x01');
+  }
+  const std::string malformed = dir + "/malformed.mha";
+  std::ofstream(malformed)
+    << "ObjectType = Image\nNDims = 3\nDimSize = 4 4\nElementDataFile = LOCAL\n";
+  SyntheticSeries cut = SquareSeries("mainwindow-all-cut", 3);
+  for (const std::string& file : WriteSyntheticSeries(cut))
+    std::filesystem::resize_file(file, std::filesystem::file_size(file) - 3000);
+  SyntheticSeries oneCut = SquareSeries("mainwindow-one-cut", 5);
+  const std::string cutFile = WriteSyntheticSeries(oneCut)[2];
+  std::filesystem::resize_file(cutFile, std::filesystem::file_size(cutFile) - 3000);
+
+  lumenMainWindow& window = this->Window;
+  window.show();
+  const Loads& loads = this->Loaded;
+  DialogAnswers& answers = this->Answers;
+  window.LoadVolume(QString::fromStdString(good), true);
+  ASSERT_TRUE(this->LoadsWell(1));
+  lumen::LabelEditModel& model = window.GetLabelModel();
+  vtkImageData* first = model.GetImage();
+  const std::string fingerprint = Fingerprint(first);
+  EXPECT_EQ(fingerprint.rfind("20x18x16 short", 0), 0u) << fingerprint;
+  lumen::SegmentTable table;
+  lumen::Segment segment;
+  segment.Id = 3;
+  segment.Name = "kept";
+  segment.TransferFunction = lumen::DefaultSegmentFunction(-1000, 1000, segment.Color);
+  table.Segments.push_back(segment);
+  model.SetTable(table, "test table");
+  vtkImageData* labels = model.GetLabels();
+  ASSERT_NE(labels, nullptr);
+  auto* functions = window.findChild<lumenTransferFunctionPanel*>();
+  ASSERT_NE(functions, nullptr);
+  const std::string preset = lumen::WritePreset(functions->preset());
+  const QString title = window.windowTitle();
+  const auto expectKept = [&](const std::string& what)
+  {
+    EXPECT_EQ(model.GetImage(), first) << what;
+    EXPECT_EQ(Fingerprint(model.GetImage()), fingerprint) << what;
+    EXPECT_EQ(model.GetLabels(), labels) << what;
+    ASSERT_EQ(model.GetTable().Segments.size(), 1u) << what;
+    EXPECT_EQ(model.GetTable().Segments.front().Name, "kept") << what;
+    EXPECT_EQ(lumen::WritePreset(functions->preset()), preset) << what;
+    EXPECT_EQ(window.windowTitle(), title) << what;
+  };
+
+  int n = 1, messages = 0;
+  for (const std::string& bad : { truncated, malformed, cut.Directory })
+  {
+    window.LoadVolume(QString::fromStdString(bad), true);
+    ASSERT_TRUE(RunUntil([&] { return loads.Finished == n + 1; }, answers)) << bad;
+    ++n;
+    ExpectReportedError(loads, answers, ++messages, bad);
+    EXPECT_EQ(window.statusBar()->currentMessage(), loads.Error);
+    expectKept(bad);
+  }
+  EXPECT_NE(loads.Error.indexOf("none of its 3 files can be loaded"), -1)
+    << loads.Error.toStdString();
+  // The same folder through File > Open DICOM and its series browser.
+  answers.Choice = 0;
+  window.OpenDICOM(QString::fromStdString(cut.Directory));
+  ASSERT_TRUE(RunUntil([&] { return loads.Finished == n + 1; }, answers));
+  ++n;
+  ExpectReportedError(loads, answers, ++messages, cut.Directory);
+  expectKept("Open DICOM");
+
+  // Cancel on a volume file: abandoned at once, reported as cancelled, nothing changes.
+  auto* task = window.findChild<lumenBackgroundTask*>();
+  ASSERT_NE(task, nullptr);
+  window.LoadVolume(QString::fromStdString(good), true);
+  auto* progress = qobject_cast<QProgressDialog*>(QApplication::activeModalWidget());
+  ASSERT_NE(progress, nullptr);
+  auto* cancel = progress->findChild<QPushButton*>();
+  ASSERT_NE(cancel, nullptr) << "a volume file's load has no Cancel";
+  cancel->click();
+  EXPECT_EQ(loads.Finished, n + 1) << "Cancel did not end the run at once";
+  ++n;
+  EXPECT_FALSE(loads.Ok);
+  EXPECT_NE(loads.Error.indexOf("cancelled; the previous volume stays"), -1)
+    << loads.Error.toStdString();
+  EXPECT_FALSE(task->isRunning());
+  ASSERT_TRUE(RunUntil([&] { return task->abandonedRunning() == 0; }, answers));
+  expectKept("cancelled");
+  EXPECT_EQ(answers.Messages.size(), messages);
+
+  // One cut file of five: the series loads, the status bar names the skipped file.
+  window.LoadVolume(QString::fromStdString(oneCut.Directory), true);
+  ASSERT_TRUE(this->LoadsWell(n + 1));
+  ++n;
+  EXPECT_NE(model.GetImage(), first);
+  ASSERT_EQ(model.GetImage()->GetDimensions()[2], 5);
+  const QString status = window.statusBar()->currentMessage();
+  EXPECT_NE(status.indexOf(QString::fromStdString(cutFile)), -1) << status.toStdString();
+  EXPECT_NE(status.indexOf("skipped"), -1) << status.toStdString();
 }
