@@ -130,5 +130,13 @@ std::size_t lumen::MinimumVoxelsForVolume(vtkImageData* image, double cubicMilli
     throw Error("remove islands: the volume must be a finite number of mm³, not negative");
   }
   const VoxelGrid grid = GridOf(image, "remove islands");
-  return static_cast<std::size_t>(std::ceil(cubicMillimetres / grid.VoxelVolume() - 1e-9));
+  // In doubles, clamped to one more than the grid's voxels (no component reaches that) before the
+  // conversion: a count beyond size_t (1e300 mm³) would be undefined.
+  const double voxels = std::ceil(cubicMillimetres / grid.VoxelVolume() - 1e-9);
+  const double beyond = static_cast<double>(grid.Count()) + 1.0;
+  if (!(voxels > 0.0))
+  {
+    return 0; // 0 mm³ (or 0 / 0 on voxels too small for a double)
+  }
+  return voxels >= beyond ? grid.Count() + 1 : static_cast<std::size_t>(voxels);
 }

@@ -52,7 +52,11 @@ vtkSmartPointer<vtkImageData> RemoveIslands(vtkImageData* labels, Connectivity c
   std::size_t minimumVoxels, int label = -1, int outputLabel = 1,
   const ImagingProgress& progress = {});
 
-/** The smallest voxel count whose volume reaches `cubicMillimetres` on the grid of `image`. */
+/**
+ * The smallest voxel count whose volume reaches `cubicMillimetres` on the grid of `image`,
+ * computed in doubles and at most the grid's voxel count plus one (a size no component reaches:
+ * every island goes), so that 1e19 and 1e300 mm³ both remove everything.
+ */
 std::size_t MinimumVoxelsForVolume(vtkImageData* image, double cubicMillimetres);
 }
 

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 std::array<double, 3> lumen::SymmetricEigenvaluesByMagnitude(
   double xx, double yy, double zz, double xy, double xz, double yz)
@@ -57,6 +59,39 @@ double lumen::FrangiVesselness(const std::array<double, 3>& l, double alpha, dou
 
 namespace
 {
+std::string Number(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
+
+// Scales from a tenth of the smallest voxel spacing (finer, a Gaussian is no longer sampled) to
+// the volume's largest extent (coarser, the smoothed image is constant): outside, say so rather
+// than report "the image is constant".
+void CheckScales(const std::vector<double>& scales, const lumen::VoxelGrid& grid)
+{
+  const double smallest = std::min({ grid.Spacing[0], grid.Spacing[1], grid.Spacing[2] });
+  double extent = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    extent = std::max(extent, grid.Dimensions[a] * grid.Spacing[a]);
+  }
+  for (double s : scales)
+  {
+    if (s < 0.1 * smallest)
+    {
+      throw lumen::Error("vesselness: scale " + Number(s) + " mm is absurd for voxels of " +
+        Number(smallest) + " mm (at least a tenth of the smallest spacing)");
+    }
+    if (s > extent)
+    {
+      throw lumen::Error("vesselness: scale " + Number(s) + " mm is absurd for a volume " +
+        Number(extent) + " mm across (at most its largest extent)");
+    }
+  }
+}
+
 // Visits the σ²-normalised Hessian eigenvalues of every voxel at one scale, slice by slice in
 // parallel: visit(k, offset in slice, eigenvalues).
 template <typename Visit>
@@ -109,6 +144,7 @@ lumen::VesselnessResult lumen::Vesselness(
     throw Error("vesselness: alpha and beta must be positive and c positive or 0 (automatic)");
   }
   const VoxelGrid grid = GridOf(image, "vesselness");
+  CheckScales(p.Scales, grid);
   const std::vector<float> values = ScalarsAsFloat(image, "vesselness");
   const ProgressStage stage(progress, "vesselness");
   stage.Report(0.0);

@@ -52,8 +52,9 @@ struct VesselnessResult
  * cylinder of radius r the σ²-normalised response at its axis peaks at σ = r / sqrt(2) (the
  * Laplacian of the Gaussian-smoothed disc, (r²/σ²) exp(-r²/2σ²), is largest there), so the
  * radius a scale stands for is sqrt(2) σ.
- * Any scalar type. Throws lumen::Error for no scale, a non-positive scale or parameter, and
- * lumen::Cancelled when the progress callback asks to stop.
+ * Any scalar type. Throws lumen::Error for no scale, a non-positive scale or parameter, a scale
+ * below a tenth of the smallest voxel spacing or above the volume's largest extent (absurd for
+ * the volume), and lumen::Cancelled when the progress callback asks to stop.
  */
 VesselnessResult Vesselness(vtkImageData* image, const VesselnessParameters& parameters = {},
   const ImagingProgress& progress = {});

@@ -100,6 +100,25 @@ TEST(ConnectedComponents, RemoveIslandsByVoxelsAndByVolume)
   EXPECT_THROW(lumen::MinimumVoxelsForVolume(coarse, -1.0), lumen::Error);
 }
 
+TEST(ConnectedComponents, HugeMinimumVolumesRemoveEverything)
+{
+  // 1e19 and 1e300 mm³ exceed every component: both remove all (1e300 used to remove nothing,
+  // an out-of-range double-to-integer conversion). The count is clamped to the voxels plus one.
+  auto image = SceneImage(2.0);
+  const std::size_t voxels = 12 * 12 * 10;
+  for (double volume : { 1e19, 1e300, 1e308 })
+  {
+    EXPECT_EQ(lumen::MinimumVoxelsForVolume(image, volume), voxels + 1) << volume;
+    auto none = lumen::RemoveIslands(
+      image, lumen::Connectivity::Faces6, lumen::MinimumVoxelsForVolume(image, volume));
+    EXPECT_EQ(Histogram(none), (std::map<double, int>{ { 0, 12 * 12 * 10 } })) << volume;
+  }
+  // The largest island (27 voxels of 8 mm³, 216 mm³) stays at 216 mm³ and goes just above it.
+  EXPECT_EQ(lumen::MinimumVoxelsForVolume(image, 216.0), 27u);
+  EXPECT_EQ(lumen::MinimumVoxelsForVolume(image, 216.5), 28u);
+  EXPECT_EQ(lumen::MinimumVoxelsForVolume(image, 0.0), 0u);
+}
+
 TEST(ConnectedComponents, SelectsOneLabelOfAMap)
 {
   auto map = MakeVolume({ { 10, 1, 1 } }, { { 1, 1, 1 } }, VTK_UNSIGNED_CHAR,

@@ -247,3 +247,35 @@ TEST(Vesselness, BadParametersAreErrors)
     lumen::scenes::ConstantVolume({ { 8, 8, 8 } }, { { 1, 1, 1 } }, { { 0, 0, 0 } }, VTK_SHORT, 7);
   EXPECT_THROW(lumen::Vesselness(flat, {}), lumen::Error); // no automatic c for a constant image
 }
+
+TEST(Vesselness, AbsurdScalesAreNamedAsSuch)
+{
+  // Scales far below the voxels or beyond the volume used to end in "the image is constant".
+  auto tube = Tube(2.0);
+  const double smallest = std::min(Spacing, ZSpacing);
+  const struct
+  {
+    double Scale;
+    const char* Message;
+  } cases[] = {
+    { 1e-9, "vesselness: scale 1e-09 mm is absurd for voxels of " },
+    { 0.09 * smallest, "mm is absurd for voxels of " },
+    { 1e6, "vesselness: scale 1e+06 mm is absurd for a volume " },
+  };
+  for (const auto& c : cases)
+  {
+    lumen::VesselnessParameters p;
+    p.Scales = { 1.0, c.Scale };
+    std::string message;
+    try
+    {
+      lumen::Vesselness(tube, p);
+    }
+    catch (const lumen::Error& e)
+    {
+      message = e.what();
+    }
+    EXPECT_NE(message.find(c.Message), std::string::npos) << c.Scale << ": " << message;
+    EXPECT_EQ(message.find("constant"), std::string::npos) << message;
+  }
+}
