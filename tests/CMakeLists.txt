@@ -37,7 +37,8 @@ lumen_add_test_executable(lumenLogicTests SOURCES
   Logic/TestRenderArguments.cxx
   Logic/TestRenderingMethodRegistry.cxx
   Logic/TestPresetLibrary.cxx
-  Logic/TestTransferFunctionEditing.cxx)
+  Logic/TestTransferFunctionEditing.cxx
+  Logic/TestPresetCombinations.cxx)
 # Mesa's driver allocates for the life of the process and is unloaded before LeakSanitizer can
 # symbolize it, so under the sanitizers the OpenGL tests check memory errors but not leaks.
 set(gl_test_environment "")

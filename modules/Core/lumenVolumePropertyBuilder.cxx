@@ -29,17 +29,14 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
   {
     opacity->AddPoint(o.Value, o.Alpha);
   }
+  if (!preset.TransferFunction2D.empty() && !preset.GradientOpacity.empty())
+  {
+    throw lumen::Error(TransferFunction2DWithGradientOpacity(preset.Name));
+  }
+  // VTK 9.1's SetColor, SetScalarOpacity and SetGradientOpacity each reset the property to TF_1D
+  // (vtkVolumeProperty.cxx), so the 1D functions go first and the mode is set last.
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
-  if (preset.TransferFunction2D.empty())
-  {
-    property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
-  }
-  else
-  {
-    property->SetTransferFunction2D(MakeTransferFunction2D(preset.TransferFunction2D));
-    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-  }
   if (preset.GradientOpacity.empty())
   {
     property->DisableGradientOpacityOn();
@@ -54,6 +51,15 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
     property->SetGradientOpacity(gradient);
     property->DisableGradientOpacityOff();
   }
+  if (preset.TransferFunction2D.empty())
+  {
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  }
+  else
+  {
+    property->SetTransferFunction2D(MakeTransferFunction2D(preset.TransferFunction2D));
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  }
   property->SetScalarOpacityUnitDistance(preset.ScalarOpacityUnitDistance);
   property->SetShade(preset.Shade ? 1 : 0);
   property->SetAmbient(preset.Ambient);
@@ -66,6 +72,13 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
         ? VTK_NEAREST_INTERPOLATION
         : VTK_LINEAR_INTERPOLATION);
   }
+}
+
+std::string lumen::TransferFunction2DWithGradientOpacity(const std::string& presetName)
+{
+  return "preset " + presetName +
+    ": transfer_function_2d and gradient_opacity exclude each other (the 2D function already "
+    "classifies by gradient magnitude; VTK 9.1 renders gradient opacity in 1D mode only)";
 }
 
 vtkSmartPointer<vtkImageData> lumen::MakeTransferFunction2D(

@@ -5,6 +5,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <string>
+
 class vtkImageData;
 class vtkVolumeProperty;
 
@@ -14,10 +16,19 @@ namespace lumen
  * Configures a vtkVolumeProperty from a preset: colour and scalar opacity transfer functions,
  * gradient opacity (disabled when the preset has none), unit distance, shading coefficients and
  * interpolation. A 2D transfer function becomes the property's TransferFunction2D
- * (MakeTransferFunction2D) with TF_2D mode. Cubic interpolation is not expressible in VTK 9.1's
- * property: this function throws lumen::Error rather than drop it (the mapper takes it).
+ * (MakeTransferFunction2D) with TF_2D mode, set after the 1D functions (VTK 9.1's setters of
+ * those reset the mode to TF_1D). Cubic interpolation is not expressible in VTK 9.1's property,
+ * and a 2D function with gradient opacity is refused (TransferFunction2DWithGradientOpacity):
+ * this function throws lumen::Error rather than drop either.
  */
 void ApplyPreset(const Preset& preset, vtkVolumeProperty* property);
+
+/**
+ * Why a preset cannot have both transfer_function_2d and gradient_opacity, naming it: the 2D
+ * function is itself over gradient magnitude, and VTK 9.1's GPU mapper, like Lumen's mappers,
+ * applies gradient opacity in TF_1D mode only, so the row would be dropped silently.
+ */
+std::string TransferFunction2DWithGradientOpacity(const std::string& presetName);
 
 /**
  * Rasterises 2D transfer-function regions into a float RGBA image over (value, gradient

@@ -1,6 +1,7 @@
 #include "lumenRenderingMethodRegistry.h"
 
 #include "lumenError.h"
+#include "lumenVolumePropertyBuilder.h"
 
 void lumen::RenderingMethodRegistry::Register(RenderingMethod method)
 {
@@ -91,6 +92,10 @@ void lumen::RenderingMethodRegistry::Validate(
   if (!effective.TransferFunction2D.empty() && !c.TransferFunction2D)
   {
     fail("2D transfer functions (preset " + effective.Name + ")");
+  }
+  if (!effective.TransferFunction2D.empty() && !effective.GradientOpacity.empty())
+  {
+    throw lumen::Error(TransferFunction2DWithGradientOpacity(effective.Name));
   }
   if (settings.ClassificationMode == Classification::Pre && interpolation == Interpolation::Cubic)
   {
