@@ -49,6 +49,7 @@ lumen_add_test_executable(lumenRenderTests SOURCES
   Views/TestBaselines.cxx
   Views/TestSceneReplacement.cxx
   Views/TestSliceSceneDirection.cxx
+  Views/TestSamplingGuard.cxx
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 ${gl_test_environment})
 lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx

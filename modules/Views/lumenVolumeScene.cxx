@@ -13,6 +13,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+namespace
+{
+std::string Number(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
+}
 
 struct lumen::VolumeScene::Internals
 {
@@ -70,6 +81,48 @@ double lumen::VolumeScene::DefaultSampleDistance(vtkImageData* image)
   return 0.5 * std::min({ s[0], s[1], s[2] });
 }
 
+void lumen::VolumeScene::CheckSampling(
+  vtkImageData* image, const RenderSettings& settings, double distance)
+{
+  // Where the distance came from, so that the message names what the user can change.
+  const std::string from = settings.SampleDistance
+    ? "--sample-distance " + Number(distance) + " mm"
+    : "the default sample distance, half the smallest voxel spacing (" + Number(distance) + " mm),";
+  if (!(distance > 0.0) || !std::isfinite(distance))
+  {
+    throw lumen::Error(from + " is not a positive length");
+  }
+  // A ray across the diagonal must stay within a bounded number of samples: a step far below
+  // the voxel size would only make a mapper hang.
+  const double diagonal = image->GetLength();
+  if (!std::isfinite(diagonal))
+  {
+    throw lumen::Error("the volume's diagonal is not finite (its spacing or extent is absurd)");
+  }
+  const double perRay = diagonal / distance;
+  if (perRay > MaximumSamplesPerRay)
+  {
+    throw lumen::Error(from + " gives " + Number(perRay) + " samples across the volume's " +
+      Number(diagonal) + " mm diagonal; the limit is " + Number(MaximumSamplesPerRay) +
+      (settings.SampleDistance ? "" : " (give a larger --sample-distance)"));
+  }
+  // And a frame within a bounded number of samples: rays (one per pixel, or per N x N pixels
+  // with --image-sample-distance N) times samples per ray (the slices with --slices).
+  const double n = settings.ImageSampleDistance.value_or(1);
+  const double rays = std::ceil(settings.Size[0] / n) * std::ceil(settings.Size[1] / n);
+  const double samples = settings.Slices ? static_cast<double>(*settings.Slices) : perRay;
+  if (rays * samples > MaximumSamplesPerFrame)
+  {
+    const std::string size =
+      std::to_string(settings.Size[0]) + "x" + std::to_string(settings.Size[1]);
+    const std::string step =
+      settings.Slices ? "--slices " + std::to_string(*settings.Slices) : from;
+    throw lumen::Error("--size " + size + " with " + step + " gives " + Number(rays * samples) +
+      " samples per frame (" + Number(rays) + " rays x " + Number(samples) + "); the limit is " +
+      Number(MaximumSamplesPerFrame) + ": lower --size or the sampling");
+  }
+}
+
 void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& settings)
 {
   const RenderingMethod& method = this->Impl->Registry->Get(settings.Mapper);
@@ -121,17 +174,7 @@ void lumen::VolumeScene::Apply(const Preset& preset, const RenderSettings& setti
   }
   if (this->Impl->Image && resolved.SampleDistance)
   {
-    // A ray across the diagonal must stay within a bounded number of samples: a step far below
-    // the voxel size would only make a mapper hang.
-    const double diagonal = this->Impl->Image->GetLength();
-    const double samples = diagonal / *resolved.SampleDistance;
-    if (samples > MaximumSamplesPerRay)
-    {
-      throw lumen::Error("--sample-distance " + std::to_string(*resolved.SampleDistance) +
-        " mm gives " + std::to_string(static_cast<long long>(samples)) +
-        " samples across the volume; the limit is " +
-        std::to_string(static_cast<long long>(MaximumSamplesPerRay)));
-    }
+    CheckSampling(this->Impl->Image, settings, *resolved.SampleDistance);
   }
   method.Configure(mapper, property, effective, resolved);
   if (method.ConfigureLabels)

@@ -61,6 +61,24 @@ public:
   /** The most samples a ray across the volume's diagonal may take; finer steps are an error. */
   static constexpr double MaximumSamplesPerRay = 1e5;
 
+  /**
+   * The most samples one frame may take: rays (settings.Size, over the image sample distance)
+   * times samples per ray (the diagonal over the sample distance, or settings.Slices). 2^38
+   * (2.7e11) is the largest image --size allows (8192 x 8192) with 4096 samples per ray, a
+   * 2048-voxel diagonal at the default half-voxel step, so every realistic volume renders at
+   * every size at the default step; it cuts the worst case the per-ray limit leaves (8192² rays
+   * of 1e5 samples, 6.7e12) by 24 times.
+   */
+  static constexpr double MaximumSamplesPerFrame = 8192.0 * 8192.0 * 4096.0;
+
+  /**
+   * Throws lumen::Error, in one line naming the options involved (--sample-distance or the
+   * default step with the spacing it came from, --size, --slices), when `distance` is not a
+   * positive finite length or would exceed MaximumSamplesPerRay or MaximumSamplesPerFrame on
+   * `image`. Apply() calls it with the distance it resolved.
+   */
+  static void CheckSampling(vtkImageData* image, const RenderSettings& settings, double distance);
+
   /** Half the smallest spacing of the image, the default sample distance. */
   static double DefaultSampleDistance(vtkImageData* image);
 
