@@ -32,6 +32,7 @@ lumen_add_test_executable(lumenCoreTests SOURCES
   Core/TestPhantom.cxx
   Core/TestPreset.cxx
   Core/TestVolumeFileReader.cxx
+  Core/TestVTKMessageCapture.cxx
   LINK VTK::FiltersSources VTK::IOXML)
 lumen_add_test_executable(lumenLogicTests SOURCES
   Logic/TestRenderArguments.cxx

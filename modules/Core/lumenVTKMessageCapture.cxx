@@ -15,6 +15,15 @@ namespace
 std::string Simplify(const char* text)
 {
   std::string message = text ? text : "";
+  // The executive's "Algorithm vtkX(0x...) returned failure for request: vtkInformation ..."
+  // prints the whole request after it; its last line ("FORWARD_DIRECTION: 0") says nothing.
+  const auto failure = message.find(") returned failure for request");
+  const auto algorithm = message.rfind("Algorithm ", failure);
+  if (failure != std::string::npos && algorithm != std::string::npos)
+  {
+    const std::string name = message.substr(algorithm + 10, failure - algorithm - 10);
+    return name.substr(0, name.find('(')) + " failed (it returned failure without a message)";
+  }
   std::istringstream lines(message);
   std::string line;
   std::string last;
