@@ -32,6 +32,7 @@ lumen_add_test_executable(lumenCoreTests SOURCES
   Core/TestPhantom.cxx
   Core/TestPreset.cxx
   Core/TestVolumeFileReader.cxx
+  Core/TestGeometryPolicy.cxx
   Core/TestVTKMessageCapture.cxx
   LINK VTK::FiltersSources VTK::IOXML)
 lumen_add_test_executable(lumenLogicTests SOURCES
@@ -54,8 +55,9 @@ lumen_add_test_executable(lumenRenderTests SOURCES
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 ${gl_test_environment})
 lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx
+  app/TestGeometryCommands.cxx
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
-add_dependencies(lumenCommandLineTests lumen-render)
+add_dependencies(lumenCommandLineTests lumen-render lumen-info lumen-convert lumen-segment)
 
 # The ray caster's correctness: closed forms, invariances and extremes through RenderToImage
 # (no display), agreement with vtk-gpu and baselines through lumen::RenderScene (a display).

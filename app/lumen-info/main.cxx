@@ -5,6 +5,7 @@
 #include "lumenError.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeLoader.h"
+#include "lumenVoxelValueSummary.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -134,9 +135,11 @@ void AddVolume(Json::Value& j, const lumen::LoadedVolume& v)
   j["direction"] = Array(image->GetDirectionMatrix()->GetData(), 9);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   j["scalar_type"] = TypeName(scalars->GetDataType());
-  double range[2];
-  scalars->GetRange(range, 0);
-  j["range"] = Array(range, 2);
+  // The range of the finite voxels (NaN and infinities are counted in the warnings); null when
+  // there is none.
+  const lumen::VoxelValueSummary values = lumen::SummarizeVoxelValues(image);
+  const double range[2] = { values.Minimum, values.Maximum };
+  j["range"] = values.HasFinite ? Array(range, 2) : Json::Value(Json::nullValue);
   if (v.HasWindow)
   {
     j["window"] = Json::Value(Json::arrayValue);
@@ -193,7 +196,9 @@ void PrintText(const Json::Value& root, const std::string& path, std::size_t ski
             << "  origin: " << numbers(s["origin"]) << "\n"
             << "  direction: " << numbers(s["direction"]) << "\n"
             << "  scalar type: " << s["scalar_type"].asString() << "\n"
-            << "  range: " << numbers(s["range"]) << "\n"
+            << "  range: "
+            << (s["range"].isNull() ? std::string("none (no finite voxels)") : numbers(s["range"]))
+            << "\n"
             << "  modality: " << s["modality"].asString() << "\n"
             << "  series uid: " << s["uid"].asString() << "\n"
             << "  description: " << s["description"].asString() << "\n"
@@ -258,6 +263,7 @@ int Run(const Arguments& a)
       v.HasWindow = volume.HasWindow;
       v.WindowCenter = volume.WindowCenter;
       v.WindowWidth = volume.WindowWidth;
+      lumen::CheckLoadedVolume(v, a.Path);
       AddVolume(root["series"][index], v);
       root["selected"] = index;
     }

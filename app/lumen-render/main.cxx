@@ -67,6 +67,7 @@ int main(int argc, char* argv[])
     std::vector<std::string> warnings;
     const auto volume = lumen::LoadSceneVolume(settings, &warnings);
     const lumen::SceneLabels labels = lumen::LoadSceneLabels(settings, volume);
+    warnings.insert(warnings.end(), labels.Warnings.begin(), labels.Warnings.end());
     lumen::HeadlessDisplay display;
     const lumen::BatchResult result =
       lumen::RenderScene(volume, preset, settings, registry, &labels);

@@ -11,7 +11,6 @@
 #include "lumenSplit.h"
 #include "lumenThreshold.h"
 #include "lumenVesselness.h"
-#include "lumenVolumeFileReader.h"
 #include "lumenVolumeFileWriter.h"
 #include "lumenVolumeLoader.h"
 
@@ -21,6 +20,7 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <new>
@@ -133,7 +133,7 @@ std::vector<lumen::SeedPoint> Seeds(const lumen::SegmentArguments& a, bool label
         throw UsageError(option + ": '" + text + "' is not three numbers");
       if (!seed.World)
         for (double v : p)
-          if (v != static_cast<double>(static_cast<long long>(v)))
+          if (v != std::floor(v) || std::abs(v) > 2147483647.0) // compared before any cast
             throw UsageError(option + ": '" + text + "' is not a voxel index (integers)");
       seed.Position = { { p[0], p[1], p[2] } };
       seeds.push_back(seed);
@@ -163,9 +163,18 @@ vtkSmartPointer<vtkImageData> Image(const lumen::SegmentArguments& a)
   return loaded.Image;
 }
 
+// A label map file (--labels, --into) under the geometry policy, its warnings kept for the end.
+vtkSmartPointer<vtkImageData> LabelFile(const std::string& path)
+{
+  lumen::LoadedVolume loaded = lumen::LoadVolumeFile(path);
+  auto& warnings = LoaderWarnings();
+  warnings.insert(warnings.end(), loaded.Warnings.begin(), loaded.Warnings.end());
+  return loaded.Image;
+}
+
 vtkSmartPointer<vtkImageData> Labels(const lumen::SegmentArguments& a)
 {
-  return lumen::ReadVolumeFile(a.Required("--labels"));
+  return LabelFile(a.Required("--labels"));
 }
 
 std::size_t Count(vtkImageData* labels)
@@ -361,7 +370,7 @@ void ApplyInto(const lumen::SegmentArguments& a, int label, Outcome& o)
     table.Segments.resize(1);
     table.Segments[0].Id = static_cast<std::uint16_t>(label);
     lumen::LabelEditModel model;
-    model.Reset(o.Result, lumen::ReadVolumeFile(a.Required("--into")), table, a.Required("--into"));
+    model.Reset(o.Result, LabelFile(a.Required("--into")), table, a.Required("--into"));
     model.ApplyMask(o.Result, static_cast<std::uint16_t>(label), applyMode, a.Operation);
     o.Result = model.GetLabels();
     o.Summary << " (into " << a.Required("--into") << ", " << mode << " label " << label << ")";

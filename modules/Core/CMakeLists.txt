@@ -4,6 +4,7 @@ lumen_add_module(Core
   SOURCES
     lumenCamera.cxx
     lumenError.cxx
+    lumenGeometryPolicy.cxx
     lumenParallelFor.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
@@ -11,6 +12,7 @@ lumen_add_module(Core
     lumenStderrCapture.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
+    lumenVoxelValueSummary.cxx
   PUBLIC_LINK
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   PRIVATE_LINK

@@ -3,7 +3,9 @@
 #include "lumenDICOMScanner.h"
 #include "lumenDICOMSeriesLoader.h"
 #include "lumenError.h"
+#include "lumenGeometryPolicy.h"
 #include "lumenVolumeFileReader.h"
+#include "lumenVoxelValueSummary.h"
 
 #include <vtkImageData.h>
 
@@ -24,6 +26,22 @@ std::vector<std::string> lumen::SkippedFileWarnings(const DICOMScanResult& scan,
   return warnings;
 }
 
+void lumen::CheckLoadedVolume(LoadedVolume& volume, const std::string& source)
+{
+  for (auto& w : ApplyGeometryPolicy(volume.Image, source))
+    volume.Warnings.push_back(w);
+  for (auto& w : VoxelValueWarnings(SummarizeVoxelValues(volume.Image), source))
+    volume.Warnings.push_back(w);
+}
+
+lumen::LoadedVolume lumen::LoadVolumeFile(const std::string& path)
+{
+  LoadedVolume loaded;
+  loaded.Image = ReadVolumeFile(path);
+  CheckLoadedVolume(loaded, path);
+  return loaded;
+}
+
 lumen::LoadedVolume lumen::LoadVolume(const std::string& path, const std::string& series,
   const DICOMLoadOptions& options, const DICOMProgress& progress)
 {
@@ -33,8 +51,7 @@ lumen::LoadedVolume lumen::LoadVolume(const std::string& path, const std::string
   {
     if (!series.empty())
       throw Error(path + ": --series '" + series + "' applies to DICOM input, not volume files");
-    loaded.Image = ReadVolumeFile(path);
-    return loaded;
+    return LoadVolumeFile(path);
   }
   // Scanning is the first tenth of the progress, loading the rest.
   const DICOMScanResult scan =
@@ -49,5 +66,6 @@ lumen::LoadedVolume lumen::LoadVolume(const std::string& path, const std::string
   loaded.HasWindow = volume.HasWindow;
   loaded.WindowCenter = volume.WindowCenter;
   loaded.WindowWidth = volume.WindowWidth;
+  CheckLoadedVolume(loaded, path);
   return loaded;
 }

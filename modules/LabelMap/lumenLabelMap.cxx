@@ -4,6 +4,7 @@
 #include "lumenVTKMessageCapture.h"
 #include "lumenVolumeFileReader.h"
 #include "lumenVolumeFileWriter.h"
+#include "lumenVolumeLoader.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -96,8 +97,10 @@ void Resample(const T* in, const int inDims[3], const double q0[3], const double
             {
               const double q =
                 q0[a] + i * step[0][a] + j * step[1][a] + static_cast<double>(k) * step[2][a];
-              n[a] = static_cast<int>(std::floor(q + 0.5));
-              inside = inside && n[a] >= 0 && n[a] < inDims[a];
+              // Compared as doubles: a far-away q would not fit an int.
+              const double nearest = std::floor(q + 0.5);
+              inside = inside && nearest >= 0.0 && nearest < inDims[a];
+              n[a] = inside ? static_cast<int>(nearest) : 0;
             }
             const vtkIdType at = (k * outDims[1] + j) * static_cast<vtkIdType>(outDims[0]) + i;
             out[at] = inside
@@ -181,6 +184,19 @@ vtkSmartPointer<vtkImageData> lumen::ResampleLabelsNearest(
       jacobian[r][c] = to[r][c];
     }
   }
+  // vtkMatrix3x3::Invert leaves its output untouched for a singular matrix: refuse those first.
+  const double det = vtkMatrix3x3::Determinant(&jacobian[0][0]);
+  double scale = 1.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    scale *= std::sqrt(jacobian[0][c] * jacobian[0][c] + jacobian[1][c] * jacobian[1][c] +
+      jacobian[2][c] * jacobian[2][c]);
+  }
+  if (!std::isfinite(det) || !(std::abs(det) > 1e-9 * scale))
+  {
+    throw lumen::Error("the label map's voxel axes are singular (zero spacing or a degenerate "
+                       "direction matrix), so labels cannot be resampled");
+  }
   vtkMatrix3x3::Invert(&jacobian[0][0], &inverse[0][0]);
   // q(ijk) = inverse · (from · ijk + from_t − to_t) = q0 + Σ ijk[c] · step[c].
   double q0[3], step[3][3];
@@ -198,6 +214,16 @@ vtkSmartPointer<vtkImageData> lumen::ResampleLabelsNearest(
       {
         step[c][r] += inverse[r][x] * from[x][c];
       }
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    const bool finite = std::isfinite(q0[r]) && std::isfinite(step[0][r]) &&
+      std::isfinite(step[1][r]) && std::isfinite(step[2][r]);
+    if (!finite)
+    {
+      throw lumen::Error("the image's or the label map's geometry is not finite, so labels "
+                         "cannot be resampled");
     }
   }
   int inDims[3], outDims[3];
@@ -279,13 +305,25 @@ vtkSmartPointer<vtkImageData> lumen::PrepareLabelMap(vtkImageData* labels, vtkIm
     throw lumen::Error("label map " + source + ": its grid differs from the image's: " +
       differences + " (ask for nearest-label resampling to use it anyway)");
   }
-  return ResampleLabelsNearest(prepared, image);
+  try
+  {
+    return ResampleLabelsNearest(prepared, image);
+  }
+  catch (const lumen::Error& e)
+  {
+    throw lumen::Error("label map " + source + ": " + e.what());
+  }
 }
 
-vtkSmartPointer<vtkImageData> lumen::ReadLabelMap(
-  const std::string& path, vtkImageData* image, const LabelMapOptions& options)
+vtkSmartPointer<vtkImageData> lumen::ReadLabelMap(const std::string& path, vtkImageData* image,
+  const LabelMapOptions& options, std::vector<std::string>* warnings)
 {
-  return PrepareLabelMap(ReadVolumeFile(path), image, options, path);
+  LoadedVolume file = LoadVolumeFile(path);
+  if (warnings)
+  {
+    warnings->insert(warnings->end(), file.Warnings.begin(), file.Warnings.end());
+  }
+  return PrepareLabelMap(file.Image, image, options, path);
 }
 
 void lumen::WriteLabelMap(vtkImageData* labels, const std::string& path)

@@ -4,6 +4,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkImageData;
 
@@ -38,16 +39,19 @@ vtkSmartPointer<vtkImageData> PrepareLabelMap(vtkImageData* labels, vtkImageData
 
 /**
  * Nearest-label resampling of `labels` onto the grid of `image` (spacing, origin, direction and
- * extent honoured; outside the label map: 0). The result has the labels' scalar type.
+ * extent honoured; outside the label map: 0). The result has the labels' scalar type. Throws
+ * lumen::Error when the label map's index-to-physical matrix is singular or either grid's
+ * geometry is not finite (no label position can be computed).
  */
 vtkSmartPointer<vtkImageData> ResampleLabelsNearest(vtkImageData* labels, vtkImageData* image);
 
 /**
- * Reads a label map (NRRD, MHA/MHD, NIfTI or VTI, through lumen::ReadVolumeFile) and prepares
- * it for `image` (PrepareLabelMap). Throws lumen::Error naming the file.
+ * Reads a label map (NRRD, MHA/MHD, NIfTI or VTI, through lumen::LoadVolumeFile, so under the
+ * geometry policy of docs/geometry-policy.md) and prepares it for `image` (PrepareLabelMap). The
+ * policy's repairs are reported in `warnings` when given. Throws lumen::Error naming the file.
  */
-vtkSmartPointer<vtkImageData> ReadLabelMap(
-  const std::string& path, vtkImageData* image, const LabelMapOptions& options = {});
+vtkSmartPointer<vtkImageData> ReadLabelMap(const std::string& path, vtkImageData* image,
+  const LabelMapOptions& options = {}, std::vector<std::string>* warnings = nullptr);
 
 /**
  * Writes a uint8 or uint16 label map with its geometry: .mha and .vti through

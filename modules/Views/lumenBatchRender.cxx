@@ -46,7 +46,7 @@ lumen::SceneLabels lumen::LoadSceneLabels(const RenderSettings& settings, vtkIma
   {
     LabelMapOptions options;
     options.Resample = settings.ResampleLabels;
-    labels.Labels = ReadLabelMap(settings.Labels, volume, options);
+    labels.Labels = ReadLabelMap(settings.Labels, volume, options, &labels.Warnings);
   }
   else if (settings.Input.empty())
   {

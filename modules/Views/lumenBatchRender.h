@@ -28,6 +28,8 @@ struct SceneLabels
 {
   vtkSmartPointer<vtkImageData> Labels;
   SegmentTable Segments;
+  /** What reading the label map had to say (the geometry policy's repairs). */
+  std::vector<std::string> Warnings;
 };
 
 /**

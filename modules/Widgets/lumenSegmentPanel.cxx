@@ -574,12 +574,13 @@ QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
   {
     return tr("%1: no volume to label").arg(path);
   }
+  std::vector<std::string> warnings; // the geometry policy's repairs
   try
   {
     lumen::LabelMapOptions options;
     options.Resample = resample;
     const vtkSmartPointer<vtkImageData> labels =
-      lumen::ReadLabelMap(path.toStdString(), image, options);
+      lumen::ReadLabelMap(path.toStdString(), image, options, &warnings);
     lumen::SegmentTable table = this->Model.GetTable();
     double range[2];
     image->GetScalarRange(range);
@@ -606,7 +607,12 @@ QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
   {
     return QString::fromUtf8(e.what());
   }
-  this->Status->setText(tr("Labels from %1 (a new undo history)").arg(path));
+  QString status = tr("Labels from %1 (a new undo history)").arg(path);
+  for (const std::string& warning : warnings)
+  {
+    status += tr("; warning: %1").arg(QString::fromStdString(warning));
+  }
+  this->Status->setText(status);
   return QString();
 }
 
