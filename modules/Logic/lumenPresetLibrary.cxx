@@ -65,7 +65,13 @@ lumen::Preset lumen::PresetLibrary::Load(const std::string& nameOrFile) const
 {
   if (EndsWith(nameOrFile, ".json") || nameOrFile.find('/') != std::string::npos)
   {
-    return ReadPresetFile(nameOrFile);
+    // Named after its file when it names itself not, so that messages can name it.
+    Preset preset = ReadPresetFile(nameOrFile);
+    if (preset.Name.empty())
+    {
+      preset.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(nameOrFile);
+    }
+    return preset;
   }
   for (const auto& dir : this->Dirs)
   {

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include <vtkNew.h>
 #include <vtkVolumeProperty.h>
 
@@ -61,4 +64,31 @@ TEST(PresetCombinations, TwoDPresetKeepsItsModeAndOneDPresetsTheirGradient)
   lumen::ApplyPreset(angio, property);
   EXPECT_EQ(property->GetTransferFunctionMode(), vtkVolumeProperty::TF_1D);
   EXPECT_FALSE(property->GetDisableGradientOpacity());
+}
+
+TEST(PresetCombinations, AFilePresetWithoutANameIsNamedAfterItsFile)
+{
+  // The message names the preset; one read from a file without "name" used to be called "".
+  const std::string path = ::testing::TempDir() + "/tf2d-gradient.json";
+  {
+    std::ofstream out(path);
+    out << R"({"color": [[0, 0, 0, 0], [100, 1, 1, 1]], "opacity": [[0, 0], [100, 0]],
+      "gradient_opacity": [[0, 0.2], [100, 1]],
+      "transfer_function_2d": [{"value": [10, 70], "gradient": [6, 500], "color": [1, 0, 0],
+        "opacity": 0.8}]})";
+  }
+  const lumen::Preset p = lumen::PresetLibrary().Load(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(p.Name, "tf2d-gradient");
+  vtkNew<vtkVolumeProperty> property;
+  try
+  {
+    lumen::ApplyPreset(p, property);
+    ADD_FAILURE() << "applied";
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("preset tf2d-gradient: transfer_function_2d", 0), 0u)
+      << e.what();
+  }
 }
