@@ -32,12 +32,15 @@ lumen_add_test_executable(lumenCoreTests SOURCES
   Core/TestPhantom.cxx
   Core/TestPreset.cxx
   Core/TestVolumeFileReader.cxx
+  Core/TestGeometryPolicy.cxx
+  Core/TestVTKMessageCapture.cxx
   LINK VTK::FiltersSources VTK::IOXML)
 lumen_add_test_executable(lumenLogicTests SOURCES
   Logic/TestRenderArguments.cxx
   Logic/TestRenderingMethodRegistry.cxx
   Logic/TestPresetLibrary.cxx
-  Logic/TestTransferFunctionEditing.cxx)
+  Logic/TestTransferFunctionEditing.cxx
+  Logic/TestPresetCombinations.cxx)
 # Mesa's driver allocates for the life of the process and is unloaded before LeakSanitizer can
 # symbolize it, so under the sanitizers the OpenGL tests check memory errors but not leaks.
 set(gl_test_environment "")
@@ -48,11 +51,13 @@ lumen_add_test_executable(lumenRenderTests SOURCES
   Views/TestBaselines.cxx
   Views/TestSceneReplacement.cxx
   Views/TestSliceSceneDirection.cxx
+  Views/TestSamplingGuard.cxx
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 ${gl_test_environment})
 lumen_add_test_executable(lumenCommandLineTests SOURCES
   app/TestLumenRender.cxx
+  app/TestGeometryCommands.cxx
   PROPERTIES TIMEOUT 300 ${gl_test_environment})
-add_dependencies(lumenCommandLineTests lumen-render)
+add_dependencies(lumenCommandLineTests lumen-render lumen-info lumen-convert lumen-segment)
 
 # The ray caster's correctness: closed forms, invariances and extremes through RenderToImage
 # (no display), agreement with vtk-gpu and baselines through lumen::RenderScene (a display).

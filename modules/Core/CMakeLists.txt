@@ -5,6 +5,7 @@ lumen_add_module(Core
     lumenCamera.cxx
     lumenError.cxx
     lumenMemoryLimit.cxx
+    lumenGeometryPolicy.cxx
     lumenParallelFor.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
@@ -12,6 +13,7 @@ lumen_add_module(Core
     lumenStderrCapture.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
+    lumenVoxelValueSummary.cxx
   PUBLIC_LINK
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   PRIVATE_LINK
