@@ -4,8 +4,8 @@ lumen_add_module(Core
   SOURCES
     lumenCamera.cxx
     lumenError.cxx
-    lumenMemoryLimit.cxx
     lumenGeometryPolicy.cxx
+    lumenMemoryLimit.cxx
     lumenParallelFor.cxx
     lumenPhantom.cxx
     lumenPreset.cxx
