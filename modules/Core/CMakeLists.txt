@@ -9,6 +9,7 @@ lumen_add_module(Core
     lumenPreset.cxx
     lumenRenderingCapabilities.cxx
     lumenStderrCapture.cxx
+    lumenTextFile.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
   PUBLIC_LINK

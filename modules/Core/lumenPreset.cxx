@@ -1,12 +1,12 @@
 #include "lumenPreset.h"
 
 #include "lumenError.h"
+#include "lumenTextFile.h"
 
 #include <vtk_jsoncpp.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <memory>
 #include <set>
@@ -76,14 +76,20 @@ public:
     return out;
   }
 
-  // A list of control points [value, c1, ..., cN] with values strictly increasing and the
-  // components in [0, 1].
+  // A list of at most `maximum` control points [value, c1, ..., cN] with values strictly
+  // increasing and the components in [0, 1].
   std::vector<std::vector<double>> Points(
-    const Json::Value& v, const std::string& key, Json::ArrayIndex size) const
+    const Json::Value& v, const std::string& key, Json::ArrayIndex size, std::size_t maximum) const
   {
     if (!v.isArray() || v.empty())
     {
       this->Fail(key, "expected a non-empty array of control points");
+    }
+    if (v.size() > maximum)
+    {
+      this->Fail(key,
+        std::to_string(v.size()) + " control points; a transfer function takes at most " +
+          std::to_string(maximum));
     }
     std::vector<std::vector<double>> points;
     for (Json::ArrayIndex i = 0; i < v.size(); ++i)
@@ -147,17 +153,18 @@ public:
     {
       this->Fail("opacity", "missing (a preset needs colour and opacity control points)");
     }
-    for (const auto& c : this->Points(root["color"], "color", 4))
+    for (const auto& c : this->Points(root["color"], "color", 4, lumen::MaximumColorPoints))
     {
       preset.Color.push_back({ c[0], c[1], c[2], c[3] });
     }
-    for (const auto& o : this->Points(root["opacity"], "opacity", 2))
+    for (const auto& o : this->Points(root["opacity"], "opacity", 2, lumen::MaximumOpacityPoints))
     {
       preset.Opacity.push_back({ o[0], o[1] });
     }
     if (root.isMember("gradient_opacity"))
     {
-      for (const auto& o : this->Points(root["gradient_opacity"], "gradient_opacity", 2))
+      for (const auto& o :
+        this->Points(root["gradient_opacity"], "gradient_opacity", 2, lumen::MaximumOpacityPoints))
       {
         if (o[0] < 0.0)
         {
@@ -226,6 +233,12 @@ public:
     if (!regions.isArray() || regions.empty())
     {
       this->Fail("transfer_function_2d", "expected a non-empty array of regions");
+    }
+    if (regions.size() > lumen::MaximumTransferFunction2DRegions)
+    {
+      this->Fail("transfer_function_2d",
+        std::to_string(regions.size()) + " regions; a 2D transfer function takes at most " +
+          std::to_string(lumen::MaximumTransferFunction2DRegions));
     }
     for (Json::ArrayIndex i = 0; i < regions.size(); ++i)
     {
@@ -310,14 +323,33 @@ public:
 };
 
 // Parses `json` strictly into an object; malformed JSON is an error with jsoncpp's location.
+// jsoncpp throws (rather than reports) past its stack limit of 1000 levels: that too becomes an
+// error naming the source.
 Json::Value ReadJson(const std::string& json, const std::string& source, const Parser& p)
 {
+  if (json.size() > lumen::MaximumPresetBytes)
+  {
+    p.Fail("text",
+      std::to_string(json.size()) + " bytes, over the " +
+        lumen::DescribeBytes(lumen::MaximumPresetBytes) + " limit of a preset");
+  }
   Json::CharReaderBuilder builder;
   Json::CharReaderBuilder::strictMode(&builder.settings_);
   std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
   std::string errors;
-  if (!reader->parse(json.data(), json.data() + json.size(), &root, &errors))
+  bool parsed = false;
+  try
+  {
+    parsed = reader->parse(json.data(), json.data() + json.size(), &root, &errors);
+  }
+  catch (const Json::Exception& e)
+  {
+    const std::string what = e.what();
+    throw lumen::Error("preset " + source + ": malformed JSON: " + what +
+      (what.find("stackLimit") != std::string::npos ? " (nested deeper than 1000 levels)" : ""));
+  }
+  if (!parsed)
   {
     // jsoncpp reports "* Line 3, Column 5\n  Missing ',' ...": keep its first two lines.
     std::istringstream lines(errors);
@@ -394,28 +426,30 @@ lumen::Preset lumen::ParsePreset(const std::string& json, const std::string& sou
 {
   const Parser p(source);
   const Json::Value root = ReadJson(json, source, p);
-  p.CheckKnownKeys(root);
   Preset preset;
-  p.Text(root, "name", preset.Name);
-  p.Text(root, "description", preset.Description);
-  p.TransferFunctions(root, preset);
-  p.TransferFunction2D(root, preset);
-  p.IsoContour(root, preset);
-  p.Shading(root, preset);
-  p.Modes(root, preset);
+  try
+  {
+    p.CheckKnownKeys(root);
+    p.Text(root, "name", preset.Name);
+    p.Text(root, "description", preset.Description);
+    p.TransferFunctions(root, preset);
+    p.TransferFunction2D(root, preset);
+    p.IsoContour(root, preset);
+    p.Shading(root, preset);
+    p.Modes(root, preset);
+  }
+  catch (const Json::Exception& e)
+  {
+    // The checks ask jsoncpp for a type before each conversion; should one still throw, it is
+    // this preset's error.
+    p.Fail("value", e.what());
+  }
   return preset;
 }
 
 lumen::Preset lumen::ReadPresetFile(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw lumen::Error("preset " + path + ": cannot open file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParsePreset(text.str(), path);
+  return ParsePreset(ReadTextFile(path, "preset", MaximumPresetBytes), path);
 }
 
 std::string lumen::WritePreset(const Preset& preset)

@@ -1,6 +1,7 @@
 #ifndef lumenPreset_h
 #define lumenPreset_h
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,12 +89,35 @@ struct Preset
 };
 
 /**
+ * The limits ParsePreset enforces on the text (docs/presets.md):
+ * - the text itself: MaximumPresetBytes (lumenTextFile.h's 16 MiB);
+ * - scalar opacity and gradient opacity: at most MaximumOpacityPoints control points each (one
+ *   per value of 16-bit data); ApplyPreset builds them with one sort;
+ * - colour: at most MaximumColorPoints. VTK 9.1's vtkColorTransferFunction has no bulk insertion
+ *   (FillFromDataPointer, DeepCopy and ShallowCopy add point by point, and every AddRGBPoint
+ *   sorts all nodes), so its build costs O(n² log n) whatever Lumen does; 4096 points (one per
+ *   value of 12-bit data, 16 times the largest colour maps in use) build in well under a second;
+ * - the 2D transfer function: at most MaximumTransferFunction2DRegions regions (each is drawn
+ *   into every texel of the 256×128 table);
+ * - nesting: jsoncpp's strict mode stops at 1000 levels.
+ */
+constexpr std::size_t MaximumPresetBytes = std::size_t(16) << 20;
+constexpr std::size_t MaximumOpacityPoints = 65536;
+constexpr std::size_t MaximumColorPoints = 4096;
+constexpr std::size_t MaximumTransferFunction2DRegions = 1024;
+
+/**
  * Parses a preset from JSON text. `source` names the text in error messages (a file path).
- * Throws lumen::Error on malformed JSON, unknown keys, wrong types and out-of-range values.
+ * Throws lumen::Error on malformed JSON (including nesting deeper than 1000 levels), unknown
+ * keys, wrong types, out-of-range values and text beyond the limits above, always naming
+ * `source`.
  */
 Preset ParsePreset(const std::string& json, const std::string& source);
 
-/** Reads and parses a preset file; throws lumen::Error naming the file on any problem. */
+/**
+ * Reads and parses a preset file (lumen::ReadTextFile: a regular file of at most
+ * MaximumPresetBytes); throws lumen::Error naming the file on any problem.
+ */
 Preset ReadPresetFile(const std::string& path);
 
 /** Serialises a preset to JSON that ParsePreset reads back to an equal preset. */

@@ -12,6 +12,38 @@
 #include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
+#include <vector>
+
+namespace
+{
+// The points into `function` with one sort, where AddPoint sorts every node per point (minutes
+// for 10⁵ points): the nodes AddPoint one by one would leave, sorted by value with the last point
+// of each value kept, each with AddPoint's midpoint 0.5 and sharpness 0.
+void FillPiecewiseFunction(
+  const std::vector<lumen::OpacityPoint>& points, vtkPiecewiseFunction* function)
+{
+  std::vector<lumen::OpacityPoint> sorted(points);
+  std::stable_sort(sorted.begin(), sorted.end(),
+    [](const lumen::OpacityPoint& a, const lumen::OpacityPoint& b) { return a.Value < b.Value; });
+  std::vector<double> xy;
+  xy.reserve(2 * sorted.size());
+  for (size_t i = 0; i < sorted.size(); ++i)
+  {
+    if (i + 1 < sorted.size() && sorted[i + 1].Value == sorted[i].Value)
+    {
+      continue; // AddPoint replaces a node of the same value
+    }
+    xy.push_back(sorted[i].Value);
+    xy.push_back(sorted[i].Alpha);
+  }
+  function->RemoveAllPoints();
+  if (!xy.empty())
+  {
+    function->FillFromDataPointer(static_cast<int>(xy.size() / 2), xy.data());
+  }
+}
+}
+
 void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
 {
   if (preset.InterpolationMode == Interpolation::Cubic)
@@ -25,10 +57,7 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
     color->AddRGBPoint(c.Value, c.R, c.G, c.B);
   }
   vtkNew<vtkPiecewiseFunction> opacity;
-  for (const auto& o : preset.Opacity)
-  {
-    opacity->AddPoint(o.Value, o.Alpha);
-  }
+  FillPiecewiseFunction(preset.Opacity, opacity);
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
   if (preset.TransferFunction2D.empty())
@@ -47,10 +76,7 @@ void lumen::ApplyPreset(const Preset& preset, vtkVolumeProperty* property)
   else
   {
     vtkNew<vtkPiecewiseFunction> gradient;
-    for (const auto& o : preset.GradientOpacity)
-    {
-      gradient->AddPoint(o.Value, o.Alpha);
-    }
+    FillPiecewiseFunction(preset.GradientOpacity, gradient);
     property->SetGradientOpacity(gradient);
     property->DisableGradientOpacityOff();
   }

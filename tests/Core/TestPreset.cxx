@@ -1,6 +1,8 @@
 // The preset format of ARCHITECTURE.md: good files, unknown keys, malformed JSON, bad values.
 #include "lumenError.h"
 #include "lumenPreset.h"
+#include "lumenTestSupport.h"
+#include "lumenTextFile.h"
 #include "lumenVolumePropertyBuilder.h"
 
 #include <gtest/gtest.h>
@@ -12,8 +14,15 @@
 #include <vtkVolumeProperty.h>
 #include <vtksys/Directory.hxx>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <random>
 #include <string>
+#include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
@@ -273,4 +282,256 @@ TEST(Preset, IsoContourOpacity)
     "iso_contour": {"value": 40, "opacity": 1, "radius": 1, "width": 3}})")
               .find("width"),
     std::string::npos);
+}
+
+// Bounded reads and parses (issue 16): what a preset file may be, how large, how many control
+// points, how deep; every refusal one line naming the file.
+namespace
+{
+// A path for this test's own files, in the build tree's temporary folder.
+std::string TestPath(const std::string& suffix)
+{
+  return lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() + "-" +
+    std::to_string(::getpid()) + suffix;
+}
+
+std::string ReadError(const std::string& path)
+{
+  try
+  {
+    lumen::ReadPresetFile(path);
+  }
+  catch (const lumen::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+// A preset of `n` opacity, `g` gradient-opacity and `c` colour points, values 0, 1, 2, ...
+std::string PresetText(size_t c, size_t n, size_t g)
+{
+  std::string text = "{\"color\": [";
+  for (size_t i = 0; i < c; ++i)
+  {
+    text += (i ? ",[" : "[") + std::to_string(i) + ",0.5,0.25,1]";
+  }
+  text += "], \"opacity\": [";
+  for (size_t i = 0; i < n; ++i)
+  {
+    text += (i ? ",[" : "[") + std::to_string(i) + (i % 2 ? ",1]" : ",0.25]");
+  }
+  text += "]";
+  if (g)
+  {
+    text += ", \"gradient_opacity\": [";
+    for (size_t i = 0; i < g; ++i)
+    {
+      text += (i ? ",[" : "[") + std::to_string(i) + (i % 3 ? ",0.5]" : ",0]");
+    }
+    text += "]";
+  }
+  return text + "}";
+}
+
+void WriteText(const std::string& path, const std::string& text)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+}
+
+TEST(PresetLimits, OnlyRegularFilesAreRead)
+{
+  const std::string fifo = TestPath(".fifo");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // No writer: reading would block forever; the refusal comes at once.
+  const std::string e = ReadError(fifo);
+  EXPECT_NE(e.find("preset " + fifo + ": not a regular file (a FIFO)"), std::string::npos) << e;
+  ::unlink(fifo.c_str());
+
+  const std::string zero = ReadError("/dev/zero");
+  EXPECT_NE(zero.find("/dev/zero: not a regular file (a character device)"), std::string::npos)
+    << zero;
+  const std::string dir = ReadError(lumen::test::OutputDirectory());
+  EXPECT_NE(dir.find(": not a regular file (a directory)"), std::string::npos) << dir;
+  for (const std::string& m : { e, zero, dir })
+  {
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+TEST(PresetLimits, FilesOverTheSizeLimitAreRefused)
+{
+  // Sparse: its size says 17 MiB, nothing is written or read.
+  const std::string big = TestPath(".json");
+  WriteText(big, "");
+  ASSERT_EQ(::truncate(big.c_str(), 17 << 20), 0);
+  const std::string e = ReadError(big);
+  EXPECT_NE(e.find("preset " + big + ": larger than the 16 MiB limit"), std::string::npos) << e;
+  ::unlink(big.c_str());
+
+  // The text itself, as ParsePreset (the fuzzers' entry point) gets it.
+  const std::string text = std::string(lumen::MaximumPresetBytes + 1, ' ');
+  EXPECT_NE(ErrorOf(text).find("test.json: text:"), std::string::npos) << ErrorOf(text);
+}
+
+// Files that report size 0 (/proc) are bounded while they are read, not only by their size.
+TEST(PresetLimits, TheLimitHoldsWhileReading)
+{
+  struct stat info;
+  ASSERT_EQ(::stat("/proc/self/status", &info), 0);
+  ASSERT_EQ(info.st_size, 0) << "a file whose size says nothing of its content";
+  try
+  {
+    lumen::ReadTextFile("/proc/self/status", "preset", 64);
+    FAIL() << "no error";
+  }
+  catch (const lumen::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("/proc/self/status: larger than the 64 bytes limit"),
+      std::string::npos)
+      << e.what();
+  }
+  EXPECT_GT(lumen::ReadTextFile("/proc/self/status", "preset").size(), 64u);
+}
+
+TEST(PresetLimits, ControlPointsBeyondTheLimitAreRefused)
+{
+  const std::string opacity = ErrorOf(PresetText(2, lumen::MaximumOpacityPoints + 1, 0));
+  EXPECT_NE(opacity.find("test.json: opacity: 65537 control points; a transfer function takes "
+                         "at most 65536"),
+    std::string::npos)
+    << opacity;
+  const std::string gradient = ErrorOf(PresetText(2, 2, lumen::MaximumOpacityPoints + 1));
+  EXPECT_NE(gradient.find("gradient_opacity: 65537 control points"), std::string::npos) << gradient;
+  const std::string color = ErrorOf(PresetText(lumen::MaximumColorPoints + 1, 2, 0));
+  EXPECT_NE(color.find("color: 4097 control points; a transfer function takes at most 4096"),
+    std::string::npos)
+    << color;
+  std::string regions =
+    R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 1]], "transfer_function_2d": [)";
+  for (size_t i = 0; i <= lumen::MaximumTransferFunction2DRegions; ++i)
+  {
+    regions += std::string(i ? "," : "") +
+      R"({"value": [0, 1], "gradient": [0, 1], "color": [1, 1, 1], "opacity": 1})";
+  }
+  const std::string tf2d = ErrorOf(regions + "]}");
+  EXPECT_NE(tf2d.find("transfer_function_2d: 1025 regions"), std::string::npos) << tf2d;
+}
+
+// At the limits a preset builds its functions in one sort each (VTK's AddPoint sorts every node
+// per point: minutes here): the nodes are the points, and the function interpolates them.
+TEST(PresetLimits, APresetAtTheLimitsBuildsItsFunctions)
+{
+  const auto p = lumen::ParsePreset(
+    PresetText(lumen::MaximumColorPoints, lumen::MaximumOpacityPoints, lumen::MaximumOpacityPoints),
+    "big.json");
+  vtkNew<vtkVolumeProperty> property;
+  lumen::ApplyPreset(p, property);
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  vtkPiecewiseFunction* gradient = property->GetGradientOpacity();
+  ASSERT_EQ(opacity->GetSize(), static_cast<int>(lumen::MaximumOpacityPoints));
+  ASSERT_EQ(gradient->GetSize(), static_cast<int>(lumen::MaximumOpacityPoints));
+  ASSERT_EQ(
+    property->GetRGBTransferFunction()->GetSize(), static_cast<int>(lumen::MaximumColorPoints));
+  for (int i = 0; i < opacity->GetSize(); i += 997)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    EXPECT_EQ(node[0], p.Opacity[i].Value);
+    EXPECT_EQ(node[1], p.Opacity[i].Alpha);
+    EXPECT_EQ(node[2], 0.5);
+    EXPECT_EQ(node[3], 0.0);
+    gradient->GetNodeValue(i, node);
+    EXPECT_EQ(node[1], p.GradientOpacity[i].Alpha);
+    if (i + 1 < opacity->GetSize())
+    {
+      EXPECT_DOUBLE_EQ(
+        opacity->GetValue(i + 0.5), 0.5 * (p.Opacity[i].Alpha + p.Opacity[i + 1].Alpha));
+    }
+  }
+}
+
+// The functions ApplyPreset builds are those of VTK's AddPoint one point at a time, value for
+// value, on random presets: unsorted and with repeated values (which a parsed preset never has,
+// but a preset made in code may), where AddPoint keeps the last point of a value.
+TEST(PresetLimits, FunctionsEqualPointByPointInsertion)
+{
+  std::mt19937 random(16);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial)
+  {
+    lumen::Preset p = lumen::ParsePreset(Minimal, "minimal");
+    p.Opacity.clear();
+    for (int i = 0; i < 1500; ++i)
+    {
+      const double value =
+        trial % 2 ? std::floor(400 * unit(random)) - 100 : 1000 * unit(random) - 200;
+      p.Opacity.push_back({ value, unit(random) });
+    }
+    if (trial >= 2)
+    {
+      std::sort(p.Opacity.begin(), p.Opacity.end(),
+        [](const lumen::OpacityPoint& a, const lumen::OpacityPoint& b)
+        { return a.Value < b.Value; });
+    }
+    p.GradientOpacity = p.Opacity;
+    for (auto& g : p.GradientOpacity)
+    {
+      g.Value = std::abs(g.Value);
+    }
+    vtkNew<vtkVolumeProperty> property;
+    lumen::ApplyPreset(p, property);
+    for (const bool isGradient : { false, true })
+    {
+      const auto& points = isGradient ? p.GradientOpacity : p.Opacity;
+      vtkNew<vtkPiecewiseFunction> reference;
+      for (const auto& o : points)
+      {
+        reference->AddPoint(o.Value, o.Alpha);
+      }
+      vtkPiecewiseFunction* built =
+        isGradient ? property->GetGradientOpacity() : property->GetScalarOpacity();
+      ASSERT_EQ(built->GetSize(), reference->GetSize()) << trial;
+      for (int i = 0; i < reference->GetSize(); ++i)
+      {
+        double a[4], b[4];
+        built->GetNodeValue(i, a);
+        reference->GetNodeValue(i, b);
+        for (int c = 0; c < 4; ++c)
+        {
+          ASSERT_EQ(a[c], b[c]) << "trial " << trial << " node " << i;
+        }
+      }
+      EXPECT_EQ(built->GetRange()[0], reference->GetRange()[0]);
+      EXPECT_EQ(built->GetRange()[1], reference->GetRange()[1]);
+      double x[2];
+      reference->GetRange(x);
+      std::vector<double> ta(4099), tb(4099);
+      built->GetTable(x[0] - 10, x[1] + 10, 4099, ta.data());
+      reference->GetTable(x[0] - 10, x[1] + 10, 4099, tb.data());
+      EXPECT_EQ(ta, tb) << trial;
+    }
+  }
+}
+
+// jsoncpp throws past 1000 levels of nesting; the error names the preset, in one line.
+TEST(PresetLimits, DeepNestingIsAnErrorNamingThePreset)
+{
+  const std::string deep = std::string(5000, '[') + std::string(5000, ']');
+  const std::string e = ErrorOf(deep);
+  EXPECT_NE(e.find("preset test.json: malformed JSON:"), std::string::npos) << e;
+  EXPECT_NE(e.find("nested deeper than 1000 levels"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  const std::string inKey = ErrorOf(R"({"color": [[0, 0, 0, 0]], "opacity": )" +
+    std::string(2000, '[') + std::string(2000, ']') + "}");
+  EXPECT_NE(inKey.find("preset test.json: malformed JSON:"), std::string::npos) << inKey;
+
+  const std::string path = TestPath(".json");
+  WriteText(path, deep);
+  EXPECT_NE(ReadError(path).find("preset " + path + ": malformed JSON"), std::string::npos)
+    << ReadError(path);
+  ::unlink(path.c_str());
 }
