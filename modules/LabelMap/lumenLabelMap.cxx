@@ -1,5 +1,6 @@
 #include "lumenLabelMap.h"
 
+#include "lumenCancelled.h"
 #include "lumenError.h"
 #include "lumenVTKMessageCapture.h"
 #include "lumenVolumeFileReader.h"
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <sstream>
 
 namespace
@@ -285,7 +287,29 @@ vtkSmartPointer<vtkImageData> lumen::PrepareLabelMap(vtkImageData* labels, vtkIm
 vtkSmartPointer<vtkImageData> lumen::ReadLabelMap(
   const std::string& path, vtkImageData* image, const LabelMapOptions& options)
 {
-  return PrepareLabelMap(ReadVolumeFile(path), image, options, path);
+  // The reader's errors name the file ("PATH: reason"); they become the label map's, so that a
+  // label file's problem is never mistaken for the volume's.
+  vtkSmartPointer<vtkImageData> labels;
+  try
+  {
+    labels = ReadVolumeFile(path);
+  }
+  catch (const lumen::Cancelled&)
+  {
+    throw;
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string what = e.what();
+    const std::string prefix = path + ": ";
+    throw lumen::Error("label map " + path + ": " +
+      (what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what));
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw lumen::Error("label map " + path + ": out of memory while reading it");
+  }
+  return PrepareLabelMap(labels, image, options, path);
 }
 
 void lumen::WriteLabelMap(vtkImageData* labels, const std::string& path)

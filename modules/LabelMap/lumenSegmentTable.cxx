@@ -1,6 +1,7 @@
 #include "lumenSegmentTable.h"
 
 #include "lumenError.h"
+#include "lumenTextFile.h"
 
 #include <vtk_jsoncpp.h>
 
@@ -9,6 +10,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -21,14 +23,34 @@ const std::set<std::string> TransferFunctionKeys = { "color", "opacity", "gradie
   throw lumen::Error("segments " + source + ": " + where + ": " + what);
 }
 
+// Strict JSON; jsoncpp throws (rather than reports) past its stack limit of 1000 levels, which
+// becomes an error naming the source as well.
 Json::Value ParseJson(const std::string& text, const std::string& source)
 {
+  if (text.size() > lumen::MaximumSegmentTableBytes)
+  {
+    Fail(source, "text",
+      std::to_string(text.size()) + " bytes, over the " +
+        lumen::DescribeBytes(lumen::MaximumSegmentTableBytes) + " limit of a segment table");
+  }
   Json::CharReaderBuilder builder;
   Json::CharReaderBuilder::strictMode(&builder.settings_);
   std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
   std::string errors;
-  if (!reader->parse(text.data(), text.data() + text.size(), &root, &errors))
+  bool parsed = false;
+  try
+  {
+    parsed = reader->parse(text.data(), text.data() + text.size(), &root, &errors);
+  }
+  catch (const Json::Exception& e)
+  {
+    const std::string what = e.what();
+    Fail(source, "malformed JSON",
+      what +
+        (what.find("stackLimit") != std::string::npos ? " (nested deeper than 1000 levels)" : ""));
+  }
+  if (!parsed)
   {
     std::string line = errors.substr(0, errors.find('\n'));
     const auto b = line.find_first_not_of(" *");
@@ -127,28 +149,11 @@ lumen::Segment ParseSegment(
     lumen::ParsePreset(Compact(tf), source + " " + where + ".transfer_function");
   return segment;
 }
-}
 
-const lumen::Segment* lumen::SegmentTable::Find(std::uint16_t id) const
+lumen::SegmentTable ParseTable(const Json::Value& root, const std::string& source)
 {
-  for (const auto& s : this->Segments)
-  {
-    if (s.Id == id)
-    {
-      return &s;
-    }
-  }
-  return nullptr;
-}
-
-lumen::Segment* lumen::SegmentTable::Find(std::uint16_t id)
-{
-  return const_cast<Segment*>(static_cast<const SegmentTable*>(this)->Find(id));
-}
-
-lumen::SegmentTable lumen::ParseSegmentTable(const std::string& json, const std::string& source)
-{
-  const Json::Value root = ParseJson(json, source);
+  using lumen::Segment;
+  using lumen::SegmentTable;
   if (!root.isObject())
   {
     Fail(source, "top level", "expected a JSON object");
@@ -177,29 +182,63 @@ lumen::SegmentTable lumen::ParseSegmentTable(const std::string& json, const std:
     Fail(source, "segments", "expected an array of segments");
   }
   const Json::Value& segments = root["segments"];
+  if (segments.size() > 65535)
+  {
+    Fail(source, "segments",
+      std::to_string(segments.size()) + " segments; ids are unique in 1..65535");
+  }
+  std::vector<bool> seen(65536, false); // a linear Find per segment would be quadratic
+  table.Segments.reserve(segments.size());
   for (Json::ArrayIndex i = 0; i < segments.size(); ++i)
   {
     const std::string where = "segments[" + std::to_string(i) + "]";
     Segment segment = ParseSegment(segments[i], where, source);
-    if (table.Find(segment.Id))
+    if (seen[segment.Id])
     {
       Fail(source, where + ".id", "label " + std::to_string(segment.Id) + " appears twice");
     }
+    seen[segment.Id] = true;
     table.Segments.push_back(std::move(segment));
   }
   return table;
 }
+}
+
+const lumen::Segment* lumen::SegmentTable::Find(std::uint16_t id) const
+{
+  for (const auto& s : this->Segments)
+  {
+    if (s.Id == id)
+    {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+lumen::Segment* lumen::SegmentTable::Find(std::uint16_t id)
+{
+  return const_cast<Segment*>(static_cast<const SegmentTable*>(this)->Find(id));
+}
+
+lumen::SegmentTable lumen::ParseSegmentTable(const std::string& json, const std::string& source)
+{
+  const Json::Value root = ParseJson(json, source);
+  try
+  {
+    return ParseTable(root, source);
+  }
+  catch (const Json::Exception& e)
+  {
+    // Every conversion is preceded by a type check; should jsoncpp still throw, it is this
+    // table's error.
+    Fail(source, "value", e.what());
+  }
+}
 
 lumen::SegmentTable lumen::ReadSegmentTableFile(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw lumen::Error("segments " + path + ": cannot open file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSegmentTable(text.str(), path);
+  return ParseSegmentTable(ReadTextFile(path, "segments", MaximumSegmentTableBytes), path);
 }
 
 std::string lumen::WriteSegmentTable(const SegmentTable& table)

@@ -4,6 +4,7 @@
 #include "lumenPreset.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,11 +48,23 @@ struct SegmentTable
  *
  * The transfer function uses the preset format's keys and rules (ParsePreset). Unknown keys are
  * errors at every level, as are ids outside 1..65535, duplicate ids and preset keys that do not
- * belong to a segment. `source` names the text in messages. Throws lumen::Error.
+ * belong to a segment. `source` names the text in messages; every error names it (malformed
+ * JSON, nesting deeper than jsoncpp's 1000 levels, a segment's transfer function). The text may
+ * hold at most MaximumSegmentTableBytes, and each transfer function the preset limits
+ * (lumenPreset.h). Throws lumen::Error.
  */
 SegmentTable ParseSegmentTable(const std::string& json, const std::string& source);
 
-/** Reads and parses a segment table file; throws lumen::Error naming the file. */
+/**
+ * The size limit of a segment table's text: 16 MiB (lumenTextFile.h), room for tens of thousands
+ * of segments (a shipped table is a few KB).
+ */
+constexpr std::size_t MaximumSegmentTableBytes = std::size_t(16) << 20;
+
+/**
+ * Reads and parses a segment table file (lumen::ReadTextFile: a regular file of at most
+ * MaximumSegmentTableBytes); throws lumen::Error naming the file.
+ */
 SegmentTable ReadSegmentTableFile(const std::string& path);
 
 /** JSON that ParseSegmentTable reads back to an equal table. */

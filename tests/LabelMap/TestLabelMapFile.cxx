@@ -228,3 +228,19 @@ TEST(LabelMapFile, ResamplesByNearestLabel)
     }
   }
 }
+
+// The reader's errors become the label map's: "label map PATH: reason", so that a bad label file
+// is not taken for a bad volume.
+TEST(LabelMapFile, ReaderErrorsNameTheLabelMap)
+{
+  auto image = Image();
+  const std::string missing = "/nonexistent/labels.nrrd";
+  const std::string m = ErrorOf([&] { lumen::ReadLabelMap(missing, image); });
+  EXPECT_EQ(m.rfind("label map " + missing + ": ", 0), 0u) << m;
+  const std::string corrupt = Path("-corrupt.nrrd");
+  std::ofstream(corrupt) << "NRRD0004\ntype: what\ndimension: 3\n\ngarbage";
+  const std::string c = ErrorOf([&] { lumen::ReadLabelMap(corrupt, image); });
+  EXPECT_EQ(c.rfind("label map " + corrupt + ": ", 0), 0u) << c;
+  EXPECT_EQ(c.find(corrupt + ": " + corrupt), std::string::npos) << "named once: " << c;
+  EXPECT_EQ(c.find('\n'), std::string::npos) << c;
+}

@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
@@ -152,4 +156,99 @@ TEST(SegmentTable, ShippedTablesParse)
     EXPECT_EQ(t.Name, name);
     EXPECT_EQ(t.Segments.size(), 4u) << name;
   }
+}
+
+// Bounded reads and parses (issue 16): regular files only, a size limit, every error naming the
+// file, and tables up to the 65535 ids parsed in linear time.
+namespace
+{
+std::string TablePath(const std::string& suffix)
+{
+  return lumen::test::OutputDirectory() + "/" + lumen::test::CurrentTestName() + "-" +
+    std::to_string(::getpid()) + suffix;
+}
+
+std::string ReadError(const std::string& path)
+{
+  try
+  {
+    lumen::ReadSegmentTableFile(path);
+  }
+  catch (const lumen::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+// A table of segments 1..n, each with a two-point transfer function.
+std::string ManySegments(int n)
+{
+  std::string text = R"({"segments": [)";
+  for (int id = 1; id <= n; ++id)
+  {
+    text += std::string(id > 1 ? "," : "") + R"({"id": )" + std::to_string(id) +
+      R"(, "transfer_function": {"color": [[0, 1, 0, 0], [100, 1, 1, 1]], "opacity": [[0, 0], [100, 0.5]]}})";
+  }
+  return text + "]}";
+}
+}
+
+TEST(SegmentTableLimits, OnlyRegularFilesAreRead)
+{
+  const std::string fifo = TablePath(".fifo");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string e = ReadError(fifo);
+  EXPECT_NE(e.find("segments " + fifo + ": not a regular file (a FIFO)"), std::string::npos) << e;
+  ::unlink(fifo.c_str());
+  const std::string zero = ReadError("/dev/zero");
+  EXPECT_NE(zero.find("segments /dev/zero: not a regular file"), std::string::npos) << zero;
+  const std::string dir = ReadError(lumen::test::OutputDirectory());
+  EXPECT_NE(dir.find("not a regular file (a directory)"), std::string::npos) << dir;
+}
+
+TEST(SegmentTableLimits, FilesOverTheSizeLimitAreRefused)
+{
+  const std::string big = TablePath(".json");
+  std::ofstream(big).close();
+  ASSERT_EQ(::truncate(big.c_str(), 17 << 20), 0); // sparse: nothing is written or read
+  const std::string e = ReadError(big);
+  EXPECT_NE(e.find("segments " + big + ": larger than the 16 MiB limit"), std::string::npos) << e;
+  ::unlink(big.c_str());
+  ExpectError(std::string(lumen::MaximumSegmentTableBytes + 1, ' '), "t.json: text:");
+}
+
+TEST(SegmentTableLimits, DeepNestingIsAnErrorNamingTheTable)
+{
+  ExpectError(std::string(5000, '[') + std::string(5000, ']'),
+    "segments t.json: malformed JSON: Exceeded stackLimit");
+  ExpectError(R"({"segments": )" + std::string(3000, '[') + std::string(3000, ']') + "}",
+    "nested deeper than 1000 levels");
+  // A segment's transfer function: its errors name the table and the segment.
+  ExpectError(WithSegment(R"({"id": 1, "transfer_function": {"color": [[0, 1, 1, 1]],
+    "opacity": [[0, 1], [0, 2]]}})"),
+    "t.json segments[0].transfer_function: opacity[1]");
+  const std::string path = TablePath(".json");
+  std::ofstream(path) << std::string(5000, '[') << std::string(5000, ']');
+  EXPECT_NE(ReadError(path).find("segments " + path + ": malformed JSON"), std::string::npos)
+    << ReadError(path);
+  ::unlink(path.c_str());
+}
+
+// Every id in one table: parsed (the duplicate check is not a search per segment), and a
+// duplicate at the end still found.
+TEST(SegmentTableLimits, AllIdsParse)
+{
+  const std::string text = ManySegments(65535);
+  const auto table = lumen::ParseSegmentTable(text, "all.json");
+  ASSERT_EQ(table.Segments.size(), 65535u);
+  EXPECT_EQ(table.Segments.back().Id, 65535);
+  EXPECT_DOUBLE_EQ(table.Segments[41].TransferFunction.Opacity[1].Alpha, 0.5);
+  const std::string extra =
+    R"(, {"id": 7, "transfer_function": {"color": [[0, 1, 1, 1]], "opacity": [[0, 1]]}}]})";
+  ExpectError(text.substr(0, text.size() - 2) + extra, "segments: 65536 segments");
+  const std::string hundred = ManySegments(100);
+  ExpectError(
+    hundred.substr(0, hundred.size() - 2) + extra, "segments[100].id: label 7 appears twice");
 }
