@@ -5,12 +5,74 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
+
+namespace
+{
+// function->GetValue(x) for nondecreasing x, value for value, in O(nodes + values): GetValue
+// scans the nodes from the first for every value (O(nodes × entries), seconds for a 65536-point
+// function over 16-bit data), while its value at x depends only on the nodes around x and the
+// function's clamping and log scale; each value is taken from a function of those nodes alone.
+class IncreasingValues
+{
+public:
+  explicit IncreasingValues(vtkPiecewiseFunction* function)
+    : Function(function)
+  {
+    this->Nodes.resize(static_cast<size_t>(function->GetSize()));
+    for (size_t i = 0; i < this->Nodes.size(); ++i)
+    {
+      function->GetNodeValue(static_cast<int>(i), this->Nodes[i].data());
+    }
+    this->Window->SetClamping(function->GetClamping());
+    this->Window->SetUseLogScale(function->GetUseLogScale());
+  }
+
+  double operator()(double x)
+  {
+    const size_t n = this->Nodes.size();
+    if (n == 0)
+    {
+      return this->Function->GetValue(x);
+    }
+    // The first node GetValue's scan stops at, and the nodes its value at x reads: that node and
+    // the one before (inside), or the first or last node alone (outside).
+    while (this->Next < n && x > this->Nodes[this->Next][0])
+    {
+      ++this->Next;
+    }
+    const size_t first = this->Next == 0 ? 0 : this->Next - 1;
+    const size_t last = this->Next == 0 || this->Next == n ? first : this->Next;
+    if (first != this->First || last != this->Last)
+    {
+      this->Window->RemoveAllPoints();
+      for (size_t i = first; i <= last; ++i)
+      {
+        const auto& node = this->Nodes[i];
+        this->Window->AddPoint(node[0], node[1], node[2], node[3]);
+      }
+      this->First = first;
+      this->Last = last;
+    }
+    return this->Window->GetValue(x);
+  }
+
+private:
+  vtkPiecewiseFunction* Function;
+  std::vector<std::array<double, 4>> Nodes;
+  vtkNew<vtkPiecewiseFunction> Window;
+  size_t Next = 0;
+  size_t First = ~size_t(0), Last = ~size_t(0);
+};
+}
 
 void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2], bool integerData)
 {
@@ -33,6 +95,7 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
   const bool gray = property->GetColorChannels() == 1;
   vtkColorTransferFunction* color = gray ? nullptr : property->GetRGBTransferFunction();
   vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction() : nullptr;
+  IncreasingValues opacityAt(opacity);
   for (int i = 0; i < size; ++i)
   {
     const double value = range[0] + (span > 0.0 ? span * i / (size - 1) : 0.0);
@@ -49,7 +112,7 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
     {
       this->RGB[3 * i + c] = static_cast<float>(std::clamp(rgb[c], 0.0, 1.0));
     }
-    this->Alpha[i] = static_cast<float>(std::clamp(opacity->GetValue(value), 0.0, 1.0));
+    this->Alpha[i] = static_cast<float>(std::clamp(opacityAt(value), 0.0, 1.0));
   }
   this->VisiblePrefix.assign(size, 0);
   int count = 0;
@@ -69,10 +132,10 @@ void lumen::Classifier::Build(vtkVolumeProperty* property, const double range[2]
     const double top = std::max(gradientRange[1], 1e-6) * 2.0;
     const int n = 4096;
     this->Gradient.resize(n);
+    IncreasingValues gradientAt(gradient);
     for (int i = 0; i < n; ++i)
     {
-      this->Gradient[i] =
-        static_cast<float>(std::clamp(gradient->GetValue(top * i / (n - 1)), 0.0, 1.0));
+      this->Gradient[i] = static_cast<float>(std::clamp(gradientAt(top * i / (n - 1)), 0.0, 1.0));
     }
     this->GradientScale = static_cast<float>((n - 1) / top);
     this->GradientLastEntry = n - 1;

@@ -10,7 +10,10 @@
 
 namespace lumen
 {
-/** One way of classifying a sample: a segment's transfer function, or the volume's own (class 0).
+/**
+ * One way of classifying a sample: a segment's transfer function, or the volume's own (class 0).
+ * Tables is null for a segment that no voxel of the label map holds (nothing looks it up;
+ * lumen::SegmentClasses builds tables only for the segments in use).
  */
 struct LabelClass
 {
@@ -18,6 +21,8 @@ struct LabelClass
   bool Shade = false;
   /** Shading or gradient opacity: the class needs |∇f| and ∇f. */
   bool Gradient = false;
+  /** Gradient-opacity modulation alone (the slicer picks its shader by it). */
+  bool GradientOpacity = false;
 };
 
 /**

@@ -5,19 +5,31 @@
 #include "lumenRayCastTestScene.h"
 #include "lumenTestSupport.h"
 
+#include "lumenClassifier.h"
 #include "lumenEmptySpaceMap.h"
 #include "lumenLabelField.h"
 #include "lumenSegmentTable.h"
+#include "lumenVTKMessageCapture.h"
 #include "lumenVolumePropertyBuilder.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
+#include <vtkVolumeProperty.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
 
 namespace
 {
@@ -271,4 +283,128 @@ TEST(RayCastLabels, UnsupportedCombinationsRenderNothing)
   scene.Mapper->SetLabelMap(small);
   EXPECT_EQ(lumen::test::CountCovered(scene.Render(48, 48)), 0);
   vtkObject::GlobalWarningDisplayOn();
+}
+
+// Segment tables of every id (issue 16): only the segments some voxel holds get tables, so a
+// table of 65535 segments over a map of two labels costs what the two do and renders the same;
+// and when the segments in use would need more than the tables' budget, the frame is refused
+// before any is built, with the count and the memory in the message.
+namespace
+{
+lumen::SegmentTable EveryId(const std::vector<lumen::Segment>& kept)
+{
+  lumen::SegmentTable table;
+  table.Segments.reserve(65535);
+  for (int id = 1; id <= 65535; ++id)
+  {
+    const auto own =
+      std::find_if(kept.begin(), kept.end(), [id](const lumen::Segment& s) { return s.Id == id; });
+    table.Segments.push_back(own != kept.end()
+        ? *own
+        : MakeSegment(static_cast<std::uint16_t>(id), LabelRampPreset(0.9, true)));
+  }
+  return table;
+}
+
+long PeakResidentKiB()
+{
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+}
+
+TEST(RayCastLabels, SegmentsNoVoxelHoldsCostNothing)
+{
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.05, false));
+  const std::vector<lumen::Segment> two = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, LabelRampPreset(0.3, false)) };
+  lumen::SegmentTable small;
+  small.Segments = two;
+  auto labels = TwoBalls(1, 2);
+  const auto a = scene.With(labels, small);
+  ASSERT_GT(lumen::test::CountCovered(a, 0.05f), 200);
+  EXPECT_EQ(MaxDifference(a, scene.With(labels, EveryId(two))), 0.0);
+}
+
+TEST(RayCastLabels, TooManySegmentsInUseAreRefusedBeforeTheirTables)
+{
+  // 41 × 40 × 40 voxels hold every id once over a float volume (16384 table entries): 384 KiB of
+  // tables per segment, 24 GiB for all of them.
+  const std::array<int, 3> dims{ { 41, 40, 40 } };
+  auto volume = lumen::scenes::MakeVolume(dims, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_FLOAT, [](int i, int j, int k) { return 100.0 + i + j + k; });
+  auto labels = lumen::scenes::MakeVolume(dims, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_UNSIGNED_SHORT,
+    [&](int i, int j, int k)
+    {
+      const int id = i + dims[0] * (j + dims[1] * k);
+      return id <= 65535 ? static_cast<double>(id) : 0.0;
+    });
+  LabelScene scene(volume, LabelRampPreset(0.05, false));
+  const lumen::SegmentTable table = EveryId({});
+  const long before = PeakResidentKiB();
+  lumen::VTKMessageCapture capture;
+  EXPECT_EQ(lumen::test::CountCovered(scene.With(labels, table)), 0);
+  const std::string error = capture.FirstError();
+  EXPECT_NE(error.find("65535 visible segments occur in the label map; their classification "
+                       "tables would take 24575 MiB (393216 bytes each for 16384 table entries"),
+    std::string::npos)
+    << error;
+  EXPECT_NE(error.find("over the limit of 1024 MiB"), std::string::npos) << error;
+  // Refused before the tables: far less than the budget was allocated.
+  EXPECT_LT(PeakResidentKiB() - before, 256 * 1024);
+
+  // Hiding most of them brings the rest within the budget: the same map renders.
+  lumen::SegmentTable fewer = table;
+  for (auto& s : fewer.Segments)
+  {
+    s.Visible = s.Id <= 100;
+  }
+  capture.Clear();
+  scene.With(labels, fewer);
+  EXPECT_FALSE(capture.HasError()) << capture.FirstError();
+}
+
+// Each segment's (and the volume's) tables sample its functions in one pass over the nodes
+// (lumenClassifier.cxx), not one scan of every node per entry: value for value what GetValue
+// gives, for curved segments (midpoint, sharpness), with and without clamping, over a range wider
+// than the nodes.
+TEST(SegmentTablesBuild, TablesEqualPointwiseSampling)
+{
+  std::mt19937 random(16);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const bool clamping : { true, false })
+  {
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->SetClamping(clamping);
+    double x = 1000.0;
+    for (int i = 0; i < 3000; ++i)
+    {
+      x += 0.5 + 20.0 * unit(random);
+      opacity->AddPoint(x, unit(random), unit(random), i % 3 ? 0.0 : unit(random));
+    }
+    vtkNew<vtkVolumeProperty> property;
+    lumen::ApplyPreset(LabelRampPreset(0.5, false), property);
+    property->SetScalarOpacity(opacity);
+    property->SetGradientOpacity(opacity);
+    property->DisableGradientOpacityOff();
+    for (const bool integer : { true, false })
+    {
+      const double range[2] = { 0.0, integer ? 65535.0 : 70000.0 };
+      lumen::Classifier tables;
+      tables.Build(property, range, integer);
+      const int size = tables.GetTableSize();
+      ASSERT_EQ(size, integer ? 65536 : 16384);
+      const double span = range[1] - range[0];
+      for (int i = 0; i < size; ++i)
+      {
+        const double value = range[0] + span * i / (size - 1);
+        ASSERT_EQ(tables.OpacityEntry(i),
+          static_cast<float>(std::clamp(opacity->GetValue(value), 0.0, 1.0)))
+          << "entry " << i << " clamping " << clamping;
+      }
+    }
+  }
 }

@@ -19,9 +19,12 @@
 
 #include <vtkCamera.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -236,6 +239,63 @@ TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
   scene.Errors.clear();
   EXPECT_GT(Covered(scene.With(TwoBalls(1, 2), table)), 100);
   EXPECT_TRUE(scene.Errors.empty());
+}
+
+// Segment tables of every id (issue 16, TestRayCastLabels.cxx): the table texture has rows for
+// the segments some voxel holds only, so 65535 segments over two labels render as the two do;
+// too many in use are refused before their tables are built.
+namespace
+{
+lumen::SegmentTable EveryId(const std::vector<lumen::Segment>& kept)
+{
+  lumen::SegmentTable table;
+  table.Segments.reserve(65535);
+  for (int id = 1; id <= 65535; ++id)
+  {
+    const auto own =
+      std::find_if(kept.begin(), kept.end(), [id](const lumen::Segment& s) { return s.Id == id; });
+    table.Segments.push_back(own != kept.end()
+        ? *own
+        : MakeSegment(static_cast<std::uint16_t>(id), LabelRampPreset(0.9, true)));
+  }
+  return table;
+}
+}
+
+TEST_P(SliceLabels, SegmentsNoVoxelHoldsCostNothing)
+{
+  auto volume = LabelRampVolume();
+  LabelScene scene(volume, LabelRampPreset(0.05, false), GetParam());
+  const std::vector<lumen::Segment> two = { MakeSegment(1, LabelRampPreset(0.6, true)),
+    MakeSegment(2, LabelRampPreset(0.3, false)) };
+  auto labels = TwoBalls(1, 2);
+  const auto a = scene.With(labels, Table({ two[0], two[1] }));
+  ASSERT_GT(Covered(a), 100);
+  const auto b = scene.With(labels, EveryId(two));
+  EXPECT_TRUE(scene.Errors.empty()) << scene.Errors.front();
+  EXPECT_EQ(MaxDifference(a, b), 0.0);
+}
+
+TEST_P(SliceLabels, TooManySegmentsInUseAreRefusedBeforeTheirTables)
+{
+  const std::array<int, 3> dims{ { 41, 40, 40 } };
+  auto volume = lumen::scenes::MakeVolume(dims, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_FLOAT, [](int i, int j, int k) { return 100.0 + i + j + k; });
+  auto labels = lumen::scenes::MakeVolume(dims, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } },
+    VTK_UNSIGNED_SHORT,
+    [&](int i, int j, int k)
+    {
+      const int id = i + dims[0] * (j + dims[1] * k);
+      return id <= 65535 ? static_cast<double>(id) : 0.0;
+    });
+  LabelScene scene(volume, LabelRampPreset(0.05, false), GetParam());
+  EXPECT_EQ(Covered(scene.With(labels, EveryId({})), 0.0), 0);
+  ASSERT_FALSE(scene.Errors.empty());
+  EXPECT_NE(
+    scene.Errors.front().find("65535 visible segments occur in the label map"), std::string::npos)
+    << scene.Errors.front();
+  EXPECT_NE(scene.Errors.front().find("over the limit of 1024 MiB"), std::string::npos)
+    << scene.Errors.front();
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, SliceLabels,

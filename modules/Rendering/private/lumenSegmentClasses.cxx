@@ -84,24 +84,24 @@ std::string lumen::SegmentClasses::Prepare(const int dims[3], const Classifier& 
       Widen(static_cast<const std::uint16_t*>(scalars->GetVoidPointer(0)),
         scalars->GetNumberOfTuples(), this->Voxels);
     }
+    this->Present.assign(65536, 0);
+    for (const std::uint16_t label : this->Voxels)
+    {
+      this->Present[label] = 1;
+    }
     this->VoxelSource = map;
     this->VoxelTime = labelTime;
     ++this->VoxelsVersion;
     ++this->Version;
   }
 
-  // Each segment's tables over the volume's range, rebuilt when the table or the data change.
+  // The segments' tables over the volume's range, dropped when the table or the data change.
   const auto& segments = this->Segments.Segments;
   if (!this->TablesBuilt || this->TablesSegmentsVersion != this->SegmentsVersion ||
     this->TablesDataTime != dataTime || this->SegmentTables.size() != segments.size())
   {
-    this->SegmentTables.assign(segments.size(), Classifier());
-    for (size_t i = 0; i < segments.size(); ++i)
-    {
-      vtkNew<vtkVolumeProperty> own;
-      ApplyPreset(segments[i].TransferFunction, own);
-      this->SegmentTables[i].Build(own, range, integer);
-    }
+    this->SegmentTables.clear();
+    this->SegmentTables.resize(segments.size());
     this->ClassOf.clear();
     for (size_t i = 0; i < segments.size(); ++i)
     {
@@ -118,6 +118,11 @@ std::string lumen::SegmentClasses::Prepare(const int dims[3], const Classifier& 
     this->TablesDataTime = dataTime;
     ++this->Version;
   }
+  const std::string error = this->BuildTablesInUse(volume.GetTableSize(), range, integer);
+  if (!error.empty())
+  {
+    return error;
+  }
   const bool volumeGradient = shade || volume.UsesGradientOpacity();
   if (this->Classes.size() != segments.size() + 1 || this->Classes[0].Tables != &volume ||
     this->Classes[0].Shade != shade || this->Classes[0].Gradient != volumeGradient)
@@ -125,13 +130,19 @@ std::string lumen::SegmentClasses::Prepare(const int dims[3], const Classifier& 
     ++this->Version; // the volume's class changed with the property
   }
   this->Classes.resize(segments.size() + 1);
-  this->Classes[0] = { &volume, shade, volumeGradient };
+  this->Classes[0] = { &volume, shade, volumeGradient, volume.UsesGradientOpacity() };
   bool anyGradient = volumeGradient;
   for (size_t i = 0; i < segments.size(); ++i)
   {
-    Classifier& tables = this->SegmentTables[i];
-    const bool segmentShade = segments[i].TransferFunction.Shade;
-    this->Classes[i + 1] = { &tables, segmentShade, segmentShade || tables.UsesGradientOpacity() };
+    // A segment in use says from its tables; one without (never looked up) from its preset, as
+    // Classifier reads the property ApplyPreset makes of it, so that the field's flags are the
+    // same whichever segments the map holds.
+    const Classifier* tables = this->SegmentTables[i].get();
+    const Preset& tf = segments[i].TransferFunction;
+    const bool gradientOpacity = tables
+      ? tables->UsesGradientOpacity()
+      : !tf.GradientOpacity.empty() && tf.TransferFunction2D.empty();
+    this->Classes[i + 1] = { tables, tf.Shade, tf.Shade || gradientOpacity, gradientOpacity };
     anyGradient = anyGradient || (segments[i].Visible && this->Classes[i + 1].Gradient);
   }
   LabelField& field = this->Field;
@@ -151,8 +162,62 @@ std::string lumen::SegmentClasses::Prepare(const int dims[3], const Classifier& 
 
 void lumen::SegmentClasses::CorrectFor(double sampleDistance)
 {
-  for (Classifier& tables : this->SegmentTables)
+  for (const auto& tables : this->SegmentTables)
   {
-    tables.CorrectFor(sampleDistance / tables.GetUnitDistance());
+    if (tables)
+    {
+      tables->CorrectFor(sampleDistance / tables->GetUnitDistance());
+    }
   }
+}
+
+std::size_t lumen::SegmentClasses::TableBytes(int entries, bool gradientOpacity)
+{
+  // Classifier's 1D tables: RGB (3 floats), opacity, corrected opacity (a float each) and the
+  // visible prefix (an int) per entry; its gradient-opacity table has 4096 floats.
+  return 24 * static_cast<std::size_t>(std::max(entries, 2)) +
+    (gradientOpacity ? 4096 * sizeof(float) : 0);
+}
+
+std::string lumen::SegmentClasses::BuildTablesInUse(
+  int entries, const double range[2], bool integer)
+{
+  const auto& segments = this->Segments.Segments;
+  std::vector<size_t> missing;
+  std::size_t inUse = 0, bytes = 0;
+  for (size_t i = 0; i < segments.size(); ++i)
+  {
+    if (!segments[i].Visible || !this->Present[segments[i].Id])
+    {
+      continue;
+    }
+    ++inUse;
+    bytes += TableBytes(entries, !segments[i].TransferFunction.GradientOpacity.empty());
+    if (!this->SegmentTables[i])
+    {
+      missing.push_back(i);
+    }
+  }
+  if (bytes > MaximumTableBytes)
+  {
+    std::ostringstream message;
+    message << inUse << " visible segments occur in the label map; their classification tables "
+            << "would take " << (bytes >> 20) << " MiB (" << TableBytes(entries, false)
+            << " bytes each for " << entries << " table entries, 16 KiB more with gradient "
+            << "opacity), over the limit of " << (MaximumTableBytes >> 20)
+            << " MiB: hide segments or merge labels";
+    return message.str();
+  }
+  for (size_t i : missing)
+  {
+    vtkNew<vtkVolumeProperty> own;
+    ApplyPreset(segments[i].TransferFunction, own);
+    this->SegmentTables[i] = std::make_unique<Classifier>();
+    this->SegmentTables[i]->Build(own, range, integer);
+  }
+  if (!missing.empty())
+  {
+    ++this->Version;
+  }
+  return {};
 }

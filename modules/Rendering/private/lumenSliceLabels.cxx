@@ -140,7 +140,9 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
     return "the segments are not prepared";
   }
 
-  // Rows for the visible classes only: class 0 (the volume's) and the segments some id maps to.
+  // Rows for the visible classes in use only: class 0 (the volume's) and the segments some id
+  // maps to that have tables (a segment no voxel holds has none, and is never looked up). The
+  // shading and gradient-opacity switches count every visible class, as the field's flags do.
   std::vector<int> row(classes.size(), -1);
   row.at(0) = 0;
   for (std::uint32_t c : classOf)
@@ -152,22 +154,42 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
   }
   int rows = 0;
   std::vector<size_t> visible;
+  this->Shade = false;
+  this->GradientOpacity = false;
   for (size_t c = 0; c < classes.size(); ++c)
   {
-    if (row[c] == 0)
+    if (row[c] != 0)
+    {
+      continue;
+    }
+    this->Shade = this->Shade || classes[c].Shade;
+    this->GradientOpacity = this->GradientOpacity || classes[c].GradientOpacity;
+    row[c] = -1;
+    if (classes[c].Tables)
     {
       row[c] = rows++;
       visible.push_back(c);
     }
   }
 
+  // The table texture's size, checked before its texels are gathered.
   const int entries = std::max(classes[0].Tables->GetTableSize(), 2);
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
+  const size_t texels = static_cast<size_t>(entries) * rows;
+  impl.ClassTableWidth = RowWidth(context, static_cast<int>(std::min<size_t>(texels, 4096)));
+  if ((texels + impl.ClassTableWidth - 1) / impl.ClassTableWidth > static_cast<size_t>(maxSize))
+  {
+    std::ostringstream message;
+    message << rows << " visible classes of " << entries
+            << " table entries exceed one table texture of this OpenGL context (" << maxSize
+            << " rows); hide segments or use lumen-raycast";
+    return message.str();
+  }
+
   std::vector<float> table;
-  table.reserve(4 * static_cast<size_t>(entries) * rows);
+  table.reserve(4 * texels);
   std::vector<float> info(4 * static_cast<size_t>(rows), 0.f);
   std::vector<float> gradient;
-  this->Shade = false;
-  this->GradientOpacity = false;
   for (int r = 0; r < rows; ++r)
   {
     const LabelClass& c = classes[visible[r]];
@@ -191,10 +213,8 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
         gradient.push_back(
           tables.GradientFactor(static_cast<float>(i) / tables.GetGradientScale()));
       }
-      this->GradientOpacity = true;
     }
     in[3] = c.Shade ? 1.f : 0.f;
-    this->Shade = this->Shade || c.Shade;
   }
   if (gradient.empty())
   {
@@ -203,22 +223,12 @@ std::string lumen::SliceLabels::UploadClasses(vtkOpenGLRenderWindow* context,
   std::vector<float> ids(std::max<size_t>(classOf.size(), 1), 0.f);
   for (size_t id = 0; id < classOf.size(); ++id)
   {
+    // A segment without tables is in no voxel: its id reads as hidden, and is never read.
     ids[id] = classOf[id] == LabelField::Hidden || classOf[id] >= classes.size()
       ? -1.f
       : static_cast<float>(row[classOf[id]]);
   }
 
-  const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
-  const size_t texels = static_cast<size_t>(entries) * rows;
-  impl.ClassTableWidth = RowWidth(context, static_cast<int>(std::min<size_t>(texels, 4096)));
-  if ((texels + impl.ClassTableWidth - 1) / impl.ClassTableWidth > static_cast<size_t>(maxSize))
-  {
-    std::ostringstream message;
-    message << rows << " visible classes of " << entries
-            << " table entries exceed one table texture of this OpenGL context (" << maxSize
-            << " rows); hide segments or use lumen-raycast";
-    return message.str();
-  }
   impl.ClassOfSize = static_cast<int>(classOf.size());
   impl.ClassOfWidth = RowWidth(context, static_cast<int>(ids.size()));
   impl.ClassInfoWidth = RowWidth(context, rows);
