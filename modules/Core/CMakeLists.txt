@@ -11,6 +11,7 @@ lumen_add_module(Core
     lumenPreset.cxx
     lumenRenderingCapabilities.cxx
     lumenStderrCapture.cxx
+    lumenTextFile.cxx
     lumenVTKMessageCapture.cxx
     lumenVolumePropertyBuilder.cxx
     lumenVoxelValueSummary.cxx

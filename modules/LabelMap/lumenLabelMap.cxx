@@ -1,5 +1,6 @@
 #include "lumenLabelMap.h"
 
+#include "lumenCancelled.h"
 #include "lumenError.h"
 #include "lumenVTKMessageCapture.h"
 #include "lumenVolumeFileReader.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <sstream>
 
 namespace
@@ -318,7 +320,28 @@ vtkSmartPointer<vtkImageData> lumen::PrepareLabelMap(vtkImageData* labels, vtkIm
 vtkSmartPointer<vtkImageData> lumen::ReadLabelMap(const std::string& path, vtkImageData* image,
   const LabelMapOptions& options, std::vector<std::string>* warnings)
 {
-  LoadedVolume file = LoadVolumeFile(path);
+  // The reader's errors name the file ("PATH: reason"); they become the label map's, so that a
+  // label file's problem is never mistaken for the volume's.
+  LoadedVolume file;
+  try
+  {
+    file = LoadVolumeFile(path);
+  }
+  catch (const lumen::Cancelled&)
+  {
+    throw;
+  }
+  catch (const lumen::Error& e)
+  {
+    const std::string what = e.what();
+    const std::string prefix = path + ": ";
+    throw lumen::Error("label map " + path + ": " +
+      (what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what));
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw lumen::Error("label map " + path + ": out of memory while reading it");
+  }
   if (warnings)
   {
     warnings->insert(warnings->end(), file.Warnings.begin(), file.Warnings.end());
