@@ -19,7 +19,7 @@ option(LUMEN_BUILD_GUI "Build the Qt main window (lumen)" ON)
 option(LUMEN_BUILD_BENCHMARKS "Build lumen-bench, the speed/accuracy benchmark (not a test)" ON)
 option(LUMEN_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LUMEN_ENABLE_FUZZING
-  "Clang only: instrument Lumen's code for libFuzzer and AddressSanitizer and build the DICOM fuzz target as a libFuzzer binary"
+  "Clang only: instrument Lumen's code for libFuzzer and the sanitizers (LUMEN_FUZZ_SANITIZERS) and build the fuzz targets (tests/Fuzz) as libFuzzer binaries"
   OFF)
 option(LUMEN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(LUMEN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"

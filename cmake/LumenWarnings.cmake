@@ -22,7 +22,16 @@ if(LUMEN_ENABLE_FUZZING)
   endif()
   # Coverage instrumentation for libFuzzer and AddressSanitizer on every Lumen target, so that
   # the fuzzer sees and checks the code under test, not only its own entry point.
-  target_compile_options(lumen_warnings INTERFACE -fsanitize=fuzzer-no-link,address
+  # LUMEN_FUZZ_SANITIZERS: AddressSanitizer and UndefinedBehaviorSanitizer (every report ends the
+  # process, a finding); vptr and function checks are off, since VTK, GDCM and the system
+  # libraries they meet are not instrumented.
+  set(LUMEN_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the fuzzing build (LUMEN_ENABLE_FUZZING), for -fsanitize=")
+  set(fuzz_sanitizer_flags -fsanitize=${LUMEN_FUZZ_SANITIZERS})
+  if(LUMEN_FUZZ_SANITIZERS MATCHES "undefined")
+    list(APPEND fuzz_sanitizer_flags -fno-sanitize=vptr,function -fno-sanitize-recover=all)
+  endif()
+  target_compile_options(lumen_warnings INTERFACE -fsanitize=fuzzer-no-link ${fuzz_sanitizer_flags}
     -fno-omit-frame-pointer)
-  target_link_options(lumen_warnings INTERFACE -fsanitize=address)
+  target_link_options(lumen_warnings INTERFACE ${fuzz_sanitizer_flags})
 endif()

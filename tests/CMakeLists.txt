@@ -205,34 +205,60 @@ target_include_directories(lumenMainWindowTests PRIVATE ${PROJECT_SOURCE_DIR}/ap
 endif()
 add_dependencies(lumenIOTests lumen-info lumen-convert lumen-render lumen-segment)
 
-# The DICOM fuzz target (series assembly and decoding). With LUMEN_ENABLE_FUZZING (clang) it is a
-# libFuzzer binary over code instrumented for coverage and AddressSanitizer; otherwise (GCC, CI) a
-# replay driver runs the corpus and fixed mutations of it. Either way ctest seeds the corpus from
-# synthetic files and makes one short, bounded run.
+# The fuzz targets (tests/Fuzz, docs/testing.md "Fuzzing"): DICOM series assembly and decoding,
+# the volume readers through lumen::ReadVolumeFile, the preset and segment-table parsers. With
+# LUMEN_ENABLE_FUZZING (clang) each is a libFuzzer binary over code instrumented for coverage and
+# the sanitizers; otherwise (GCC, CI) a replay driver runs the corpus and fixed mutations of it,
+# each input in a child process under a time and memory limit. Either way ctest writes the
+# corpus (synthetic files, or the shipped presets and tables) and makes one short, bounded run.
+include(LumenFuzz)
+add_library(lumenFuzzSupport STATIC Fuzz/lumenFuzzSupport.cxx Fuzz/lumenVolumeFuzzInput.cxx)
+target_include_directories(lumenFuzzSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz)
+target_link_libraries(lumenFuzzSupport PUBLIC lumen::IO PRIVATE ZLIB::ZLIB VTK::CommonCore
+  VTK::CommonDataModel VTK::CommonMath lumen::warnings)
+add_executable(lumenFuzzSeeds Fuzz/lumenFuzzSeeds.cxx Fuzz/lumenFuzzSeedFiles.cxx
+  Fuzz/lumenFuzzVTISeeds.cxx)
+target_link_libraries(lumenFuzzSeeds PRIVATE ZLIB::ZLIB VTK::IOXML VTK::IOCore
+  VTK::CommonDataModel VTK::CommonCore lumen::warnings)
+lumen_vtk_autoinit(lumenFuzzSeeds)
 add_executable(lumenDICOMFuzzSeeds Fuzz/lumenDICOMFuzzSeeds.cxx)
 target_link_libraries(lumenDICOMFuzzSeeds PRIVATE lumenSyntheticDICOM lumen::warnings)
-set(fuzz_corpus "${LUMEN_TEST_OUTPUT_DIR}/dicom-fuzz-corpus")
-if(LUMEN_ENABLE_FUZZING)
-  add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx)
-  target_compile_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(lumenDICOMFuzzer PRIVATE -fsanitize=fuzzer,address)
-  # Inputs that fail are kept in Testing/Temporary (crash-*, leak-*, timeout-*).
-  set(fuzz_command lumenDICOMFuzzer -runs=2000 -max_total_time=20 -rss_limit_mb=1024
-    -timeout=10 -artifact_prefix=${LUMEN_TEST_OUTPUT_DIR}/dicom-fuzz- ${fuzz_corpus})
-  set(fuzz_environment
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/lsan.supp:print_suppressions=0")
-else()
-  add_executable(lumenDICOMFuzzer Fuzz/lumenDICOMFuzzTarget.cxx Fuzz/lumenDICOMFuzzReplay.cxx)
-  set(fuzz_command lumenDICOMFuzzer --mutations 300 --seed 1 ${fuzz_corpus})
-  set(fuzz_environment "")
-endif()
-target_link_libraries(lumenDICOMFuzzer PRIVATE lumen::IO lumen::warnings)
-lumen_vtk_autoinit(lumenDICOMFuzzer)
-add_test(NAME DICOMFuzz.Seeds COMMAND lumenDICOMFuzzSeeds ${fuzz_corpus})
-set_tests_properties(DICOMFuzz.Seeds PROPERTIES FIXTURES_SETUP dicom_fuzz_corpus)
-add_test(NAME DICOMFuzz.Run COMMAND ${fuzz_command})
-set_tests_properties(DICOMFuzz.Run PROPERTIES FIXTURES_REQUIRED dicom_fuzz_corpus TIMEOUT 120
-  ENVIRONMENT "${fuzz_environment}")
+
+set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz)
+lumen_add_fuzz_target(DICOMFuzz RUN_TEST DICOMFuzz.Run
+  TARGET lumenDICOMFuzzer SOURCES Fuzz/lumenDICOMFuzzTarget.cxx
+  SEEDS lumenDICOMFuzzSeeds
+  KNOWN ${fuzz_dir}/known/dicom.txt
+  REPLAY_ARGS --mutations 300 --seed 1)
+# Per format: its seeds, its dictionary, and mutations that suit it (text headers, or the binary
+# NIfTI header's fields), bounded so that each replay stays well under a minute.
+foreach(format MetaImage NRRD VTI NIfTI)
+  string(TOLOWER ${format} kind)
+  set(replay_args --mutations 150 --seed 1 --timeout 5 --memory 2048)
+  set(fuzzer_args -max_len=16384)
+  if(format STREQUAL "NIfTI")
+    list(APPEND replay_args --fields 544)
+  else()
+    list(APPEND replay_args --text)
+  endif()
+  lumen_add_fuzz_target(VolumeFuzz.${format}
+    TARGET lumen${format}Fuzzer SOURCES Fuzz/lumen${format}FuzzTarget.cxx
+    SEEDS lumenFuzzSeeds ${kind}
+    DICT ${fuzz_dir}/${kind}.dict KNOWN ${fuzz_dir}/known/${kind}.txt
+    REPLAY_ARGS ${replay_args} FUZZER_ARGS ${fuzzer_args})
+endforeach()
+lumen_add_fuzz_target(PresetFuzz
+  TARGET lumenPresetFuzzer SOURCES Fuzz/lumenPresetFuzzTarget.cxx LINK VTK::RenderingCore
+  SEEDS lumenFuzzSeeds presets ${PROJECT_SOURCE_DIR}/resources
+  DICT ${fuzz_dir}/json.dict KNOWN ${fuzz_dir}/known/presets.txt
+  REPLAY_ARGS --mutations 150 --seed 1 --timeout 5 --memory 2048 --text
+  FUZZER_ARGS -max_len=65536)
+lumen_add_fuzz_target(SegmentTableFuzz
+  TARGET lumenSegmentTableFuzzer SOURCES Fuzz/lumenSegmentTableFuzzTarget.cxx LINK lumen::LabelMap
+  SEEDS lumenFuzzSeeds segments ${PROJECT_SOURCE_DIR}/resources
+  DICT ${fuzz_dir}/json.dict KNOWN ${fuzz_dir}/known/segments.txt
+  REPLAY_ARGS --mutations 150 --seed 1 --timeout 5 --memory 2048 --text
+  FUZZER_ARGS -max_len=65536)
 
 # The installed package (tests/install/TestInstalledPackage.cmake): cmake --install into a prefix
 # under the build tree, the installed lumen-render's resources, and examples/render-volume built

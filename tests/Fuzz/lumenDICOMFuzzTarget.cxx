@@ -1,65 +1,40 @@
-// The fuzz target: one input is one file in a folder of its own, scanned and, where a series is
-// found, loaded. Any lumen::Error is a correct answer; a crash, a hang or another exception is
-// a finding.
+// The DICOM fuzz target: one input is one file in a folder of its own, scanned and, where a
+// series is found, loaded. Any lumen::Error is a correct answer; a crash, a hang or another
+// exception is a finding.
 #include "lumenDICOMScanner.h"
 #include "lumenDICOMSeriesLoader.h"
-#include "lumenError.h"
+#include "lumenFuzzSupport.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
-
-namespace
-{
-long long Volumes = 0, Skipped = 0, Errors = 0;
-}
-
-/** What the inputs so far ended in (for the replay driver's summary). */
-void LumenDICOMFuzzOutcomes(long long& volumes, long long& skipped, long long& errors)
-{
-  volumes = Volumes;
-  skipped = Skipped;
-  errors = Errors;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  // The loader's stderr capture off: AddressSanitizer's reports end the process without a
-  // signal, so they must go to stderr directly.
-  static const bool captureOff = setenv("LUMEN_STDERR_CAPTURE", "0", 0) == 0;
-  (void)captureOff;
+  lumen::fuzz::Initialize();
   namespace fs = std::filesystem;
-  const fs::path dir =
-    fs::temp_directory_path() / ("lumen-dicom-fuzz-" + std::to_string(::getpid()));
+  // ScanDICOM reads a folder: the input's own, inside the process's input folder.
+  const fs::path dir = fs::path(lumen::fuzz::InputDirectory()) / "dicom";
   fs::create_directories(dir);
-  const fs::path file = dir / "input.dcm";
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
-  try
-  {
-    const lumen::DICOMScanResult scan = lumen::ScanDICOM(dir.string());
-    Skipped += static_cast<long long>(scan.Skipped.size());
-    for (const auto& series : scan.Series)
+  const std::string file = lumen::fuzz::WriteInput(data, size, "dicom/input.dcm");
+  bool skipped = false;
+  lumen::fuzz::Guarded(
+    [&]
     {
-      // A header may promise any size; the target bounds what it decodes (64 Mi voxels).
-      const double voxels = static_cast<double>(series.Columns) * series.Rows *
-        static_cast<double>(series.Frames.size());
-      if (series.Loadable && voxels <= 64.0 * 1024 * 1024)
+      const lumen::DICOMScanResult scan = lumen::ScanDICOM(dir.string());
+      skipped = !scan.Skipped.empty();
+      for (const auto& series : scan.Series)
       {
-        const lumen::DICOMVolume volume = lumen::LoadDICOMSeries(series);
-        Volumes += volume.Image != nullptr;
+        // A header may promise any size; the target bounds what it decodes (64 Mi voxels).
+        const double voxels = static_cast<double>(series.Columns) * series.Rows *
+          static_cast<double>(series.Frames.size());
+        if (series.Loadable && voxels <= 64.0 * 1024 * 1024)
+          lumen::LoadDICOMSeries(series);
       }
-    }
-  }
-  catch (const lumen::Error&)
-  {
-    ++Errors;
-  }
+    });
+  if (skipped && lumen::fuzz::LastOutcome() == lumen::fuzz::Outcome::Accepted)
+    lumen::fuzz::Record(lumen::fuzz::Outcome::Skipped);
+  lumen::fuzz::RemoveInput(file);
   return 0;
 }

@@ -1,0 +1,12 @@
+// The NRRD fuzz target: the input is a nrrd file, read with lumen::ReadVolumeFile
+// (lumenVolumeFuzzInput.h says what is a pass and what is a finding).
+#include "lumenVolumeFuzzInput.h"
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  lumen::fuzz::ReadVolumeInput(data, size, "input.nrrd");
+  return 0;
+}
