@@ -233,6 +233,19 @@ void lumenMainWindow::CreateSegmentationDocks()
     });
   connect(this->SegmentPanel, &lumenSegmentPanel::errorOccurred, this,
     [this](const QString& message) { this->ReportError(message, false); });
+  // One load at a time: no volume is opened while the segment panel reads a file on its worker.
+  connect(this->SegmentPanel, &lumenSegmentPanel::loadStarted, this,
+    [this]
+    {
+      this->OpenAction->setEnabled(false);
+      this->OpenDICOMAction->setEnabled(false);
+    });
+  connect(this->SegmentPanel, &lumenSegmentPanel::loadFinished, this,
+    [this]
+    {
+      this->OpenAction->setEnabled(!this->Task->isRunning());
+      this->OpenDICOMAction->setEnabled(!this->Task->isRunning());
+    });
   connect(this->ToolPanel, &lumenSegmentationToolPanel::toolFinished, this,
     [this](bool, const QString& message) { this->statusBar()->showMessage(message, 8000); });
   this->LabelObserver =
@@ -349,7 +362,7 @@ void lumenMainWindow::CreateActions()
 
 void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
 {
-  if (this->Task->isRunning())
+  if (this->Task->isRunning() || this->SegmentPanel->isLoading())
   {
     return;
   }
@@ -389,7 +402,7 @@ void lumenMainWindow::LoadVolume(const QString& path, bool reportInDialog)
 
 void lumenMainWindow::OpenDICOM(const QString& chosen)
 {
-  if (this->Task->isRunning())
+  if (this->Task->isRunning() || this->SegmentPanel->isLoading())
   {
     return;
   }

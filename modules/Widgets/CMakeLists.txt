@@ -1,4 +1,5 @@
-# private/: the MPR view's cursor and seed markers, used only by lumenSliceViewWidget.
+# private/: the MPR view's cursor and seed markers, used only by lumenSliceViewWidget; the
+# segment panel's label-map load parts (lumenLabelLoad).
 lumen_add_module(Widgets
   SOURCES
     lumenBackgroundTask.cxx
@@ -12,6 +13,7 @@ lumen_add_module(Widgets
     lumenTransferFunctionEditor.cxx
     lumenTransferFunctionPanel.cxx
     lumenVolumeViewWidget.cxx
+    private/lumenLabelLoad.cxx
     private/lumenSeedMarkers.cxx
     private/lumenSliceCursor.cxx
   PUBLIC_LINK

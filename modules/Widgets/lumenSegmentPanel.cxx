@@ -1,5 +1,6 @@
 #include "lumenSegmentPanel.h"
 
+#include "lumenBackgroundTask.h"
 #include "lumenError.h"
 #include "lumenLabelEditModel.h"
 #include "lumenLabelMap.h"
@@ -7,6 +8,7 @@
 #include "lumenSegmentTransferFunction.h"
 #include "lumenTransferFunctionEditor.h"
 #include "lumenVolumeFileReader.h"
+#include "private/lumenLabelLoad.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -29,6 +31,7 @@
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 
+#include <functional>
 #include <map>
 #include <set>
 
@@ -54,42 +57,6 @@ enum Field
 QColor ToQColor(const std::array<double, 3>& c)
 {
   return QColor::fromRgbF(c[0], c[1], c[2]);
-}
-
-// Voxels per label value.
-std::map<std::uint16_t, std::size_t> Histogram(vtkImageData* labels)
-{
-  std::map<std::uint16_t, std::size_t> counts;
-  if (!labels)
-  {
-    return counts;
-  }
-  std::vector<std::size_t> bins(65536, 0);
-  const vtkIdType n = labels->GetNumberOfPoints();
-  if (labels->GetScalarType() == VTK_UNSIGNED_CHAR)
-  {
-    const auto* p = static_cast<const std::uint8_t*>(labels->GetScalarPointer());
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      ++bins[p[i]];
-    }
-  }
-  else
-  {
-    const auto* p = static_cast<const std::uint16_t*>(labels->GetScalarPointer());
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      ++bins[p[i]];
-    }
-  }
-  for (std::size_t v = 0; v < bins.size(); ++v)
-  {
-    if (bins[v])
-    {
-      counts[static_cast<std::uint16_t>(v)] = bins[v];
-    }
-  }
-  return counts;
 }
 
 QDoubleSpinBox* ValueBox(QWidget* parent, double low, double high, int decimals, double step)
@@ -144,13 +111,13 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   layout->addLayout(overlayRow);
 
   auto* files = new QGridLayout;
-  auto* loadTable = new QPushButton(tr("Load table…"), this);
+  this->LoadTableButton = new QPushButton(tr("Load table…"), this);
   auto* saveTable = new QPushButton(tr("Save table…"), this);
-  auto* loadLabels = new QPushButton(tr("Load labels…"), this);
+  this->LoadLabelsButton = new QPushButton(tr("Load labels…"), this);
   auto* saveLabels = new QPushButton(tr("Save labels…"), this);
-  files->addWidget(loadTable, 0, 0);
+  files->addWidget(this->LoadTableButton, 0, 0);
   files->addWidget(saveTable, 0, 1);
-  files->addWidget(loadLabels, 1, 0);
+  files->addWidget(this->LoadLabelsButton, 1, 0);
   files->addWidget(saveLabels, 1, 1);
   this->Resample = new QCheckBox(tr("Resample labels of another grid (nearest label)"), this);
   this->Resample->setObjectName("ResampleLabels");
@@ -159,12 +126,23 @@ lumenSegmentPanel::lumenSegmentPanel(lumen::LabelEditModel& model, QWidget* pare
   this->Status = new QLabel(this);
   this->Status->setWordWrap(true);
   layout->addWidget(this->Status);
+  this->CancelLoadButton = new QPushButton(tr("Cancel loading"), this);
+  this->CancelLoadButton->setObjectName("CancelLoadLabels");
+  this->CancelLoadButton->setToolTip(
+    tr("Stops waiting for the label map (its reader cannot stop; the labels stay as they are)"));
+  this->CancelLoadButton->hide();
+  layout->addWidget(this->CancelLoadButton);
+  this->LoadTask = new lumenBackgroundTask(this);
+  connect(this->LoadTask, &lumenBackgroundTask::finished, this, &lumenSegmentPanel::ReadEnded);
+  connect(this->CancelLoadButton, &QPushButton::clicked, this, &lumenSegmentPanel::cancelLoad);
   layout->addStretch(1);
 
   this->CreateUndoActions(undo, redo);
   this->ConnectSegmentControls();
-  connect(loadTable, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
-  connect(loadLabels, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(false); });
+  connect(
+    this->LoadTableButton, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(true); });
+  connect(
+    this->LoadLabelsButton, &QPushButton::clicked, this, [this] { this->ChooseAndLoad(false); });
   connect(saveTable, &QPushButton::clicked, this, [this] { this->ChooseAndSave(true); });
   connect(saveLabels, &QPushButton::clicked, this, [this] { this->ChooseAndSave(false); });
 
@@ -271,6 +249,10 @@ void lumenSegmentPanel::ConnectSegmentControls()
 
 lumenSegmentPanel::~lumenSegmentPanel()
 {
+  // A read still running is abandoned, unheard (the task waits for it at most 5 s), rather than
+  // waited for to its end: the readers cannot stop.
+  this->LoadTask->disconnect(this);
+  this->LoadTask->abandon();
   this->Model.RemoveObserver(this->Observer);
 }
 
@@ -318,7 +300,7 @@ void lumenSegmentPanel::Refresh(unsigned changes)
     return;
   }
   const std::uint16_t selected = this->selectedSegment();
-  const std::map<std::uint16_t, std::size_t> counts = Histogram(this->Model.GetLabels());
+  const std::map<std::uint16_t, std::size_t> counts = lumen::CountLabels(this->Model.GetLabels());
   const lumen::SegmentTable& table = this->Model.GetTable();
   this->Updating = true;
   this->Table->setRowCount(static_cast<int>(table.Segments.size()));
@@ -543,8 +525,8 @@ QString lumenSegmentPanel::loadTable(const QString& path)
 {
   try
   {
-    this->Model.SetTable(
-      lumen::ReadSegmentTableFile(path.toStdString()), "load " + path.toStdString());
+    const lumen::SegmentTable table = lumen::ReadSegmentTableFile(path.toStdString());
+    this->Model.SetTable(table, "load " + path.toStdString());
   }
   catch (const lumen::Error& e)
   {
@@ -574,46 +556,162 @@ QString lumenSegmentPanel::loadLabels(const QString& path, bool resample)
   {
     return tr("%1: no volume to label").arg(path);
   }
-  std::vector<std::string> warnings; // the geometry policy's repairs
+  lumen::LabelLoad load;
   try
   {
-    lumen::LabelMapOptions options;
-    options.Resample = resample;
-    const vtkSmartPointer<vtkImageData> labels =
-      lumen::ReadLabelMap(path.toStdString(), image, options, &warnings);
-    lumen::SegmentTable table = this->Model.GetTable();
+    load = lumen::ReadLabelLoad(path.toStdString(), lumen::CopyGeometry(image), resample);
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  return this->ApplyLabels(path, load);
+}
+
+QString lumenSegmentPanel::ApplyLabels(const QString& path, const lumen::LabelLoad& load)
+{
+  vtkImageData* image = this->Model.GetImage();
+  try
+  {
+    // Labels the table lacks get segments, added to the table as it is now (edits made while a
+    // map was being read are kept).
     double range[2];
     image->GetScalarRange(range);
-    // Labels the table lacks get segments: shown when there was no table, hidden when there
-    // was one (the table says what to show; the list lets the user show them).
-    const bool show = table.Segments.empty();
-    int n = static_cast<int>(table.Segments.size());
-    for (const auto& entry : Histogram(labels))
-    {
-      if (entry.first != 0 && !table.Find(entry.first))
-      {
-        lumen::Segment s;
-        s.Id = entry.first;
-        s.Name = "label " + std::to_string(entry.first);
-        s.Color = lumen::DefaultSegmentColor(++n);
-        s.TransferFunction = lumen::DefaultSegmentFunction(range[0], range[1], s.Color);
-        s.Visible = show;
-        table.Segments.push_back(s);
-      }
-    }
-    this->Model.Reset(image, labels, table, path.toStdString());
+    this->Model.Reset(image, load.Labels,
+      lumen::AddLabelSegments(this->Model.GetTable(), load.Ids, range), path.toStdString());
   }
   catch (const lumen::Error& e)
   {
     return QString::fromUtf8(e.what());
   }
   QString status = tr("Labels from %1 (a new undo history)").arg(path);
-  for (const std::string& warning : warnings)
+  for (const std::string& warning : load.Warnings)
   {
     status += tr("; warning: %1").arg(QString::fromStdString(warning));
   }
   this->Status->setText(status);
   return QString();
+}
+
+struct lumenSegmentPanel::PendingLoad
+{
+  QString Path;
+  bool Table = false;                   // a segment table, else a label map
+  vtkSmartPointer<vtkImageData> Volume; // the volume a label map is read for
+  std::function<void(PendingLoad&)> Read;
+  lumen::LabelLoad Labels;
+  lumen::SegmentTable Segments;
+};
+
+QString lumenSegmentPanel::startLoadLabels(const QString& path, bool resample)
+{
+  vtkImageData* image = this->Model.GetImage();
+  if (!image)
+  {
+    return tr("%1: no volume to label").arg(path);
+  }
+  if (this->LoadTask->isRunning())
+  {
+    return tr("%1: a file is being loaded already").arg(path);
+  }
+  auto pending = std::make_shared<PendingLoad>();
+  pending->Path = path;
+  pending->Volume = image;
+  // The worker reads for a geometry-only copy: it never touches the live volume or the model.
+  const vtkSmartPointer<vtkImageData> geometry = lumen::CopyGeometry(image);
+  const std::string file = path.toStdString();
+  pending->Read = [geometry, file, resample](PendingLoad& p)
+  { p.Labels = lumen::ReadLabelLoad(file, geometry, resample); };
+  this->StartRead(pending, tr("Loading labels from %1…").arg(path));
+  return QString();
+}
+
+QString lumenSegmentPanel::startLoadTable(const QString& path)
+{
+  if (this->LoadTask->isRunning())
+  {
+    return tr("%1: a file is being loaded already").arg(path);
+  }
+  auto pending = std::make_shared<PendingLoad>();
+  pending->Path = path;
+  pending->Table = true;
+  const std::string file = path.toStdString();
+  pending->Read = [file](PendingLoad& p) { p.Segments = lumen::ReadSegmentTableFile(file); };
+  this->StartRead(pending, tr("Loading segments from %1…").arg(path));
+  return QString();
+}
+
+void lumenSegmentPanel::StartRead(const std::shared_ptr<PendingLoad>& pending, const QString& label)
+{
+  this->LoadTask->start(
+    [pending](const lumenBackgroundTask::Progress&) { pending->Read(*pending); }, pending->Path);
+  this->Pending = pending;
+  this->LoadTableButton->setEnabled(false);
+  this->LoadLabelsButton->setEnabled(false);
+  this->CancelLoadButton->show();
+  this->Status->setText(label);
+  emit this->loadStarted();
+}
+
+bool lumenSegmentPanel::isLoading() const
+{
+  return this->LoadTask->isRunning();
+}
+
+void lumenSegmentPanel::cancelLoad()
+{
+  this->LoadTask->abandon(); // finished(false, true, "") now; nothing when idle
+}
+
+void lumenSegmentPanel::ReadEnded(bool ok, bool cancelled, const QString& error)
+{
+  const std::shared_ptr<PendingLoad> pending = std::move(this->Pending);
+  this->LoadTableButton->setEnabled(true);
+  this->LoadLabelsButton->setEnabled(true);
+  this->CancelLoadButton->hide();
+  if (!pending)
+  {
+    return;
+  }
+  QString message;
+  if (cancelled)
+  {
+    message = tr("%1: loading cancelled; nothing changed").arg(pending->Path);
+  }
+  else if (!ok)
+  {
+    message = error;
+  }
+  else if (pending->Table)
+  {
+    try
+    {
+      this->Model.SetTable(pending->Segments, "load " + pending->Path.toStdString());
+      this->Status->setText(tr("Segments from %1").arg(pending->Path));
+    }
+    catch (const lumen::Error& e)
+    {
+      message = QString::fromUtf8(e.what());
+    }
+  }
+  else if (this->Model.GetImage() != pending->Volume.Get())
+  {
+    message = tr("%1: the volume changed while the labels were read; they were not applied")
+                .arg(pending->Path);
+  }
+  else
+  {
+    message = this->ApplyLabels(pending->Path, pending->Labels);
+  }
+  if (!message.isEmpty())
+  {
+    this->Status->setText(message);
+    if (!cancelled)
+    {
+      emit this->errorOccurred(message);
+    }
+  }
+  emit this->loadFinished(message.isEmpty(), message);
 }
 
 QString lumenSegmentPanel::saveLabels(const QString& path) const
@@ -645,7 +743,7 @@ void lumenSegmentPanel::ChooseAndLoad(bool table)
     return;
   }
   const QString error =
-    table ? this->loadTable(path) : this->loadLabels(path, this->Resample->isChecked());
+    table ? this->startLoadTable(path) : this->startLoadLabels(path, this->Resample->isChecked());
   if (!error.isEmpty())
   {
     this->Status->setText(error);

@@ -6,6 +6,7 @@
 #include <vtkType.h>
 
 #include <cstdint>
+#include <memory>
 
 class QAction;
 class QCheckBox;
@@ -15,12 +16,14 @@ class QLabel;
 class QPushButton;
 class QSlider;
 class QTableWidget;
+class lumenBackgroundTask;
 class lumenTransferFunctionEditor;
 class vtkImageData;
 
 namespace lumen
 {
 class LabelEditModel;
+struct LabelLoad;
 struct Preset;
 }
 
@@ -44,6 +47,12 @@ struct Preset;
  *   (NRRD, MHA, NIfTI, VTI; loading one starts a new history and adds a segment for each label
  *   the table lacks, shown when the table was empty, else hidden; "resample" takes a map on another
  * grid by nearest label, such as TotalSegmentator's NIfTI with its flipped rows and slices).
+ * - Load labels… and Load table… read the file on a worker thread (a lumenBackgroundTask the
+ *   panel owns, one load at a time): the status line says it is loading, a Cancel button abandons
+ *   the read (the readers cannot stop), and the result is applied on the GUI thread when the read
+ *   ends; a label map only if the model's volume is still the one it was read for (else it is
+ *   dropped with a message). A failed, cancelled or dropped load leaves the labels, table and
+ *   volume as they were.
  */
 class lumenSegmentPanel : public QWidget
 {
@@ -68,6 +77,20 @@ public:
   QString loadLabels(const QString& path, bool resample = false);
   QString saveLabels(const QString& path) const;
 
+  /**
+   * What Load labels… does with the chosen file: starts reading it on the worker thread and
+   * returns "", or returns the one-line error when it cannot start (no volume, a load already
+   * running). loadFinished tells how it ended. The volume's geometry is copied for the
+   * worker, which touches neither the model nor the volume.
+   */
+  QString startLoadLabels(const QString& path, bool resample = false);
+  /** What Load table… does with the chosen file, the same way (the table is read on the worker). */
+  QString startLoadTable(const QString& path);
+  /** Whether a read begun by startLoadLabels or startLoadTable is running. */
+  bool isLoading() const;
+  /** The Cancel button: abandons the running read (loadFinished(false, ...) at once). */
+  void cancelLoad();
+
   /** The selected segment's transfer-function editor. */
   lumenTransferFunctionEditor* transferFunctionEditor() const { return this->Editor; }
 
@@ -78,8 +101,16 @@ signals:
   void overlayOpacityChanged(double opacity);
   /** An edit was refused (a message for the status bar). */
   void errorOccurred(const QString& message);
+  /** startLoadLabels or startLoadTable began a read. */
+  void loadStarted();
+  /**
+   * A read begun by startLoadLabels or startLoadTable ended: applied, or not with the message
+   * (the error, the cancel, or the volume that changed meanwhile).
+   */
+  void loadFinished(bool applied, const QString& message);
 
 private:
+  struct PendingLoad; // a running read: its file, kind, volume and result
   /** The selected segment's opacity, ramp, shading and point editor, with the histogram note. */
   QGroupBox* CreateTransferFunctionBox();
   /** The undo and redo actions, with their shortcuts, and the buttons that trigger them. */
@@ -94,6 +125,11 @@ private:
   void EditPoints(const lumen::Preset& edited);
   void RefreshHistogram();
   void ChooseAndLoad(bool table);
+  /** The GUI-thread part of a label load: the table's new segments, Model.Reset, the status. */
+  QString ApplyLabels(const QString& path, const lumen::LabelLoad& load);
+  /** Starts `pending`'s read (its Read) with the loading status and Cancel. */
+  void StartRead(const std::shared_ptr<PendingLoad>& pending, const QString& label);
+  void ReadEnded(bool ok, bool cancelled, const QString& error);
   void ChooseAndSave(bool table);
 
   lumen::LabelEditModel& Model;
@@ -114,6 +150,11 @@ private:
   QSlider* Overlay = nullptr;
   QCheckBox* Resample = nullptr;
   QLabel* Status = nullptr;
+  QPushButton* LoadTableButton = nullptr;
+  QPushButton* LoadLabelsButton = nullptr;
+  QPushButton* CancelLoadButton = nullptr;
+  lumenBackgroundTask* LoadTask = nullptr;
+  std::shared_ptr<PendingLoad> Pending;
   QAction* UndoAction = nullptr;
   QAction* RedoAction = nullptr;
 };

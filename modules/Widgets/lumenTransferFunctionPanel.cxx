@@ -1,5 +1,6 @@
 #include "lumenTransferFunctionPanel.h"
 
+#include "lumenBackgroundTask.h"
 #include "lumenError.h"
 #include "lumenScalarHistogram.h"
 #include "lumenTransferFunctionEditor.h"
@@ -30,7 +31,8 @@ lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
   this->Editor->setMinimumHeight(210);
   layout->addWidget(this->Editor, 1);
   auto* buttons = new QVBoxLayout;
-  auto* load = new QPushButton(tr("Load preset…"), this);
+  this->LoadButton = new QPushButton(tr("Load preset…"), this);
+  auto* load = this->LoadButton;
   auto* save = new QPushButton(tr("Save preset…"), this);
   load->setObjectName("LoadPreset");
   save->setObjectName("SavePreset");
@@ -42,7 +44,16 @@ lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
   this->Status->setWordWrap(true);
   this->Status->setMaximumWidth(220);
   buttons->addWidget(this->Status);
+  this->CancelLoadButton = new QPushButton(tr("Cancel loading"), this);
+  this->CancelLoadButton->setObjectName("CancelLoadPreset");
+  this->CancelLoadButton->hide();
+  buttons->addWidget(this->CancelLoadButton);
   buttons->addStretch(1);
+  this->LoadTask = new lumenBackgroundTask(this);
+  connect(
+    this->LoadTask, &lumenBackgroundTask::finished, this, &lumenTransferFunctionPanel::PresetRead);
+  connect(this->CancelLoadButton, &QPushButton::clicked, this,
+    &lumenTransferFunctionPanel::cancelLoadPreset);
   layout->addLayout(buttons);
 
   // Once per gesture (a drag when released): lumen-raycast re-renders the phantom in 2 to 6 s
@@ -70,15 +81,20 @@ lumenTransferFunctionPanel::lumenTransferFunctionPanel(QWidget* parent)
     {
       const QString path =
         QFileDialog::getOpenFileName(this, tr("Load preset"), QString(), tr("Presets (*.json)"));
-      if (!path.isEmpty())
+      const QString error = path.isEmpty() ? QString() : this->startLoadPreset(path);
+      if (!error.isEmpty())
       {
-        const QString error = this->loadPreset(path);
-        this->Status->setText(error.isEmpty() ? tr("Preset from %1").arg(path) : error);
+        this->Status->setText(error);
       }
     });
 }
 
-lumenTransferFunctionPanel::~lumenTransferFunctionPanel() = default;
+lumenTransferFunctionPanel::~lumenTransferFunctionPanel()
+{
+  // A read still running is abandoned, unheard, rather than waited for (it cannot stop).
+  this->LoadTask->disconnect(this);
+  this->LoadTask->abandon();
+}
 
 void lumenTransferFunctionPanel::setApplier(Applier applier)
 {
@@ -150,9 +166,22 @@ QString lumenTransferFunctionPanel::savePreset(const QString& path)
 
 QString lumenTransferFunctionPanel::loadPreset(const QString& path)
 {
+  lumen::Preset preset;
   try
   {
-    const lumen::Preset preset = lumen::ReadPresetFile(path.toStdString());
+    preset = lumen::ReadPresetFile(path.toStdString());
+  }
+  catch (const lumen::Error& e)
+  {
+    return QString::fromUtf8(e.what());
+  }
+  return this->ApplyLoaded(preset);
+}
+
+QString lumenTransferFunctionPanel::ApplyLoaded(const lumen::Preset& preset)
+{
+  try
+  {
     if (this->Apply_)
     {
       this->Apply_(preset);
@@ -164,4 +193,55 @@ QString lumenTransferFunctionPanel::loadPreset(const QString& path)
     return QString::fromUtf8(e.what());
   }
   return QString();
+}
+
+struct lumenTransferFunctionPanel::PendingPreset
+{
+  QString Path;
+  lumen::Preset Result;
+};
+
+QString lumenTransferFunctionPanel::startLoadPreset(const QString& path)
+{
+  if (this->LoadTask->isRunning())
+  {
+    return tr("%1: a preset is being loaded already").arg(path);
+  }
+  auto pending = std::make_shared<PendingPreset>();
+  pending->Path = path;
+  const std::string file = path.toStdString();
+  this->LoadTask->start([pending, file](const lumenBackgroundTask::Progress&)
+    { pending->Result = lumen::ReadPresetFile(file); },
+    path);
+  this->Pending = pending;
+  this->LoadButton->setEnabled(false);
+  this->CancelLoadButton->show();
+  this->Status->setText(tr("Loading %1…").arg(path));
+  return QString();
+}
+
+bool lumenTransferFunctionPanel::isLoadingPreset() const
+{
+  return this->LoadTask->isRunning();
+}
+
+void lumenTransferFunctionPanel::cancelLoadPreset()
+{
+  this->LoadTask->abandon(); // finished(false, true, "") now; nothing when idle
+}
+
+void lumenTransferFunctionPanel::PresetRead(bool ok, bool cancelled, const QString& error)
+{
+  const std::shared_ptr<PendingPreset> pending = std::move(this->Pending);
+  this->LoadButton->setEnabled(true);
+  this->CancelLoadButton->hide();
+  if (!pending)
+  {
+    return;
+  }
+  QString message = cancelled
+    ? tr("%1: loading cancelled; the preset is unchanged").arg(pending->Path)
+    : (ok ? this->ApplyLoaded(pending->Result) : error);
+  this->Status->setText(message.isEmpty() ? tr("Preset from %1").arg(pending->Path) : message);
+  emit this->presetLoadFinished(message.isEmpty(), message);
 }

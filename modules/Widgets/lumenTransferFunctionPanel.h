@@ -6,8 +6,11 @@
 #include <QWidget>
 
 #include <functional>
+#include <memory>
 
 class QLabel;
+class QPushButton;
+class lumenBackgroundTask;
 class lumenTransferFunctionEditor;
 class vtkImageData;
 
@@ -23,6 +26,11 @@ class vtkImageData;
  * colour), not at each mouse move: re-rendering takes seconds on a CPU ray caster. When the
  * applier throws lumen::Error, the editor returns to the last preset that was applied and the
  * panel shows the message.
+ *
+ * Load preset… reads the file on a worker thread (a lumenBackgroundTask the panel owns; a preset at
+ * the control-point limits takes a few hundred ms to parse): the status says it is loading, a
+ * Cancel button abandons the read, and the preset is applied on the GUI thread once read. A failed
+ * or cancelled load changes nothing.
  */
 class lumenTransferFunctionPanel : public QWidget
 {
@@ -47,14 +55,35 @@ public:
   QString savePreset(const QString& path);
   /** Reads a preset file and applies it; "" or the error (then nothing changes). */
   QString loadPreset(const QString& path);
+  /**
+   * What Load preset… does with the chosen file: starts reading it on the worker thread and
+   * returns "", or the one-line error when a load is running already. presetLoadFinished tells
+   * how it ended.
+   */
+  QString startLoadPreset(const QString& path);
+  bool isLoadingPreset() const;
+  /** The Cancel button: abandons the running read (presetLoadFinished(false, ...) at once). */
+  void cancelLoadPreset();
 
   lumenTransferFunctionEditor* editor() const { return this->Editor; }
 
+signals:
+  /** A read begun by startLoadPreset ended: applied, or not with the one-line message. */
+  void presetLoadFinished(bool applied, const QString& message);
+
 private:
   void Apply(const lumen::Preset& preset);
+  /** The GUI-thread part of a load: the applier and the editor; "" or the error. */
+  QString ApplyLoaded(const lumen::Preset& preset);
+  void PresetRead(bool ok, bool cancelled, const QString& error);
 
   lumenTransferFunctionEditor* Editor = nullptr;
   QLabel* Status = nullptr;
+  QPushButton* LoadButton = nullptr;
+  QPushButton* CancelLoadButton = nullptr;
+  lumenBackgroundTask* LoadTask = nullptr;
+  struct PendingPreset;
+  std::shared_ptr<PendingPreset> Pending;
   Applier Apply_;
   lumen::Preset Applied;
 };

@@ -14,6 +14,8 @@
 #include "lumenSliceInteractorStyle.h"
 #include "lumenSliceScene.h"
 #include "lumenTestSupport.h"
+#include "lumenTransferFunctionEditor.h"
+#include "lumenTransferFunctionPanel.h"
 #include "lumenVoxelValues.h"
 
 #include <QAction>
@@ -21,8 +23,10 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QTimer>
 
 #include <vtkCamera.h>
 #include <vtkImageData.h>
@@ -34,8 +38,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
 
 namespace
 {
@@ -118,6 +126,65 @@ bool WaitForTool(lumenSegmentationToolPanel& panel, bool& ok, QString& message)
   }
   QObject::disconnect(connection);
   return done;
+}
+
+// Runs the event loop (without spinning: the worker gets the CPU) until `signal` of `sender`
+// tells how a load ended, at most 60 s.
+template <typename Sender, typename Signal>
+bool WaitForLoad(Sender& sender, Signal signal, bool& applied, QString& message)
+{
+  QEventLoop loop;
+  bool done = false;
+  const auto connection = QObject::connect(&sender, signal, &loop,
+    [&](bool ok, const QString& text)
+    {
+      done = true;
+      applied = ok;
+      message = text;
+      loop.quit();
+    });
+  QTimer::singleShot(60000, &loop, &QEventLoop::quit);
+  loop.exec();
+  QObject::disconnect(connection);
+  return done;
+}
+
+bool WaitForLabels(lumenSegmentPanel& panel, bool& applied, QString& message)
+{
+  return WaitForLoad(panel, &lumenSegmentPanel::loadFinished, applied, message);
+}
+
+bool WaitForPreset(lumenTransferFunctionPanel& panel, bool& applied, QString& message)
+{
+  return WaitForLoad(panel, &lumenTransferFunctionPanel::presetLoadFinished, applied, message);
+}
+
+// An uncompressed MetaImage of uint8 labels written byte by byte: `header` lines after the
+// dimensions, then `bytes` voxels from `voxel` (fewer than the header claims: a truncated file).
+void WriteMetaImage(const std::string& path, const std::array<int, 3>& dims,
+  const std::string& spacing, std::size_t bytes, const std::function<char(std::size_t)>& voxel)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+      << "CompressedData = False\nDimSize = " << dims[0] << " " << dims[1] << " " << dims[2]
+      << "\nElementSpacing = " << spacing << "\nOffset = " << Origin[0] << " " << Origin[1] << " "
+      << Origin[2] << "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+  std::vector<char> buffer(bytes);
+  for (std::size_t i = 0; i < bytes; ++i)
+  {
+    buffer[i] = voxel(i);
+  }
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+}
+
+// A label map on a finer grid over the volume (0.1 mm, 400 x 400 x 300: 48 MB, a read that
+// takes a while): label 7 where x < 0 mm, else 0. Loaded with resampling.
+std::string WriteLargeLabels(const std::string& dir)
+{
+  const std::string path = dir + "/large.mha";
+  WriteMetaImage(path, { { 400, 400, 300 } }, "0.1 0.1 0.1", 400u * 400u * 300u,
+    [](std::size_t i) { return static_cast<char>(i % 400 < 200 ? 7 : 0); });
+  return path;
 }
 
 std::array<double, 3> World(int i, int j, int k)
@@ -280,6 +347,286 @@ TEST(SegmentPanel, AddRemoveAndFiles)
   EXPECT_EQ(model.CountVoxels(1), static_cast<std::size_t>(Dims[1] * Dims[2]));
   EXPECT_NE(panel.loadTable(QString::fromStdString(dir + "/missing.json")), "");
   EXPECT_NE(panel.loadLabels(QString::fromStdString(dir + "/table.json")), "");
+}
+
+// Load labels… reads on the panel's worker thread: the event loop runs meanwhile, the result is
+// applied once the read has ended, and it equals the synchronous (command-line) load.
+TEST(SegmentPanel, InteractiveLabelLoadRunsOnTheWorker)
+{
+  App();
+  const std::string dir = Folder();
+  auto image = Image();
+  lumen::LabelEditModel model;
+  model.Reset(image, nullptr, Table());
+  lumenSegmentPanel panel(model);
+  const QString large = QString::fromStdString(WriteLargeLabels(dir));
+
+  int ticksWhileLoading = 0;
+  QTimer timer;
+  timer.setInterval(5);
+  QObject::connect(
+    &timer, &QTimer::timeout, [&] { ticksWhileLoading += panel.isLoading() ? 1 : 0; });
+  timer.start();
+  ASSERT_EQ(panel.startLoadLabels(large, true), "");
+  EXPECT_TRUE(panel.isLoading());
+  EXPECT_TRUE(panel.findChild<QPushButton*>("CancelLoadLabels")->isVisibleTo(&panel));
+  EXPECT_NE(panel.startLoadLabels(large, true), ""); // one read at a time
+  EXPECT_EQ(model.CountVoxels(7), 0u);               // nothing applied before the read ends
+  bool applied = false;
+  QString message;
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  timer.stop();
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_GT(ticksWhileLoading, 0); // the GUI thread ran its timer during the read
+  EXPECT_FALSE(panel.isLoading());
+  EXPECT_FALSE(panel.findChild<QPushButton*>("CancelLoadLabels")->isVisibleTo(&panel));
+  EXPECT_FALSE(model.CanUndo());
+  ASSERT_NE(model.GetTable().Find(7), nullptr);
+  EXPECT_EQ(model.GetTable().Find(7)->Name, "label 7");
+  EXPECT_GT(model.CountVoxels(7), 0u);
+  EXPECT_LT(model.CountVoxels(7), static_cast<std::size_t>(Dims[0] * Dims[1] * Dims[2]));
+  const std::vector<double> interactive = Values(model.GetLabels());
+
+  // The synchronous load (lumen --labels) is the same two parts: the same labels.
+  model.Reset(image, nullptr, Table());
+  EXPECT_EQ(panel.loadLabels(large, true), "");
+  EXPECT_EQ(Values(model.GetLabels()), interactive);
+  std::filesystem::remove(large.toStdString());
+}
+
+// A bad label map read on the worker reports its one-line error naming the file; the labels,
+// the table and the volume stay as they were.
+TEST(SegmentPanel, InteractiveLabelLoadErrorsKeepWhatWasLoaded)
+{
+  App();
+  const std::string dir = Folder();
+  auto image = Image();
+  lumen::LabelEditModel model;
+  model.Reset(image, nullptr, Table());
+  lumenSegmentPanel panel(model);
+  const std::string good = dir + "/good.mha";
+  lumen::WriteLabelMap(MakeVolume(Dims, Spacing, Origin, VTK_UNSIGNED_CHAR,
+                         [](int i, int j, int k) { return InTube(i, j, k) ? 1.0 : 0.0; }),
+    good);
+  bool applied = false;
+  QString message;
+  ASSERT_EQ(panel.startLoadLabels(QString::fromStdString(good)), "");
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  ASSERT_TRUE(applied) << message.toStdString();
+  const std::vector<double> labels = Values(model.GetLabels());
+  const std::size_t segments = model.GetTable().Segments.size();
+  ASSERT_GT(model.CountVoxels(1), 0u);
+
+  const std::size_t voxels = static_cast<std::size_t>(Dims[0] * Dims[1] * Dims[2]);
+  const std::string spacing = std::to_string(Spacing[0]) + " " + std::to_string(Spacing[1]) + " " +
+    std::to_string(Spacing[2]);
+  const std::string truncated = dir + "/truncated.mha";
+  WriteMetaImage(truncated, Dims, spacing, voxels / 3, [](std::size_t) { return char(2); });
+  const std::string flat = dir + "/zero-spacing.mha";
+  WriteMetaImage(flat, Dims, "0.7 0 1.25", voxels, [](std::size_t) { return char(2); });
+  for (const std::string& bad : { truncated, flat, dir + "/missing.mha" })
+  {
+    QString reported;
+    const auto connection = QObject::connect(
+      &panel, &lumenSegmentPanel::errorOccurred, [&](const QString& text) { reported = text; });
+    ASSERT_EQ(panel.startLoadLabels(QString::fromStdString(bad)), "") << bad;
+    ASSERT_TRUE(WaitForLabels(panel, applied, message)) << bad;
+    QObject::disconnect(connection);
+    EXPECT_FALSE(applied) << bad;
+    EXPECT_TRUE(message.contains(QString::fromStdString(bad))) << message.toStdString();
+    EXPECT_FALSE(message.contains('\n')) << message.toStdString();
+    EXPECT_EQ(reported, message);
+    EXPECT_EQ(model.GetImage(), image.Get()) << bad;
+    EXPECT_EQ(Values(model.GetLabels()), labels) << bad;
+    EXPECT_EQ(model.GetTable().Segments.size(), segments) << bad;
+    EXPECT_EQ(model.CountVoxels(2), 0u) << bad;
+  }
+}
+
+// A read whose volume is replaced meanwhile is dropped with a message; Cancel abandons a read
+// and nothing is applied when its thread ends later.
+TEST(SegmentPanel, InteractiveLabelLoadDropsStaleAndCancelledReads)
+{
+  App();
+  const std::string dir = Folder();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentPanel panel(model);
+  const QString large = QString::fromStdString(WriteLargeLabels(dir));
+
+  ASSERT_EQ(panel.startLoadLabels(large, true), "");
+  auto other = Image(); // a new volume (same grid) loaded while the labels are read
+  model.Reset(other, nullptr, Table());
+  bool applied = true;
+  QString message;
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  EXPECT_FALSE(applied);
+  EXPECT_TRUE(message.contains("the volume changed")) << message.toStdString();
+  EXPECT_TRUE(message.startsWith(large)) << message.toStdString();
+  EXPECT_EQ(model.GetImage(), other.Get());
+  EXPECT_EQ(model.CountVoxels(7), 0u);
+
+  ASSERT_EQ(panel.startLoadLabels(large, true), "");
+  bool finished = false;
+  const auto connection = QObject::connect(&panel, &lumenSegmentPanel::loadFinished,
+    [&](bool ok, const QString& text)
+    {
+      finished = true;
+      applied = ok;
+      message = text;
+    });
+  panel.findChild<QPushButton*>("CancelLoadLabels")->click();
+  QObject::disconnect(connection);
+  EXPECT_TRUE(finished); // at once
+  EXPECT_FALSE(applied);
+  EXPECT_TRUE(message.contains("cancelled")) << message.toStdString();
+  EXPECT_FALSE(panel.isLoading());
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < 3000)
+  {
+    App().processEvents(QEventLoop::AllEvents, 20);
+  }
+  EXPECT_EQ(model.CountVoxels(7), 0u); // the abandoned read ended unseen
+  EXPECT_EQ(model.GetImage(), other.Get());
+  std::filesystem::remove(large.toStdString());
+}
+
+// The segment tables and presets the docks load, at the input limits (16 MiB, 65535 segments;
+// 65536 opacity and gradient points, 4096 colour points): read on the workers (the GUI thread's
+// timer fires meanwhile), they load whole. The times are printed for the record, not asserted.
+TEST(SegmentPanel, TablesAndPresetsAtTheInputLimitsLoadOnTheWorkers)
+{
+  App();
+  const std::string dir = Folder();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentPanel panel(model);
+  lumen::SegmentTable many;
+  for (int id = 1; id <= 65535; ++id)
+  {
+    lumen::Segment s;
+    s.Id = static_cast<std::uint16_t>(id);
+    s.Name = "s" + std::to_string(id);
+    s.Color = { { 0.5, 0.5, 0.5 } };
+    s.TransferFunction.Color = { { 0, 1, 1, 1 }, { 1000, 1, 1, 1 } };
+    s.TransferFunction.Opacity = { { 0, 0 }, { 1000, 1 } };
+    many.Segments.push_back(s);
+  }
+  const std::string table = dir + "/many.json";
+  lumen::WriteSegmentTableFile(many, table);
+  {
+    // Compact (no indentation), as a table at the size limit would be: 65535 segments in 16 MiB.
+    std::ifstream in(table, std::ios::binary);
+    std::string text(std::filesystem::file_size(table), '\0');
+    in.read(&text[0], static_cast<std::streamsize>(text.size()));
+    text.erase(std::remove_if(text.begin(), text.end(),
+                 [](char c) { return c == ' ' || c == '\n' || c == '\r'; }),
+      text.end());
+    std::ofstream(table, std::ios::binary | std::ios::trunc) << text;
+  }
+  EXPECT_LE(std::filesystem::file_size(table), 16u << 20);
+  QElapsedTimer clock;
+  // The dock reads it on the worker: a timer on the GUI thread fires meanwhile.
+  bool loading = false;
+  int ticksWhileLoading = 0;
+  QTimer ticker;
+  ticker.setInterval(5);
+  QObject::connect(&ticker, &QTimer::timeout, [&] { ticksWhileLoading += loading ? 1 : 0; });
+  ticker.start();
+  loading = true;
+  clock.restart();
+  ASSERT_EQ(panel.startLoadTable(QString::fromStdString(table)), "");
+  EXPECT_NE(panel.startLoadLabels(QString::fromStdString(table)), ""); // one load at a time
+  bool applied = false;
+  QString message;
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  const qint64 tableMs = clock.elapsed();
+  loading = false;
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_GT(ticksWhileLoading, 0);
+  EXPECT_EQ(model.GetTable().Segments.size(), 65535u);
+  EXPECT_EQ(panel.findChild<QTableWidget*>("SegmentTable")->rowCount(), 65535);
+
+  lumen::Preset preset;
+  for (int i = 0; i < 4096; ++i)
+  {
+    preset.Color.push_back({ i * 0.25, (i % 7) / 7.0, (i % 5) / 5.0, (i % 3) / 3.0 });
+  }
+  for (int i = 0; i < 65536; ++i)
+  {
+    preset.Opacity.push_back({ i * 0.015625, (i % 101) / 100.0 });
+    preset.GradientOpacity.push_back({ i * 0.0078125, (i % 97) / 96.0 });
+  }
+  const std::string presetPath = dir + "/points.json";
+  {
+    std::ofstream out(presetPath, std::ios::binary);
+    out << lumen::WritePreset(preset);
+  }
+  lumenTransferFunctionPanel tf;
+  ticksWhileLoading = 0;
+  loading = true;
+  clock.restart();
+  ASSERT_EQ(tf.startLoadPreset(QString::fromStdString(presetPath)), "");
+  EXPECT_TRUE(tf.isLoadingPreset());
+  ASSERT_TRUE(WaitForPreset(tf, applied, message));
+  const qint64 presetMs = clock.elapsed();
+  loading = false;
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_GT(ticksWhileLoading, 0);
+  EXPECT_EQ(tf.preset().Opacity.size(), 65536u);
+  EXPECT_EQ(tf.preset().GradientOpacity.size(), 65536u);
+  EXPECT_EQ(tf.preset().Color.size(), 4096u);
+  std::cout << "segment table " << std::filesystem::file_size(table)
+            << " bytes, 65535 segments: " << tableMs << " ms; preset "
+            << std::filesystem::file_size(presetPath) << " bytes at the point limits: " << presetMs
+            << " ms (read on the worker and applied)\n";
+}
+
+// A bad segment table or preset read on the worker reports its error and changes nothing.
+TEST(SegmentPanel, InteractiveTableAndPresetErrorsChangeNothing)
+{
+  App();
+  const std::string dir = Folder();
+  lumen::LabelEditModel model;
+  model.Reset(Image(), nullptr, Table());
+  lumenSegmentPanel panel(model);
+  lumen::SegmentTable two = Table();
+  two.Segments.resize(2);
+  lumen::WriteSegmentTableFile(two, dir + "/two.json");
+  const std::string bad = dir + "/bad.json";
+  std::ofstream(bad) << "{ \"segments\": [ { \"id\": ";
+  bool applied = false;
+  QString message;
+  ASSERT_EQ(panel.startLoadTable(QString::fromStdString(dir + "/two.json")), "");
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_EQ(model.GetTable().Segments.size(), 2u);
+  const std::size_t steps = model.UndoCount();
+  ASSERT_EQ(panel.startLoadTable(QString::fromStdString(bad)), "");
+  ASSERT_TRUE(WaitForLabels(panel, applied, message));
+  EXPECT_FALSE(applied);
+  EXPECT_TRUE(message.contains(QString::fromStdString(bad))) << message.toStdString();
+  EXPECT_EQ(model.GetTable().Segments.size(), 2u);
+  EXPECT_EQ(model.UndoCount(), steps);
+
+  lumenTransferFunctionPanel tf;
+  lumen::Preset first;
+  first.Color = { { 0, 1, 0, 0 }, { 100, 0, 1, 0 } };
+  first.Opacity = { { 0, 0 }, { 100, 0.5 } };
+  const std::string good = dir + "/first.json";
+  std::ofstream(good) << lumen::WritePreset(first);
+  ASSERT_EQ(tf.startLoadPreset(QString::fromStdString(good)), "");
+  EXPECT_NE(tf.startLoadPreset(QString::fromStdString(good)), ""); // one load at a time
+  ASSERT_TRUE(WaitForPreset(tf, applied, message));
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_EQ(tf.preset().Opacity.size(), 2u);
+  ASSERT_EQ(tf.startLoadPreset(QString::fromStdString(bad)), "");
+  ASSERT_TRUE(WaitForPreset(tf, applied, message));
+  EXPECT_FALSE(applied);
+  EXPECT_TRUE(message.contains(QString::fromStdString(bad))) << message.toStdString();
+  EXPECT_EQ(tf.preset().Opacity.size(), 2u);
+  EXPECT_EQ(tf.preset().Color[1].G, 1.0);
 }
 
 TEST(SegmentationToolPanel, ThresholdAndGrowThroughThePanelEqualTheHeadlessCalls)
