@@ -4,9 +4,11 @@
 #include "lumenDICOMSeriesBrowser.h"
 #include "lumenDICOMTestSupport.h"
 #include "lumenLabelEditModel.h"
+#include "lumenLabelMap.h"
 #include "lumenMainWindow.h"
 #include "lumenPreset.h"
 #include "lumenQtTestApplication.h"
+#include "lumenSegmentPanel.h"
 #include "lumenSegmentTransferFunction.h"
 #include "lumenSliceScene.h"
 #include "lumenSliceViewWidget.h"
@@ -14,6 +16,7 @@
 #include "lumenTransferFunctionPanel.h"
 #include "lumenVolumeFileWriter.h"
 
+#include <QAction>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QMessageBox>
@@ -471,4 +474,72 @@ TEST_F(MainWindowDICOM, BadInputAfterAGoodVolumeKeepsItLoaded)
   const QString status = window.statusBar()->currentMessage();
   EXPECT_NE(status.indexOf(QString::fromStdString(cutFile)), -1) << status.toStdString();
   EXPECT_NE(status.indexOf("skipped"), -1) << status.toStdString();
+}
+
+// The Segments dock reads a label map on its worker: the window opens no volume meanwhile, the
+// labels are applied when the read ends, and a bad map read after them leaves them and the volume.
+TEST_F(MainWindowDICOM, LabelMapsLoadOnTheDockWorkerAndBadOnesKeepTheLabels)
+{
+  const std::string dir = FreshDirectory("mainwindow-labels");
+  const std::string good = WriteGoodVolume(dir + "/good.mha");
+  lumenMainWindow& window = this->Window;
+  window.show();
+  window.LoadVolume(QString::fromStdString(good), true);
+  ASSERT_TRUE(this->LoadsWell(1));
+  lumen::LabelEditModel& model = window.GetLabelModel();
+  vtkImageData* image = model.GetImage();
+  ASSERT_NE(image, nullptr);
+  vtkNew<vtkImageData> labels;
+  labels->CopyStructure(image);
+  labels->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* voxels = static_cast<unsigned char*>(labels->GetScalarPointer());
+  const vtkIdType n = labels->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+    voxels[i] = i < n / 2 ? 5 : 0;
+  const std::string map = dir + "/labels.mha";
+  lumen::WriteLabelMap(labels, map);
+  auto* panel = window.findChild<lumenSegmentPanel*>();
+  ASSERT_NE(panel, nullptr);
+  QAction* open = nullptr;
+  for (QAction* action : window.findChildren<QAction*>())
+    open = action->text() == "&Open volume…" ? action : open;
+  ASSERT_NE(open, nullptr);
+
+  int ended = 0;
+  bool applied = false;
+  QString message;
+  QObject::connect(panel, &lumenSegmentPanel::loadFinished,
+    [&](bool ok, const QString& text)
+    {
+      ++ended;
+      applied = ok;
+      message = text;
+    });
+  ASSERT_EQ(panel->startLoadLabels(QString::fromStdString(map)), "");
+  EXPECT_FALSE(open->isEnabled());
+  window.LoadVolume(QString::fromStdString(good), true); // refused while the dock reads
+  ASSERT_TRUE(RunUntil([&] { return ended == 1; }, this->Answers));
+  EXPECT_TRUE(applied) << message.toStdString();
+  EXPECT_TRUE(open->isEnabled());
+  EXPECT_EQ(this->Loaded.Finished, 1);
+  EXPECT_EQ(model.GetImage(), image);
+  EXPECT_EQ(model.CountVoxels(5), static_cast<std::size_t>(n / 2));
+  vtkImageData* loaded = model.GetLabels();
+
+  const std::string truncated = dir + "/truncated-labels.mha";
+  {
+    const int* d = image->GetDimensions();
+    std::ofstream out(truncated, std::ios::binary);
+    out << "ObjectType = Image\nNDims = 3\nDimSize = " << d[0] << " " << d[1] << " " << d[2]
+        << "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
+        << std::string(10, '\x02');
+  }
+  ASSERT_EQ(panel->startLoadLabels(QString::fromStdString(truncated)), "");
+  ASSERT_TRUE(RunUntil([&] { return ended == 2; }, this->Answers));
+  EXPECT_FALSE(applied);
+  EXPECT_NE(message.indexOf(QString::fromStdString(truncated)), -1) << message.toStdString();
+  EXPECT_EQ(model.GetImage(), image);
+  EXPECT_EQ(model.GetLabels(), loaded);
+  EXPECT_EQ(model.CountVoxels(5), static_cast<std::size_t>(n / 2));
+  EXPECT_EQ(model.CountVoxels(2), 0u);
 }
