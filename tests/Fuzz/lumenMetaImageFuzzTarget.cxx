@@ -1,4 +1,4 @@
-// The MetaImage fuzz target: the input is a mha file, read with lumen::ReadVolumeFile
+// The MetaImage fuzz target: the input is a mha file, loaded with lumen::LoadVolumeFile (reader and geometry policy)
 // (lumenVolumeFuzzInput.h says what is a pass and what is a finding).
 #include "lumenVolumeFuzzInput.h"
 

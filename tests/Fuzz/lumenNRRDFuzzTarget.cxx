@@ -1,4 +1,4 @@
-// The NRRD fuzz target: the input is a nrrd file, read with lumen::ReadVolumeFile
+// The NRRD fuzz target: the input is a nrrd file, loaded with lumen::LoadVolumeFile (reader and geometry policy)
 // (lumenVolumeFuzzInput.h says what is a pass and what is a finding).
 #include "lumenVolumeFuzzInput.h"
 

@@ -1,4 +1,4 @@
-// The VTI fuzz target: the input is a vti file, read with lumen::ReadVolumeFile
+// The VTI fuzz target: the input is a vti file, loaded with lumen::LoadVolumeFile (reader and geometry policy)
 // (lumenVolumeFuzzInput.h says what is a pass and what is a finding).
 #include "lumenVolumeFuzzInput.h"
 

@@ -1,7 +1,7 @@
 #include "lumenVolumeFuzzInput.h"
 
 #include "lumenFuzzSupport.h"
-#include "lumenVolumeFileReader.h"
+#include "lumenVolumeLoader.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -17,7 +17,7 @@ namespace
 [[noreturn]] void Violated(const std::string& path, const char* what)
 {
   std::fprintf(stderr,
-    "lumen fuzz: ReadVolumeFile(%s) returned a volume that breaks its contract: %s\n", path.c_str(),
+    "lumen fuzz: LoadVolumeFile(%s) returned a volume that breaks its contract: %s\n", path.c_str(),
     what);
   std::abort();
 }
@@ -58,7 +58,7 @@ void CheckContract(const std::string& path, vtkImageData* image)
 
 void Read(const std::string& path)
 {
-  lumen::fuzz::Guarded([&] { CheckContract(path, lumen::ReadVolumeFile(path)); });
+  lumen::fuzz::Guarded([&] { CheckContract(path, lumen::LoadVolumeFile(path).Image); });
   lumen::fuzz::RemoveInput(path);
 }
 }

@@ -11,8 +11,9 @@ namespace fuzz
 {
 /**
  * One volume-file input: the bytes are written to InputDirectory()/`name` (the extension picks
- * the reader) and read with lumen::ReadVolumeFile. A lumen::Error is a refusal; a volume that is
- * returned must keep ReadVolumeFile's contract, or the process aborts (a finding):
+ * the reader) and loaded with lumen::LoadVolumeFile, the path every user of a volume file takes:
+ * the reader, then the geometry policy (docs/geometry-policy.md). A lumen::Error is a refusal; a
+ * volume that is returned must keep LoadVolumeFile's contract, or the process aborts (a finding):
  * a single-component scalar image with one value per point, every dimension at least 1, and a
  * geometry that issue 16's policy allows (finite, positive spacing, a finite origin and a finite,
  * non-singular direction).
