@@ -70,3 +70,18 @@ lumen::Segment lumen::scenes::MakeSegment(
   s.TransferFunction = transferFunction;
   return s;
 }
+
+lumen::SegmentTable lumen::scenes::EveryIdTable(const std::vector<Segment>& kept)
+{
+  SegmentTable table;
+  table.Segments.reserve(65535);
+  for (int id = 1; id <= 65535; ++id)
+  {
+    const auto own =
+      std::find_if(kept.begin(), kept.end(), [id](const Segment& s) { return s.Id == id; });
+    table.Segments.push_back(own != kept.end()
+        ? *own
+        : MakeSegment(static_cast<std::uint16_t>(id), LabelRampPreset(0.9, true)));
+  }
+  return table;
+}

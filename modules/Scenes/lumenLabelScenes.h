@@ -13,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace lumen
 {
@@ -55,6 +56,12 @@ Preset TransparentPreset();
 
 /** A segment named after its id with that function and visibility. */
 Segment MakeSegment(std::uint16_t id, const Preset& transferFunction, bool visible = true);
+
+/**
+ * A table of every id 1..65535: the segments of `kept` for their ids, a visible
+ * LabelRampPreset(0.9, shaded) segment for every other (the largest table a 16-bit map can have).
+ */
+SegmentTable EveryIdTable(const std::vector<Segment>& kept);
 }
 }
 

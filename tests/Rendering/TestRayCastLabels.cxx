@@ -291,21 +291,6 @@ TEST(RayCastLabels, UnsupportedCombinationsRenderNothing)
 // before any is built, with the count and the memory in the message.
 namespace
 {
-lumen::SegmentTable EveryId(const std::vector<lumen::Segment>& kept)
-{
-  lumen::SegmentTable table;
-  table.Segments.reserve(65535);
-  for (int id = 1; id <= 65535; ++id)
-  {
-    const auto own =
-      std::find_if(kept.begin(), kept.end(), [id](const lumen::Segment& s) { return s.Id == id; });
-    table.Segments.push_back(own != kept.end()
-        ? *own
-        : MakeSegment(static_cast<std::uint16_t>(id), LabelRampPreset(0.9, true)));
-  }
-  return table;
-}
-
 long PeakResidentKiB()
 {
   rusage usage{};
@@ -325,7 +310,7 @@ TEST(RayCastLabels, SegmentsNoVoxelHoldsCostNothing)
   auto labels = TwoBalls(1, 2);
   const auto a = scene.With(labels, small);
   ASSERT_GT(lumen::test::CountCovered(a, 0.05f), 200);
-  EXPECT_EQ(MaxDifference(a, scene.With(labels, EveryId(two))), 0.0);
+  EXPECT_EQ(MaxDifference(a, scene.With(labels, lumen::scenes::EveryIdTable(two))), 0.0);
 }
 
 TEST(RayCastLabels, TooManySegmentsInUseAreRefusedBeforeTheirTables)
@@ -343,7 +328,7 @@ TEST(RayCastLabels, TooManySegmentsInUseAreRefusedBeforeTheirTables)
       return id <= 65535 ? static_cast<double>(id) : 0.0;
     });
   LabelScene scene(volume, LabelRampPreset(0.05, false));
-  const lumen::SegmentTable table = EveryId({});
+  const lumen::SegmentTable table = lumen::scenes::EveryIdTable({});
   const long before = PeakResidentKiB();
   lumen::VTKMessageCapture capture;
   EXPECT_EQ(lumen::test::CountCovered(scene.With(labels, table)), 0);

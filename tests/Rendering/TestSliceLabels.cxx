@@ -244,23 +244,6 @@ TEST_P(SliceLabels, UnsupportedCombinationsAreErrors)
 // Segment tables of every id (issue 16, TestRayCastLabels.cxx): the table texture has rows for
 // the segments some voxel holds only, so 65535 segments over two labels render as the two do;
 // too many in use are refused before their tables are built.
-namespace
-{
-lumen::SegmentTable EveryId(const std::vector<lumen::Segment>& kept)
-{
-  lumen::SegmentTable table;
-  table.Segments.reserve(65535);
-  for (int id = 1; id <= 65535; ++id)
-  {
-    const auto own =
-      std::find_if(kept.begin(), kept.end(), [id](const lumen::Segment& s) { return s.Id == id; });
-    table.Segments.push_back(own != kept.end()
-        ? *own
-        : MakeSegment(static_cast<std::uint16_t>(id), LabelRampPreset(0.9, true)));
-  }
-  return table;
-}
-}
 
 TEST_P(SliceLabels, SegmentsNoVoxelHoldsCostNothing)
 {
@@ -271,7 +254,7 @@ TEST_P(SliceLabels, SegmentsNoVoxelHoldsCostNothing)
   auto labels = TwoBalls(1, 2);
   const auto a = scene.With(labels, Table({ two[0], two[1] }));
   ASSERT_GT(Covered(a), 100);
-  const auto b = scene.With(labels, EveryId(two));
+  const auto b = scene.With(labels, lumen::scenes::EveryIdTable(two));
   EXPECT_TRUE(scene.Errors.empty()) << scene.Errors.front();
   EXPECT_EQ(MaxDifference(a, b), 0.0);
 }
@@ -289,7 +272,7 @@ TEST_P(SliceLabels, TooManySegmentsInUseAreRefusedBeforeTheirTables)
       return id <= 65535 ? static_cast<double>(id) : 0.0;
     });
   LabelScene scene(volume, LabelRampPreset(0.05, false), GetParam());
-  EXPECT_EQ(Covered(scene.With(labels, EveryId({})), 0.0), 0);
+  EXPECT_EQ(Covered(scene.With(labels, lumen::scenes::EveryIdTable({})), 0.0), 0);
   ASSERT_FALSE(scene.Errors.empty());
   EXPECT_NE(
     scene.Errors.front().find("65535 visible segments occur in the label map"), std::string::npos)
