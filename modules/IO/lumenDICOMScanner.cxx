@@ -113,6 +113,9 @@ void SetOrientation(DICOMFrame& frame, const std::string& text)
   }
 }
 
+// A PixelSpacing (or ImagerPixelSpacing) of two positive sizes; one that is written but is not
+// (zero, negative, NaN, one value) is kept as text for the geometry to refuse (an empty one is
+// absent).
 void SetSpacing(DICOMFrame& frame, const std::string& text)
 {
   const auto v = lumen::DICOMNumbers(text);
@@ -120,6 +123,11 @@ void SetSpacing(DICOMFrame& frame, const std::string& text)
   {
     frame.HasPixelSpacing = true;
     frame.PixelSpacing = { { v[0], v[1] } };
+    frame.InvalidPixelSpacing.clear();
+  }
+  else if (text.find_first_not_of(std::string(" \\\t\0", 4)) != std::string::npos)
+  {
+    frame.InvalidPixelSpacing = text.substr(0, 64);
   }
 }
 
@@ -256,7 +264,7 @@ DICOMFrame ReadTopLevelFrame(const std::string& path, const gdcm::Reader& reader
   SetPosition(top, tags.String(ds, PositionTag));
   SetOrientation(top, tags.String(ds, OrientationTag));
   SetSpacing(top, tags.String(ds, PixelSpacingTag));
-  if (!top.HasPixelSpacing)
+  if (!top.HasPixelSpacing && top.InvalidPixelSpacing.empty())
     SetSpacing(top, tags.String(ds, gdcm::Tag(0x0018, 0x1164))); // ImagerPixelSpacing
   SetRescale(top, tags.String(ds, SlopeTag), tags.String(ds, InterceptTag));
   SetWindow(top, tags.String(ds, CenterTag), tags.String(ds, WidthTag));

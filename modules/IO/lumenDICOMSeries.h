@@ -24,6 +24,7 @@ struct DICOMFrame
   std::array<double, 6> Orientation{ { 1, 0, 0, 0, 1, 0 } }; // ImageOrientationPatient
   std::array<double, 2> PixelSpacing{ { 1, 1 } };            // between rows, between columns
   bool HasPixelSpacing = false;
+  std::string InvalidPixelSpacing; // a PixelSpacing given but not two positive sizes, as written
   double RescaleSlope = 1.0;
   double RescaleIntercept = 0.0;
   double WindowCenter = 0.0;

@@ -604,3 +604,30 @@ TEST(DICOMSynthetic, ConvertedFilesKeepVoxelsAndGeometry)
   }
   EXPECT_THROW(WriteVolumeFile(v.Image, s.Directory + "/volume.png"), Error);
 }
+
+// The geometry policy's rule in DICOM (docs/geometry-policy.md): a PixelSpacing that is written
+// but is not two positive sizes (zero, negative) is refused in one line naming the file, as a
+// volume file's zero spacing is; it is not taken for a missing one (1 mm assumed).
+TEST(DICOMSynthetic, NonPositivePixelSpacingIsRefused)
+{
+  for (const double rowSpacing : { 0.0, -0.5 })
+  {
+    SyntheticSeries s;
+    s.Directory = FreshDirectory(rowSpacing == 0 ? "zero-pixel-spacing" : "negative-pixel-spacing");
+    s.RowSpacing = rowSpacing;
+    WriteSyntheticSeries(s);
+    try
+    {
+      LoadDICOMSeries(OnlySeries(s.Directory));
+      FAIL() << "PixelSpacing row " << rowSpacing << " was accepted";
+    }
+    catch (const Error& e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("PixelSpacing"), std::string::npos) << what;
+      EXPECT_NE(what.find("is not two positive sizes"), std::string::npos) << what;
+      EXPECT_NE(what.find(".dcm"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+}

@@ -56,6 +56,13 @@ namespace
 // The pixel spacing and the row, column and normal directions of the first frame.
 void ReadInPlaneGeometry(const lumen::DICOMFrame& first, lumen::DICOMStackGeometry& g)
 {
+  if (!first.InvalidPixelSpacing.empty())
+  {
+    // The geometry policy's rule (docs/geometry-policy.md): a size that is written but is not
+    // positive and finite has no faithful repair.
+    throw lumen::Error(first.File + ": PixelSpacing '" + first.InvalidPixelSpacing +
+      "' is not two positive sizes; a pixel needs a finite, non-zero size");
+  }
   g.RowSpacing = first.PixelSpacing[0];
   g.ColumnSpacing = first.PixelSpacing[1];
   if (!first.HasPixelSpacing)
