@@ -509,3 +509,39 @@ TEST(DICOMStructureCheck, TrailingZeroPaddingAfterThePixelData)
       << syntax << ": " << CheckBytes(cut);
   }
 }
+
+// Found by libFuzzer (issue 16): a file without a preamble that begins with implicit VR
+// (0002,xxxx) elements. GDCM reads such a meta group (GE's private-syntax files have one) until
+// an element of another group, and aborts in FileMetaInformation's ReadImplicitDataElement
+// where the run ends the file, or a length is undefined or runs past the end. A run followed by
+// the data set stays sound.
+TEST(DICOMStructureCheck, ImplicitMetaGroupMustEndBeforeTheFileDoes)
+{
+  Encoder implicit{ false, false, {} };
+  implicit.Header(0x0002, 0x0000, "UL", 0); // the fuzzer's 8 bytes: 02 00 00 00 00 00 00 00
+  EXPECT_TRUE(HasProblem(implicit.Out, "run to the end of the file"));
+
+  Encoder value{ false, false, {} };
+  value.Text(0x0002, 0x0026, "UR", std::string(68, '\xaf')); // a whole element, then the end
+  EXPECT_TRUE(HasProblem(value.Out, "run to the end of the file"));
+
+  Encoder past{ false, false, {} };
+  past.Header(0x0002, 0x4500, "UN", 16); // 16 bytes promised, 4 present
+  past.U32(0x59000000u);
+  EXPECT_TRUE(HasProblem(past.Out, "runs past the end of the file"));
+
+  Encoder undefined{ false, false, {} };
+  undefined.Header(0x0002, 0x0001, "OB", 0xFFFFFFFFu);
+  undefined.U32(0);
+  EXPECT_TRUE(HasProblem(undefined.Out, "undefined length"));
+
+  Encoder cut{ false, false, {} };
+  cut.Header(0x0002, 0x0010, "UI", 0);
+  cut.Tag(0x0002, 0x0012); // a tag, then no length
+  EXPECT_TRUE(HasProblem(cut.Out, "truncated implicit VR element"));
+
+  Encoder sound{ false, false, {} };
+  sound.Text(0x0002, 0x0010, "UI", "1.2.840.10008.1.2");
+  const Bytes file = Join(sound.Out, SoundDataSet(false, false));
+  EXPECT_EQ(Check(file), "");
+}

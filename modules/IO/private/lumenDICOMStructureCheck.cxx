@@ -447,6 +447,42 @@ std::string Inflate(const std::uint8_t* data, std::size_t size, std::vector<std:
 }
 }
 
+namespace
+{
+/**
+ * An implicit VR file meta group at `at` (no preamble; GE's private-syntax files have one):
+ * GDCM reads (0002,xxxx) elements until a tag of another group, and aborts (an assertion in
+ * FileMetaInformation's ReadImplicitDataElement) where that run ends the file, or an element's
+ * length is undefined or runs past the end. "" when the run ends at an element of another group.
+ */
+std::string CheckImplicitMetaGroup(const std::uint8_t* data, std::size_t size, std::size_t at)
+{
+  const auto u16 = [data](std::size_t p)
+  { return static_cast<std::uint32_t>(data[p] | data[p + 1] << 8); };
+  const auto u32 = [&](std::size_t p) { return u16(p) | u16(p + 2) << 16; };
+  while (size - at >= 4 && u16(at) == 0x0002)
+  {
+    const std::uint32_t tag = u16(at) << 16 | u16(at + 2);
+    const std::string where = " at offset " + std::to_string(at);
+    if (size - at < 8)
+      return "corrupt file meta information: truncated implicit VR element " + TagText(tag) + where;
+    const std::uint32_t length = u32(at + 4);
+    if (length == Undefined)
+      return "corrupt file meta information: implicit VR element " + TagText(tag) + where +
+        " has an undefined length";
+    if (length > size - at - 8)
+      return "corrupt file meta information: implicit VR element " + TagText(tag) + " length " +
+        std::to_string(length) + " runs past the end of the file at offset " +
+        std::to_string(at + 8);
+    at += 8 + length;
+  }
+  if (size - at < 4)
+    return "corrupt file meta information: its implicit VR (0002,xxxx) elements run to the end "
+           "of the file (no data set follows)";
+  return "";
+}
+}
+
 std::string lumen::CheckDICOMStructure(const std::uint8_t* data, std::size_t size,
   const DICOMExpectedImage* image, bool* headerSound, DICOMNativePixels* native)
 {
@@ -471,7 +507,13 @@ std::string lumen::CheckDICOMStructure(const std::uint8_t* data, std::size_t siz
     if (!KnownVR(data + at + 4))
     {
       if (!preamble && !meta)
-        break; // no explicit meta group: the data set itself, walked below
+      {
+        // No explicit meta group: an implicit one, or the data set itself, walked below.
+        const std::string problem = CheckImplicitMetaGroup(data, size, at);
+        if (!problem.empty())
+          return problem;
+        break;
+      }
       return "corrupt file meta information: element " + TagText(tag) + where + " has no valid VR";
     }
     if (meta && tag <= previous)
